@@ -1,0 +1,14 @@
+"""Arbitrators: the rule that picks the executed action from the pilot's and the copilot's."""
+
+from blendbench.arbitrators.base import BLEND, COPILOT, PILOT, SOURCES, Arbitrator, Decision
+from blendbench.arbitrators.registry import arbitrator_registry, make_arbitrator, register_arbitrator
+from blendbench.arbitrators.solo import SoloAI, SoloHuman
+from blendbench.arbitrators.hoai import HumanOverride
+from blendbench.arbitrators.abeta import ProbabilisticBlending
+from blendbench.arbitrators.qblend import QValueBlending
+
+__all__ = [
+    "Arbitrator", "Decision", "PILOT", "COPILOT", "BLEND", "SOURCES",
+    "arbitrator_registry", "make_arbitrator", "register_arbitrator",
+    "SoloHuman", "SoloAI", "HumanOverride", "ProbabilisticBlending", "QValueBlending",
+]

@@ -1,0 +1,15 @@
+"""HoAI, human override (the paper's Eq. 6)."""
+
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, Decision
+from blendbench.arbitrators.registry import register_arbitrator
+from blendbench.envs.lunar_lander import NO_INPUT
+
+
+@register_arbitrator("hoai")
+class HumanOverride(Arbitrator):
+    """The pilot's action whenever it gives one; the copilot's when the pilot gives no input (a_h = 0)."""
+
+    def decide(self, pilot_action, copilot_action, q_values=None):
+        if int(pilot_action) == NO_INPUT:
+            return Decision(int(copilot_action), COPILOT)
+        return Decision(int(pilot_action), PILOT)

@@ -1,0 +1,201 @@
+"""# Lunar Lander with a random landing pad (`blendbench/LunarLander-v0`)
+
+gymnasium's Box2D Lunar Lander, changed as the shared-autonomy papers describe
+(Reddy et al. 2018; Singh & Heard 2023). Only what differs is written here: the
+physics, the lander and the rendering are gymnasium's.
+
+| | |
+|---|---|
+| Creation | `gymnasium.make("blendbench/LunarLander-v0", flat=False, throttle=0.75)` |
+| Actions | `Discrete(6)`: `a = 3*main + steer`, main in {0 off, 1 on}, steer in {0 none, 1 left, 2 right} |
+| Observation | `Box(9)`: gymnasium's 8 values, then the pad's normalised x |
+| Episode end | crash or out of bounds, coming to rest, or `max_steps` (1000, truncation) |
+| Outcomes | `info["outcome"]` at the end: `crash`, `success` (came to rest), `timeout`; `info["on_pad"]` |
+
+**Actions.** Action 0 is "no input": both engines off, which the paper's HoAI
+arbitrator reads as "the human suggests nothing". The engines are driven as in
+Reddy's code, through gymnasium's continuous mode with a fixed throttle
+magnitude (0.75: main engine at 87.5% power, side engines at 75%). Steer 1 fires
+the left orientation engine (gymnasium's discrete action 1), steer 2 the right one.
+
+**Landing pad.** Each episode the pad sits on one of the 9 inner terrain chunks,
+drawn from the env's seeded RNG (Reddy drew it from numpy's global RNG), and the
+ground under the pad and one chunk either side is flat. `reset(seed=s)`
+reproduces terrain, pad and the initial push exactly. The pad's x takes the
+values (2k - 10)/10, k = 1..9, i.e. -0.8, -0.6, ..., 0.8.
+
+**Reward** (the paper's Equation 2 as shaping, gymnasium's engine costs):
+`shaping = -100*sqrt((x - pad_x)^2 + y^2) - 100*|v| - 100*|angle| + 10*leg_l + 10*leg_r`,
+`r = shaping - previous shaping - 0.3*main_power - 0.03*side_power`. The last
+step's reward is replaced by -100 on a crash or leaving the screen and by +100 on
+coming to rest (as in gymnasium and Reddy's code). A timeout is neither.
+
+**Training variant** (`flat=True`, the paper's Fig. 3): flat ground, and the
+distance term is -100*|y|, so a copilot learns to land anywhere.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from gymnasium import spaces
+from gymnasium.envs.box2d.lunar_lander import LEG_DOWN, SCALE, VIEWPORT_H, VIEWPORT_W, LunarLander
+from Box2D.b2 import edgeShape
+
+from blendbench.errors import BlendbenchError
+
+N_ACTIONS = 6
+NO_INPUT = 0
+CHUNKS = 11
+PAD_CHUNKS = tuple(range(1, CHUNKS - 1))  # the 9 inner chunks
+OUTCOMES = ("crash", "success", "timeout")
+
+_W = VIEWPORT_W / SCALE
+_H = VIEWPORT_H / SCALE
+
+
+def split_action(action: int) -> tuple[int, int]:
+    """(main, steer) of a 6-way action: main in {0, 1}, steer in {0 none, 1 left, 2 right}."""
+    return divmod(int(action), 3)
+
+
+def pad_x_of_chunk(chunk: int) -> float:
+    """The normalised x of a pad centred on terrain chunk `chunk`."""
+    return (2 * chunk - (CHUNKS - 1)) / (CHUNKS - 1)
+
+
+class BlendLunarLander(LunarLander):
+    """gymnasium's Lunar Lander with 6 actions, a random pad and the paper's reward."""
+
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 50}
+
+    def __init__(
+        self,
+        render_mode: str | None = None,
+        flat: bool = False,
+        throttle: float = 0.75,
+        max_steps: int = 1000,
+    ):
+        if not 0.5 < throttle <= 1.0:
+            raise BlendbenchError(f"throttle={throttle} is not allowed: it must be in (0.5, 1] (the side engines fire above 0.5)")
+        if max_steps < 1:
+            raise BlendbenchError(f"max_steps={max_steps} is not allowed: it must be a positive number of steps")
+        super().__init__(render_mode=render_mode, continuous=True)
+        self.flat = flat
+        self.throttle = throttle
+        self.max_steps = max_steps
+        low = np.append(self.observation_space.low, -1.0).astype(np.float32)
+        high = np.append(self.observation_space.high, 1.0).astype(np.float32)
+        self.observation_space = spaces.Box(low, high, dtype=np.float32)
+        self.action_space = spaces.Discrete(N_ACTIONS)
+        self._main_power = (throttle + 1.0) * 0.5  # gymnasium's 0.5..1.0 throttle map
+        self._side_power = throttle
+        self._in_reset = False
+        self.pad_chunk = CHUNKS // 2
+        self.pad_x = 0.0
+        self.steps = 0
+        self._prev_shaping = 0.0
+
+    # -- reset ------------------------------------------------------------------
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        self._in_reset = True  # gymnasium's reset ends with a step of its own
+        try:
+            state, _ = super().reset(seed=seed, options=options)
+        finally:
+            self._in_reset = False
+        self.pad_chunk = int(self.np_random.choice(PAD_CHUNKS))
+        self.pad_x = pad_x_of_chunk(self.pad_chunk)
+        self._build_terrain()
+        self.steps = 0
+        obs = self._observation(state)
+        self._prev_shaping = self._shaping(obs)
+        return obs, {"pad_x": self.pad_x}
+
+    def _terrain_heights(self) -> np.ndarray:
+        if self.flat:
+            return np.full(CHUNKS + 1, _H / 4)
+        height = self.np_random.uniform(0, _H / 2, size=(CHUNKS + 1,))
+        k = self.pad_chunk
+        height[max(k - 2, 0) : k + 3] = _H / 4
+        padded = np.concatenate([height[:1], height])  # no wrap-around at the left edge
+        return (padded[:-2] + padded[1:-1] + padded[2:]) * 0.33
+
+    def _build_terrain(self) -> None:
+        """Replace gymnasium's centred-pad terrain with one around `pad_chunk`."""
+        self.world.DestroyBody(self.moon)
+        chunk_x = [_W / (CHUNKS - 1) * i for i in range(CHUNKS)]
+        smooth_y = self._terrain_heights()
+        self.helipad_x1 = chunk_x[self.pad_chunk - 1]
+        self.helipad_x2 = chunk_x[self.pad_chunk + 1]
+        self.helipad_y = _H / 4
+        self.moon = self.world.CreateStaticBody(shapes=edgeShape(vertices=[(0, 0), (_W, 0)]))
+        self.sky_polys = []
+        for i in range(CHUNKS - 1):
+            p1 = (chunk_x[i], smooth_y[i])
+            p2 = (chunk_x[i + 1], smooth_y[i + 1])
+            self.moon.CreateEdgeFixture(vertices=[p1, p2], density=0, friction=0.1)
+            self.sky_polys.append([p1, p2, (p2[0], _H), (p1[0], _H)])
+        self.moon.color1 = (0.0, 0.0, 0.0)
+        self.moon.color2 = (0.0, 0.0, 0.0)
+
+    def terrain(self) -> np.ndarray:
+        """The ground as a (CHUNKS, 2) polyline in normalised observation coordinates."""
+        pts = np.array([p[0] for p in self.sky_polys] + [self.sky_polys[-1][1]])
+        return np.stack([self.world_to_obs_x(pts[:, 0]), self.world_to_obs_y(pts[:, 1])], axis=1)
+
+    def pad_bounds(self) -> tuple[float, float]:
+        """The flags' x in normalised observation coordinates."""
+        return float(self.world_to_obs_x(self.helipad_x1)), float(self.world_to_obs_x(self.helipad_x2))
+
+    @staticmethod
+    def world_to_obs_x(x):
+        return (x - _W / 2) / (_W / 2)
+
+    def world_to_obs_y(self, y):
+        return (y - (self.helipad_y + LEG_DOWN / SCALE)) / (_H / 2)
+
+    # -- step -------------------------------------------------------------------
+
+    def continuous_command(self, action: int) -> np.ndarray:
+        """The [main, lateral] command gymnasium's continuous mode receives for `action`."""
+        main, steer = split_action(action)
+        lateral = (0.0, -self.throttle, self.throttle)[steer]
+        return np.array([self.throttle if main else -1.0, lateral])
+
+    def step(self, action):
+        if self._in_reset:
+            return super().step(action)
+        if not self.action_space.contains(action):
+            raise BlendbenchError(f"action {action!r} is not allowed: actions are integers 0..{N_ACTIONS - 1}")
+        main, steer = split_action(action)
+        state, _, gym_terminated, _, _ = super().step(self.continuous_command(action))
+        self.steps += 1
+        obs = self._observation(state)
+        shaping = self._shaping(obs)
+        reward = shaping - self._prev_shaping
+        self._prev_shaping = shaping
+        reward -= 0.30 * self._main_power * main + 0.03 * self._side_power * (steer != 0)
+        info = {}
+        crashed = self.game_over or abs(obs[0]) >= 1.0
+        if crashed or gym_terminated:
+            landed = not crashed
+            reward = 100.0 if landed else -100.0
+            info = {"outcome": "success" if landed else "crash", "on_pad": landed and self._over_pad()}
+            return obs, float(reward), True, False, info
+        if self.steps >= self.max_steps:
+            info = {"outcome": "timeout", "on_pad": False}
+            return obs, float(reward), False, True, info
+        return obs, float(reward), False, False, info
+
+    def _over_pad(self) -> bool:
+        return bool(self.helipad_x1 <= self.lander.position.x <= self.helipad_x2)
+
+    def _observation(self, state: np.ndarray) -> np.ndarray:
+        return np.append(state, np.float32(self.pad_x)).astype(np.float32)
+
+    def _shaping(self, obs: np.ndarray) -> float:
+        x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = (float(v) for v in obs)
+        distance = abs(y) if self.flat else math.hypot(x - pad_x, y)
+        return -100 * distance - 100 * math.hypot(vx, vy) - 100 * abs(angle) + 10 * leg_l + 10 * leg_r

@@ -1,0 +1,93 @@
+"""Evaluating one condition: an env, a pilot, a copilot and an arbitrator over seeded episodes."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from blendbench.arbitrators import make_arbitrator
+from blendbench.envs.shared_control import SharedLunarLander
+from blendbench.errors import BlendbenchError
+from blendbench.evaluation.episode import Episode, QCopilot, run_episode
+from blendbench.evaluation.metrics import Summary, summarize_episodes
+from blendbench.pilots import make_pilot
+from blendbench.seeding import episode_seeds
+
+
+@dataclass
+class ConditionResult:
+    """A condition's identity, its summaries, and the episodes they came from."""
+
+    env: str
+    pilot: str
+    copilot: str
+    arbitrator: str
+    params: dict[str, float]
+    seed: int
+    episodes: int
+    last_n: int | None
+    summaries: dict[str, Summary]
+    wall_s: float
+    episode_log: list[Episode] = field(repr=False, default_factory=list)
+
+    @property
+    def label(self) -> str:
+        params = " ".join(f"{k}={v:g}" for k, v in self.params.items())
+        return f"{self.arbitrator} {params}".strip()
+
+
+def check_episode_counts(episodes: int, last_n: int | None) -> None:
+    if not isinstance(episodes, int) or episodes < 1:
+        raise BlendbenchError(f"episodes={episodes!r} is not allowed: it must be a whole number >= 1")
+    if last_n is not None and (not isinstance(last_n, int) or not 1 <= last_n <= episodes):
+        raise BlendbenchError(f"last_n={last_n!r} is not allowed: it must be null or a whole number in 1..episodes ({episodes})")
+
+
+def evaluate_condition(
+    env_config: Mapping[str, Any],
+    pilot_config: Mapping[str, Any],
+    copilot: QCopilot,
+    arbitrator_config: Mapping[str, Any],
+    seed: int = 0,
+    episodes: int = 100,
+    last_n: int | None = None,
+    resamples: int = 10_000,
+    on_episode: Callable[[Episode], None] | None = None,
+) -> ConditionResult:
+    """Fly `episodes` seeded episodes and summarise them (only the last `last_n`, if given).
+
+    `on_episode` is called after every episode (a progress bar, a recorder).
+    """
+    check_episode_counts(episodes, last_n)
+    arbitrator = make_arbitrator(arbitrator_config)
+    pilot = make_pilot(pilot_config)
+    env = SharedLunarLander(
+        arbitrator,
+        copilot_obs=copilot.view,
+        flat=env_config.get("flat", False),
+        throttle=env_config.get("throttle", 0.75),
+        max_steps=env_config.get("max_steps", 1000),
+    )
+    start = time.perf_counter()
+    log = []
+    for episode_seed in episode_seeds(seed, episodes):
+        log.append(run_episode(env, pilot, copilot, episode_seed))
+        if on_episode is not None:
+            on_episode(log[-1])
+    env.close()
+    scored = log[-last_n:] if last_n else log
+    return ConditionResult(
+        env=env_config.get("name", "lunarlander"),
+        pilot=pilot_config["name"],
+        copilot=getattr(copilot, "name", "copilot"),
+        arbitrator=arbitrator.name,
+        params=arbitrator.params(),
+        seed=seed,
+        episodes=episodes,
+        last_n=last_n,
+        summaries=summarize_episodes(scored, seed, resamples),
+        wall_s=time.perf_counter() - start,
+        episode_log=log,
+    )

@@ -1,0 +1,29 @@
+"""The table `blendbench` prints: one line per condition."""
+
+from __future__ import annotations
+
+from blendbench.evaluation.condition import ConditionResult
+
+_COLUMNS = (
+    ("reward", "reward (95% CI)", "{s.mean:8.1f} ± {s.std:5.1f} [{s.ci_low:6.1f}, {s.ci_high:6.1f}]"),
+    ("time_per_episode_s", "time s", "{s.mean:6.2f}"),
+    ("crash_rate", "crash", "{s.mean:5.2f}"),
+    ("success_rate", "success", "{s.mean:7.2f}"),
+    ("pad_rate", "on pad", "{s.mean:6.2f}"),
+    ("delta_actions_per_min", "Δa/min", "{s.mean:7.1f}"),
+    ("copilot_share", "copilot", "{s.mean:7.2f}"),
+    ("agreement", "agree", "{s.mean:5.2f}"),
+)
+
+
+def format_table(results: list[ConditionResult]) -> str:
+    """A plain-text table (reward as mean ± std [95% bootstrap CI]; the others as means)."""
+    first = results[0]
+    scope = f"last {first.last_n} of {first.episodes}" if first.last_n else f"{first.episodes}"
+    title = f"env={first.env} pilot={first.pilot} copilot={first.copilot} seed={first.seed} episodes={scope}"
+    header = ["condition"] + [name for _, name, _ in _COLUMNS]
+    lines = [[r.label] + [fmt.format(s=r.summaries[key]) for key, _, fmt in _COLUMNS] for r in results]
+    widths = [max(len(row[i]) for row in [header] + lines) for i in range(len(header))]
+    render = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
+    rule = "-" * len(render(header))
+    return "\n".join([title, rule, render(header), rule] + [render(row) for row in lines] + [rule])

@@ -1,0 +1,14 @@
+"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor) and real ones."""
+
+from blendbench.pilots.base import Pilot, pilot_registry, register_pilot
+from blendbench.pilots.factory import make_pilot
+from blendbench.pilots.optimal import OptimalPilot
+from blendbench.pilots.noisy import NoisyPilot
+from blendbench.pilots.laggy import LaggyPilot
+from blendbench.pilots.noop import NoopPilot
+from blendbench.pilots.sensor import SensorPilot
+
+__all__ = [
+    "Pilot", "pilot_registry", "register_pilot", "make_pilot",
+    "OptimalPilot", "NoisyPilot", "LaggyPilot", "NoopPilot", "SensorPilot",
+]

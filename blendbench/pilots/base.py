@@ -1,0 +1,35 @@
+"""The pilot interface: a (simulated or real) person proposing an action from the full state."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import ClassVar
+
+import numpy as np
+
+from blendbench.registry import Registry
+
+
+class Pilot(ABC):
+    """Proposes one of the 6 actions each step from the pilot's 9-value observation (pad included).
+
+    Stochastic pilots draw only from `self.rng`, which `reset` seeds, so an episode
+    seed fixes every choice they make.
+    """
+
+    name: ClassVar[str] = "?"
+
+    def __init__(self) -> None:
+        self.rng = np.random.default_rng()
+
+    def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
+        """Start an episode."""
+        self.rng = np.random.default_rng(seed)
+
+    @abstractmethod
+    def act(self, observation: np.ndarray) -> int:
+        """The action this pilot proposes for `observation`."""
+
+
+pilot_registry: Registry[Pilot] = Registry("pilot", "blendbench.pilots")
+register_pilot = pilot_registry.register

@@ -1,0 +1,30 @@
+"""The `laggy` pilot of Reddy et al.: an optimal pilot that often repeats its last action."""
+
+from blendbench.arbitrators.base import check_unit_interval
+from blendbench.pilots.base import Pilot, register_pilot
+
+
+@register_pilot("laggy")
+class LaggyPilot(Pilot):
+    """With probability `lag_prob` repeat the previous action, else ask the base pilot.
+
+    Default 0.8, Reddy's public notebook (`LaggyPilotPolicy(lag_prob=0.8)`); later
+    work (Du et al.'s AvE, Yoneda et al.'s diffusion copilot) uses 0.85. The first
+    step of an episode always asks the base pilot.
+    """
+
+    def __init__(self, base: Pilot, lag_prob: float = 0.8):
+        super().__init__()
+        self.base = base
+        self.lag_prob = check_unit_interval("lag_prob", lag_prob)
+        self._last: int | None = None
+
+    def reset(self, seed=None):
+        super().reset(seed)
+        self.base.reset(self.rng.integers(2**63))
+        self._last = None
+
+    def act(self, observation):
+        if self._last is None or self.rng.random() >= self.lag_prob:
+            self._last = self.base.act(observation)
+        return self._last

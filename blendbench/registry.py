@@ -1,0 +1,61 @@
+"""Name -> class registries for arbitrators and pilots (BenchMARL's pattern, plus entry points).
+
+Built-ins register with the decorator when their module is imported. Classes from
+other packages join through a Python entry point in the registry's group, e.g. in
+the other package's `pyproject.toml`:
+
+    [project.entry-points."blendbench.arbitrators"]
+    mine = "my_package.my_module:MyArbitrator"
+"""
+
+from __future__ import annotations
+
+from importlib.metadata import entry_points
+from typing import Callable, Generic, TypeVar
+
+from blendbench.errors import BlendbenchError
+
+T = TypeVar("T")
+
+
+class Registry(Generic[T]):
+    """Classes of one kind (`arbitrator`, `pilot`), by name."""
+
+    def __init__(self, kind: str, entry_point_group: str):
+        self.kind = kind
+        self.entry_point_group = entry_point_group
+        self._classes: dict[str, type[T]] = {}
+        self._entry_points_loaded = False
+
+    def register(self, name: str) -> Callable[[type[T]], type[T]]:
+        def add(cls: type[T]) -> type[T]:
+            if name in self._classes and self._classes[name] is not cls:
+                raise BlendbenchError(f"{self.kind} name '{name}' is taken by {self._classes[name].__qualname__}")
+            self._classes[name] = cls
+            cls.name = name
+            return cls
+
+        return add
+
+    def _load_entry_points(self) -> None:
+        if self._entry_points_loaded:
+            return
+        self._entry_points_loaded = True
+        for ep in entry_points(group=self.entry_point_group):
+            if ep.name not in self._classes:
+                self.register(ep.name)(ep.load())
+
+    def external_names(self) -> list[str]:
+        """Names offered by other packages' entry points (without importing them)."""
+        return sorted(ep.name for ep in entry_points(group=self.entry_point_group))
+
+    def names(self) -> list[str]:
+        self._load_entry_points()
+        return sorted(self._classes)
+
+    def get(self, name: str) -> type[T]:
+        if name not in self._classes:
+            self._load_entry_points()
+        if name not in self._classes:
+            raise BlendbenchError(f"unknown {self.kind} '{name}': allowed are {', '.join(self.names())}")
+        return self._classes[name]

@@ -1,0 +1,2 @@
+# BL, solo human (the paper's Eq. 4): a = a_h
+name: bl

@@ -1,0 +1,31 @@
+# blendbench: evaluate shared-control conditions.
+#   blendbench                                       the default comparison (every built-in arbitrator)
+#   blendbench +arbitrator=abeta beta=0.5 pilot=laggy one condition
+#   blendbench -m +arbitrator=abeta beta=0.1,0.5,0.9 pilot=noisy,laggy seed=0,1,2   a sweep
+defaults:
+  - env: lunarlander
+  - pilot: laggy
+  - copilot: paper
+  - _self_
+
+seed: 0            # fixes every number: episode seeds, pilot noise, arbitrator coins, bootstrap
+episodes: 100      # episodes per condition
+last_n: null       # average only the last N episodes (the paper's protocol: episodes=100 last_n=30)
+beta: 0.5          # Aβ: probability that the copilot's action is executed (used by +arbitrator=abeta)
+alpha: 0.5         # qblend: Reddy's tolerance α (used by +arbitrator=qblend and the default comparison)
+bootstrap: 10000   # resamples for the 95% bootstrap intervals
+progress: true     # show a progress bar
+
+leaderboard:
+  path: leaderboards/lunarlander.csv   # relative to where the command runs
+  write: true
+
+# The conditions `blendbench` runs when no +arbitrator= is given.
+comparison:
+  - {name: bl}
+  - {name: ai}
+  - {name: hoai}
+  - {name: abeta, beta: 0.3}
+  - {name: abeta, beta: 0.5}
+  - {name: abeta, beta: 0.7}
+  - {name: qblend, alpha: "${alpha}"}
