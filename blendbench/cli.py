@@ -102,7 +102,7 @@ def _evaluate(cfg: DictConfig) -> None:
     results = []
     with tqdm(total=len(conditions) * cfg.episodes, unit="episode", delay=2, disable=not cfg.progress) as bar:
         for condition in conditions:
-            bar.set_description(condition["name"])
+            bar.set_description(condition.get("name", "arbitrator"), refresh=False)
             results.append(
                 evaluate_condition(env, pilot, copilot, condition, cfg.seed, cfg.episodes, cfg.last_n, cfg.bootstrap, lambda _: bar.update())
             )

@@ -36,8 +36,13 @@ class Arbitrator(ABC):
     Randomised arbitrators draw only from `self.rng`, which `reset` seeds.
     """
 
-    name: ClassVar[str] = "?"
+    name: ClassVar[str] = ""  # the registered name; a class that is not registered goes by its class name
     needs_q_values: ClassVar[bool] = False
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if "name" not in cls.__dict__:
+            cls.name = cls.__name__
 
     def __init__(self) -> None:
         self.rng = np.random.default_rng()

@@ -34,7 +34,7 @@ class ConditionResult:
 
     @property
     def label(self) -> str:
-        params = " ".join(f"{k}={v:g}" for k, v in self.params.items())
+        params = " ".join(f"{k}={v:g}" if isinstance(v, (int, float)) else f"{k}={v}" for k, v in self.params.items())
         return f"{self.arbitrator} {params}".strip()
 
 

@@ -22,7 +22,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS
 
-KEY_COLUMNS = ("env", "pilot", "copilot", "arbitrator", "beta", "alpha", "seed", "episodes", "last_n")
+KEY_COLUMNS = ("env", "pilot", "copilot", "arbitrator", "beta", "alpha", "params", "seed", "episodes", "last_n")
 _REWARD = ("reward_mean", "reward_std", "reward_ci_low", "reward_ci_high")
 _OTHERS = [m for m in METRICS if m != "reward"]
 COLUMNS = (
@@ -48,8 +48,8 @@ def git_commit() -> str:
     return out.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
 
 
-def _fmt(value: float) -> str:
-    return f"{value:.6g}"
+def _fmt(value) -> str:
+    return f"{value:.6g}" if isinstance(value, (int, float)) else str(value)
 
 
 def result_row(result: ConditionResult) -> dict[str, str]:
@@ -61,6 +61,7 @@ def result_row(result: ConditionResult) -> dict[str, str]:
         "arbitrator": result.arbitrator,
         "beta": _fmt(result.params["beta"]) if "beta" in result.params else "",
         "alpha": _fmt(result.params["alpha"]) if "alpha" in result.params else "",
+        "params": " ".join(f"{k}={_fmt(v)}" for k, v in sorted(result.params.items()) if k not in ("beta", "alpha")),
         "seed": str(result.seed),
         "episodes": str(result.episodes),
         "last_n": "" if result.last_n is None else str(result.last_n),

@@ -17,7 +17,12 @@ class Pilot(ABC):
     seed fixes every choice they make.
     """
 
-    name: ClassVar[str] = "?"
+    name: ClassVar[str] = ""  # the registered name; a class that is not registered goes by its class name
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if "name" not in cls.__dict__:
+            cls.name = cls.__name__
 
     def __init__(self) -> None:
         self.rng = np.random.default_rng()

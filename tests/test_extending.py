@@ -1,0 +1,75 @@
+"""docs/adding-an-arbitrator.md, run as written: a package that is not blendbench adds an arbitrator both ways."""
+
+import csv
+import re
+from pathlib import Path
+
+import pytest
+
+from cli_helpers import run_cli
+
+DOC = (Path(__file__).resolve().parents[1] / "docs" / "adding-an-arbitrator.md").read_text()
+
+
+def code_block(language, containing):
+    blocks = re.findall(rf"```{language}\n(.*?)```", DOC, flags=re.S)
+    [block] = [b for b in blocks if containing in b]
+    return block
+
+
+@pytest.fixture
+def outside_package(tmp_path):
+    """The doc's module, installed the way pip leaves a package: the module and a .dist-info with its entry points."""
+    site = tmp_path / "site"
+    site.mkdir()
+    (site / "my_arbitrators.py").write_text(code_block("python", "class MarginSwitch"))
+    toml = code_block("toml", "blendbench.arbitrators")
+    name, target = re.search(r'^(\w+) = "([^"]+)"', toml, flags=re.M).groups()
+    dist = site / "my_arbitrators-0.1.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: my-arbitrators\nVersion: 0.1\n")
+    (dist / "entry_points.txt").write_text(f"[blendbench.arbitrators]\n{name} = {target}\n")
+    return site
+
+
+def board(tmp_path):
+    with open(tmp_path / "leaderboards" / "lunarlander.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_entry_point_arbitrator_runs_from_the_command_line(tmp_path, outside_package):
+    out = run_cli("+arbitrator=margin", "+arbitrator.margin=2.0", "pilot=noisy", "episodes=2", cwd=tmp_path,
+                  env_extra={"PYTHONPATH": str(outside_package)})
+    assert out.returncode == 0, out.stderr
+    [row] = board(tmp_path)
+    assert row["arbitrator"] == "margin" and row["params"] == "margin=2"
+    assert 0.0 < float(row["copilot_share"]) < 1.0
+
+
+def test_hydra_target_arbitrator_runs_from_a_config_dir_and_from_the_command_line(tmp_path, outside_package):
+    conf = tmp_path / "my_conf" / "arbitrator"
+    conf.mkdir(parents=True)
+    (conf / "margin.yaml").write_text(code_block("yaml", "_target_"))
+    env = {"PYTHONPATH": str(outside_package)}
+    out = run_cli("--config-dir", str(tmp_path / "my_conf"), "+arbitrator=margin", "pilot=noisy", "episodes=2", cwd=tmp_path, env_extra=env)
+    assert out.returncode == 0, out.stderr
+    out = run_cli("+arbitrator._target_=my_arbitrators.MarginSwitch", "+arbitrator.margin=5.0", "pilot=noisy", "episodes=2",
+                  cwd=tmp_path, env_extra=env)
+    assert out.returncode == 0, out.stderr
+    assert sorted(r["params"] for r in board(tmp_path)) == ["margin=2", "margin=5"]
+    assert {r["arbitrator"] for r in board(tmp_path)} == {"MarginSwitch"}
+
+
+def test_entry_point_arbitrator_builds_in_python(outside_package, monkeypatch):
+    import importlib
+    import sys
+
+    monkeypatch.syspath_prepend(str(outside_package))
+    importlib.invalidate_caches()
+    from blendbench.arbitrators import Arbitrator, arbitrator_registry, make_arbitrator
+
+    monkeypatch.setattr(arbitrator_registry, "_classes", dict(arbitrator_registry._classes))  # restored afterwards
+    monkeypatch.setattr(arbitrator_registry, "_entry_points_loaded", False)
+    arbitrator = make_arbitrator({"name": "margin", "margin": 1.5})
+    assert isinstance(arbitrator, Arbitrator) and arbitrator.params() == {"margin": 1.5}
+    assert type(arbitrator).__module__ == "my_arbitrators" and "my_arbitrators" in sys.modules
