@@ -16,7 +16,7 @@ from omegaconf import DictConfig, OmegaConf
 from blendbench.errors import BlendbenchError
 
 CONFIG_PATH = "pkg://blendbench.conf"
-CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env")
+CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env", "logger")
 
 
 def _one_line_errors(task):
@@ -90,6 +90,7 @@ def _evaluate(cfg: DictConfig) -> None:
     from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
     from blendbench.evaluation.leaderboard import upsert
     from blendbench.evaluation.table import format_table
+    from blendbench.viewer import recording
 
     conditions = [cfg.arbitrator] if "arbitrator" in cfg else cfg.comparison
     conditions = [OmegaConf.to_container(c, resolve=True) for c in conditions]
@@ -100,13 +101,24 @@ def _evaluate(cfg: DictConfig) -> None:
     pilot = OmegaConf.to_container(cfg.pilot, resolve=True)
     env = OmegaConf.to_container(cfg.env, resolve=True)
     results = []
-    with tqdm(total=len(conditions) * cfg.episodes, unit="episode", delay=2, disable=not cfg.progress) as bar:
+    with (
+        recording(cfg, conditions, hydra.utils.get_original_cwd()) as recorder,
+        tqdm(total=len(conditions) * cfg.episodes, unit="episode", delay=2, disable=not cfg.progress) as bar,
+    ):
         for condition in conditions:
             bar.set_description(condition.get("name", "arbitrator"), refresh=False)
+
+            def on_episode(episode, condition=condition):
+                bar.update()
+                if recorder:
+                    recorder.log_episode(episode, condition)
+
             results.append(
-                evaluate_condition(env, pilot, copilot, condition, cfg.seed, cfg.episodes, cfg.last_n, cfg.bootstrap, lambda _: bar.update())
+                evaluate_condition(env, pilot, copilot, condition, cfg.seed, cfg.episodes, cfg.last_n, cfg.bootstrap, on_episode, cfg.lanes)
             )
     print(format_table(results))
+    if recorder:
+        print(f"recording: {len(conditions) * cfg.episodes} episode(s) written to {recorder.target}")
     if cfg.leaderboard.write:
         path = upsert(_in_launch_dir(cfg.leaderboard.path), results)
         print(f"leaderboard: {len(results)} row(s) written to {path}")

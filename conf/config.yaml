@@ -6,6 +6,7 @@ defaults:
   - env: lunarlander
   - pilot: laggy
   - copilot: paper
+  - logger: none     # logger=rerun records every episode for the Rerun viewer (docs/viewer.md)
   - _self_
 
 seed: 0            # fixes every number: episode seeds, pilot noise, arbitrator coins, bootstrap
@@ -15,6 +16,7 @@ beta: 0.5          # Aβ: probability that the copilot's action is executed (use
 alpha: 0.5         # qblend: Reddy's tolerance α (used by +arbitrator=qblend and the default comparison)
 bootstrap: 10000   # resamples for the 95% bootstrap intervals
 progress: true     # show a progress bar
+lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, which flies them one at a time)
 
 leaderboard:
   path: leaderboards/lunarlander.csv   # relative to where the command runs

@@ -1,5 +1,7 @@
 """Aβ, probabilistic policy blending (the paper's Eq. 1 and 7)."""
 
+import numpy as np
+
 from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, Decision, check_unit_interval
 from blendbench.arbitrators.registry import register_arbitrator
 
@@ -20,6 +22,11 @@ class ProbabilisticBlending(Arbitrator):
         if self.rng.random() < self.beta:
             return Decision(int(copilot_action), COPILOT)
         return Decision(int(pilot_action), PILOT)
+
+    @classmethod
+    def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
+        coins = np.array([a.rng.random() < a.beta for a in arbitrators])  # each episode's own coin stream
+        return np.where(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
 
     def params(self):
         return {"beta": self.beta}

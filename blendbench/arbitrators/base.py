@@ -55,6 +55,20 @@ class Arbitrator(ABC):
     def decide(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None) -> Decision:
         """Return the executed action for this step."""
 
+    @classmethod
+    def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None) -> tuple[np.ndarray, list[str]]:
+        """Each arbitrator's decision for its row: `(actions (N,), sources)`.
+
+        For N envs stepped in lockstep, each with its own arbitrator of this class
+        (and its own random stream). Subclasses may vectorise it; the result must
+        equal calling `decide` on each, in order.
+        """
+        decisions = [
+            a.decide(int(h), int(r), None if q_values is None else q_values[i])
+            for i, (a, h, r) in enumerate(zip(arbitrators, pilot_actions, copilot_actions))
+        ]
+        return np.array([d.action for d in decisions]), [d.source for d in decisions]
+
     def params(self) -> dict[str, float]:
         """The arbitrator's own parameters (beta, alpha), for infos, tables and recordings."""
         return {}

@@ -6,14 +6,34 @@ execute the acceptable action most like the pilot's, tried in this order:
 the pilot's action; the pilot's main engine with the copilot's steering; the
 copilot's main engine with the pilot's steering; the copilot's best action a*.
 α = 1 always keeps the pilot's action; α = 0 keeps only actions tied with the best.
+(Reddy's code subtracted the batch's minimum, correct only at batch size 1; here
+each row is shifted by its own minimum.)
 """
 
 import numpy as np
 
 from blendbench.arbitrators.base import BLEND, COPILOT, PILOT, Arbitrator, Decision, check_unit_interval
 from blendbench.arbitrators.registry import register_arbitrator
-from blendbench.envs.lunar_lander import N_ACTIONS, split_action
+from blendbench.envs.lunar_lander import N_ACTIONS
 from blendbench.errors import BlendbenchError
+
+
+def q_blend(q_values: np.ndarray, pilot_actions: np.ndarray, alpha: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The rule for N rows at once: `(actions (N,), sources (N,) as PILOT / BLEND / COPILOT)`."""
+    q = np.asarray(q_values, dtype=np.float64)
+    q = q - q.min(axis=1, keepdims=True)
+    rows = np.arange(len(q))
+    best = q.argmax(axis=1)
+    threshold = (1.0 - alpha) * q[rows, best]
+    main_h, steer_h = np.divmod(np.asarray(pilot_actions), 3)
+    main_r, steer_r = np.divmod(best, 3)
+    candidates = np.stack([3 * main_h + steer_h, 3 * main_h + steer_r, 3 * main_r + steer_h], axis=1)
+    acceptable = q[rows[:, None], candidates] >= threshold[:, None]
+    first = acceptable.argmax(axis=1)
+    found = acceptable.any(axis=1)
+    actions = np.where(found, candidates[rows, first], best)
+    sources = np.where(found & (first == 0), PILOT, np.where(actions == best, COPILOT, BLEND))
+    return actions, sources
 
 
 @register_arbitrator("qblend")
@@ -29,19 +49,15 @@ class QValueBlending(Arbitrator):
     def decide(self, pilot_action, copilot_action, q_values=None):
         if q_values is None or np.shape(q_values) != (N_ACTIONS,):
             raise BlendbenchError(f"qblend needs the copilot's {N_ACTIONS} Q-values every step, got {q_values!r}")
-        q = np.asarray(q_values, dtype=np.float64)
-        q = q - q.min()
-        best = int(np.argmax(q))
-        threshold = (1.0 - self.alpha) * q[best]
-        main_h, steer_h = split_action(pilot_action)
-        main_r, steer_r = split_action(best)
-        candidates = ((3 * main_h + steer_h, PILOT), (3 * main_h + steer_r, BLEND), (3 * main_r + steer_h, BLEND))
-        for action, source in candidates:
-            if q[action] >= threshold:
-                if source == BLEND and action == best:
-                    source = COPILOT  # the "blend" is the copilot's own action
-                return Decision(action, source)
-        return Decision(best, COPILOT)
+        actions, sources = q_blend(np.asarray(q_values)[None], np.array([pilot_action]), np.array([self.alpha]))
+        return Decision(int(actions[0]), str(sources[0]))
+
+    @classmethod
+    def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
+        if q_values is None:
+            raise BlendbenchError(f"qblend needs the copilot's {N_ACTIONS} Q-values every step, got None")
+        actions, sources = q_blend(q_values, pilot_actions, np.array([a.alpha for a in arbitrators]))
+        return actions, sources.tolist()
 
     def params(self):
         return {"alpha": self.alpha}

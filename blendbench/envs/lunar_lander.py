@@ -60,6 +60,11 @@ def split_action(action: int) -> tuple[int, int]:
     return divmod(int(action), 3)
 
 
+def is_action(action) -> bool:
+    """True for an integer 0..5 (a cheap stand-in for `Discrete(6).contains` on the hot path)."""
+    return isinstance(action, (int, np.integer)) and not isinstance(action, bool) and 0 <= action < N_ACTIONS
+
+
 def pad_x_of_chunk(chunk: int) -> float:
     """The normalised x of a pad centred on terrain chunk `chunk`."""
     return (2 * chunk - (CHUNKS - 1)) / (CHUNKS - 1)
@@ -91,6 +96,8 @@ class BlendLunarLander(LunarLander):
         self.action_space = spaces.Discrete(N_ACTIONS)
         self._main_power = (throttle + 1.0) * 0.5  # gymnasium's 0.5..1.0 throttle map
         self._side_power = throttle
+        self._commands = [self.continuous_command(a) for a in range(N_ACTIONS)]
+        self._fuel_cost = [0.30 * self._main_power * (a // 3) + 0.03 * self._side_power * (a % 3 != 0) for a in range(N_ACTIONS)]
         self._in_reset = False
         self.pad_chunk = CHUNKS // 2
         self.pad_x = 0.0
@@ -167,16 +174,14 @@ class BlendLunarLander(LunarLander):
     def step(self, action):
         if self._in_reset:
             return super().step(action)
-        if not self.action_space.contains(action):
+        if not is_action(action):
             raise BlendbenchError(f"action {action!r} is not allowed: actions are integers 0..{N_ACTIONS - 1}")
-        main, steer = split_action(action)
-        state, _, gym_terminated, _, _ = super().step(self.continuous_command(action))
+        state, _, gym_terminated, _, _ = super().step(self._commands[action])
         self.steps += 1
         obs = self._observation(state)
         shaping = self._shaping(obs)
-        reward = shaping - self._prev_shaping
+        reward = shaping - self._prev_shaping - self._fuel_cost[action]
         self._prev_shaping = shaping
-        reward -= 0.30 * self._main_power * main + 0.03 * self._side_power * (steer != 0)
         info = {}
         crashed = self.game_over or abs(obs[0]) >= 1.0
         if crashed or gym_terminated:
@@ -193,9 +198,12 @@ class BlendLunarLander(LunarLander):
         return bool(self.helipad_x1 <= self.lander.position.x <= self.helipad_x2)
 
     def _observation(self, state: np.ndarray) -> np.ndarray:
-        return np.append(state, np.float32(self.pad_x)).astype(np.float32)
+        obs = np.empty(9, dtype=np.float32)
+        obs[:8] = state
+        obs[8] = self.pad_x
+        return obs
 
     def _shaping(self, obs: np.ndarray) -> float:
-        x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = (float(v) for v in obs)
+        x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = obs.tolist()
         distance = abs(y) if self.flat else math.hypot(x - pad_x, y)
         return -100 * distance - 100 * math.hypot(vx, vy) - 100 * abs(angle) + 10 * leg_l + 10 * leg_r

@@ -33,6 +33,16 @@ def copilot_view(view: str, observation: np.ndarray, pilot_action: int) -> np.nd
     return out
 
 
+def copilot_view_batch(view: str, observations: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
+    """`copilot_view` for a batch: observations (N, 9) and pilot actions (N,) give (N, view size)."""
+    if view == "paper":
+        return observations[:, 1:8]
+    out = np.zeros((len(observations), VIEW_SIZES["reddy"]), dtype=np.float32)
+    out[:, :8] = observations[:, :8]
+    out[np.arange(len(observations)), 9 + np.asarray(pilot_actions, dtype=np.int64)] = 1.0
+    return out
+
+
 def copilot_view_space(view: str, pilot_space: spaces.Box) -> spaces.Box:
     """The observation space of `view`, given the pilot's."""
     if view == "paper":

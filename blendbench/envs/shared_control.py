@@ -37,7 +37,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from blendbench.arbitrators import Arbitrator, make_arbitrator
-from blendbench.envs.lunar_lander import NO_INPUT, BlendLunarLander
+from blendbench.envs.lunar_lander import NO_INPUT, BlendLunarLander, is_action
 from blendbench.envs.observations import check_view, copilot_view, copilot_view_space
 from blendbench.errors import BlendbenchError
 from blendbench.seeding import ARBITRATOR_STREAM, child_seed
@@ -104,18 +104,12 @@ class SharedLunarLander(ParallelEnv):
         missing = set(self.possible_agents) - set(actions)
         if missing:
             raise BlendbenchError(f"step() needs an action for {sorted(missing)}; agents are {self.possible_agents}")
-        a_h, a_r = actions[PILOT], actions[COPILOT]
-        for agent, action in ((PILOT, a_h), (COPILOT, a_r)):
-            if not self.action_space(agent).contains(action):
-                raise BlendbenchError(f"{agent} action {action!r} is not allowed: actions are integers 0..5")
-        decision = self.arbitrator.decide(int(a_h), int(a_r), q_values)
-        self._pilot_obs, reward, terminated, truncated, lander_info = self.lander.step(decision.action)
-        self._last_pilot_action = int(a_h)
+        decision, reward, terminated, truncated, lander_info = self.arbitrate_and_step(actions[PILOT], actions[COPILOT], q_values)
         info = {
             "executed_action": decision.action,
             "source": decision.source,
-            "pilot_action": int(a_h),
-            "copilot_action": int(a_r),
+            "pilot_action": int(actions[PILOT]),
+            "copilot_action": int(actions[COPILOT]),
             **self.arbitrator.params(),
             **lander_info,
         }
@@ -131,6 +125,26 @@ class SharedLunarLander(ParallelEnv):
             {a: truncated for a in agents},
             {a: info for a in agents},
         )
+
+    def arbitrate_and_step(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None):
+        """One step without PettingZoo's per-agent dicts: `(decision, reward, terminated, truncated, lander_info)`.
+
+        `step` is this plus the dicts. The new state is `self.state()`.
+        """
+        for agent, action in ((PILOT, pilot_action), (COPILOT, copilot_action)):
+            if not is_action(action):
+                raise BlendbenchError(f"{agent} action {action!r} is not allowed: actions are integers 0..5")
+        decision = self.arbitrator.decide(int(pilot_action), int(copilot_action), q_values)
+        return (decision, *self.execute(int(pilot_action), decision.action))
+
+    def execute(self, pilot_action: int, executed_action: int):
+        """Step the lander with an action the arbitrator already chose: `(reward, terminated, truncated, lander_info)`.
+
+        For loops that ask many envs' arbitrators at once (`Arbitrator.decide_many`).
+        """
+        self._pilot_obs, reward, terminated, truncated, lander_info = self.lander.step(executed_action)
+        self._last_pilot_action = pilot_action
+        return reward, terminated, truncated, lander_info
 
     def render(self):
         return self.lander.render()

@@ -10,6 +10,7 @@ from typing import Any
 from blendbench.arbitrators import make_arbitrator
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
+from blendbench.evaluation.batched import run_episodes_batched
 from blendbench.evaluation.episode import Episode, QCopilot, run_episode
 from blendbench.evaluation.metrics import Summary, summarize_episodes
 from blendbench.pilots import make_pilot
@@ -55,28 +56,39 @@ def evaluate_condition(
     last_n: int | None = None,
     resamples: int = 10_000,
     on_episode: Callable[[Episode], None] | None = None,
+    lanes: int = 16,
 ) -> ConditionResult:
     """Fly `episodes` seeded episodes and summarise them (only the last `last_n`, if given).
 
-    `on_episode` is called after every episode (a progress bar, a recorder).
+    `lanes` > 1 flies that many episodes in lockstep (`run_episodes_batched`, the
+    same episodes, faster); `lanes=1` flies them one at a time through the
+    PettingZoo API. `on_episode` is called after every episode (a progress bar, a recorder).
     """
     check_episode_counts(episodes, last_n)
-    arbitrator = make_arbitrator(arbitrator_config)
-    pilot = make_pilot(pilot_config)
-    env = SharedLunarLander(
-        arbitrator,
-        copilot_obs=copilot.view,
-        flat=env_config.get("flat", False),
-        throttle=env_config.get("throttle", 0.75),
-        max_steps=env_config.get("max_steps", 1000),
-    )
+    if not isinstance(lanes, int) or lanes < 1:
+        raise BlendbenchError(f"lanes={lanes!r} is not allowed: it must be a whole number >= 1")
+
+    def make_env() -> SharedLunarLander:
+        return SharedLunarLander(
+            make_arbitrator(arbitrator_config),
+            copilot_obs=copilot.view,
+            flat=env_config.get("flat", False),
+            throttle=env_config.get("throttle", 0.75),
+            max_steps=env_config.get("max_steps", 1000),
+        )
+
+    seeds = episode_seeds(seed, episodes)
+    env = make_env()
     start = time.perf_counter()
-    log = []
-    for episode_seed in episode_seeds(seed, episodes):
-        log.append(run_episode(env, pilot, copilot, episode_seed))
-        if on_episode is not None:
-            on_episode(log[-1])
-    env.close()
+    if lanes > 1:
+        log = run_episodes_batched(make_env, lambda: make_pilot(pilot_config), copilot, seeds, lanes, on_episode)
+    else:
+        pilot, log = make_pilot(pilot_config), []
+        for episode_seed in seeds:
+            log.append(run_episode(env, pilot, copilot, episode_seed))
+            if on_episode is not None:
+                on_episode(log[-1])
+    arbitrator = env.arbitrator
     scored = log[-last_n:] if last_n else log
     return ConditionResult(
         env=env_config.get("name", "lunarlander"),

@@ -54,39 +54,59 @@ class Episode:
         return float(self.rewards.sum())
 
 
-def run_episode(env: SharedLunarLander, pilot: Pilot, copilot: QCopilot, seed: int) -> Episode:
-    """Fly one seeded episode; the copilot acts greedily on its Q-values."""
+class EpisodeRecorder:
+    """Collects one episode's steps and turns them into an `Episode`."""
+
+    _SOURCE_INDEX = {s: i for i, s in enumerate(SOURCES)}
+
+    def __init__(self, seed: int, first_state: np.ndarray):
+        self.seed = seed
+        self.states, self.a_h, self.a_r, self.a_x, self.src, self.rew, self.qs = [first_state], [], [], [], [], [], []
+
+    def record(self, pilot_action, copilot_action, executed_action, source, reward, q_values, state) -> None:
+        self.a_h.append(pilot_action)
+        self.a_r.append(copilot_action)
+        self.a_x.append(executed_action)
+        self.src.append(self._SOURCE_INDEX[source])
+        self.rew.append(reward)
+        self.qs.append(q_values)
+        self.states.append(state)
+
+    def finish(self, env: SharedLunarLander, final_info: dict) -> Episode:
+        return Episode(
+            seed=self.seed,
+            states=np.array(self.states, dtype=np.float32),
+            pilot_actions=np.array(self.a_h, dtype=np.int8),
+            copilot_actions=np.array(self.a_r, dtype=np.int8),
+            executed_actions=np.array(self.a_x, dtype=np.int8),
+            sources=np.array(self.src, dtype=np.int8),
+            rewards=np.array(self.rew, dtype=np.float64),
+            q_values=np.array(self.qs, dtype=np.float32),
+            outcome=final_info["outcome"],
+            on_pad=bool(final_info["on_pad"]),
+            terrain=env.lander.terrain(),
+            pad_bounds=env.lander.pad_bounds(),
+            params=env.arbitrator.params(),
+        )
+
+
+def start_episode(env: SharedLunarLander, pilot: Pilot, seed: int) -> EpisodeRecorder:
+    """Reset the env and the pilot for episode `seed` (the arbitrator is reset by the env)."""
     obs, _ = env.reset(seed=seed)
     pilot.reset(child_seed(seed, PILOT_STREAM))
-    states, a_h, a_r, a_x, src, rew, qs = [obs[PILOT]], [], [], [], [], [], []
-    source_index = {s: i for i, s in enumerate(SOURCES)}
+    return EpisodeRecorder(seed, obs[PILOT])
+
+
+def run_episode(env: SharedLunarLander, pilot: Pilot, copilot: QCopilot, seed: int) -> Episode:
+    """Fly one seeded episode through the PettingZoo API; the copilot acts greedily on its Q-values."""
+    recorder = start_episode(env, pilot, seed)
+    state = recorder.states[0]
     while True:
-        pilot_action = pilot.act(obs[PILOT])
+        pilot_action = pilot.act(state)
         q = copilot.q_values(env.copilot_observation(pilot_action))
         copilot_action = int(np.argmax(q))
         obs, rewards, terms, truncs, infos = env.step({PILOT: pilot_action, COPILOT: copilot_action}, q_values=q)
-        info = infos[PILOT]
-        states.append(obs[PILOT])
-        a_h.append(pilot_action)
-        a_r.append(copilot_action)
-        a_x.append(info["executed_action"])
-        src.append(source_index[info["source"]])
-        rew.append(rewards[PILOT])
-        qs.append(q)
+        info, state = infos[PILOT], obs[PILOT]
+        recorder.record(pilot_action, copilot_action, info["executed_action"], info["source"], rewards[PILOT], q, state)
         if terms[PILOT] or truncs[PILOT]:
-            break
-    return Episode(
-        seed=seed,
-        states=np.array(states, dtype=np.float32),
-        pilot_actions=np.array(a_h, dtype=np.int8),
-        copilot_actions=np.array(a_r, dtype=np.int8),
-        executed_actions=np.array(a_x, dtype=np.int8),
-        sources=np.array(src, dtype=np.int8),
-        rewards=np.array(rew, dtype=np.float64),
-        q_values=np.array(qs, dtype=np.float32),
-        outcome=info["outcome"],
-        on_pad=bool(info["on_pad"]),
-        terrain=env.lander.terrain(),
-        pad_bounds=env.lander.pad_bounds(),
-        params=env.arbitrator.params(),
-    )
+            return recorder.finish(env, info)

@@ -7,8 +7,12 @@ from blendbench.pilots.noisy import NoisyPilot
 from blendbench.pilots.laggy import LaggyPilot
 from blendbench.pilots.noop import NoopPilot
 from blendbench.pilots.sensor import SensorPilot
+from blendbench.pilots.keyboard import KeyboardPilot  # pygame, minari and torch load only when used
+from blendbench.pilots.recorded import RecordedPilot
+from blendbench.pilots.cloned import ClonedPilot
 
 __all__ = [
     "Pilot", "pilot_registry", "register_pilot", "make_pilot",
     "OptimalPilot", "NoisyPilot", "LaggyPilot", "NoopPilot", "SensorPilot",
+    "KeyboardPilot", "RecordedPilot", "ClonedPilot",
 ]

@@ -35,6 +35,14 @@ class Pilot(ABC):
     def act(self, observation: np.ndarray) -> int:
         """The action this pilot proposes for `observation`."""
 
+    @classmethod
+    def act_many(cls, pilots, observations: np.ndarray) -> np.ndarray:
+        """Each pilot's action for its row of `observations` (N, 9), for envs stepped in lockstep.
+
+        Subclasses may vectorise it; the result must equal calling `act` on each, in order.
+        """
+        return np.array([p.act(o) for p, o in zip(pilots, observations)], dtype=np.int64)
+
 
 pilot_registry: Registry[Pilot] = Registry("pilot", "blendbench.pilots")
 register_pilot = pilot_registry.register

@@ -1,5 +1,7 @@
 """The `laggy` pilot of Reddy et al.: an optimal pilot that often repeats its last action."""
 
+import numpy as np
+
 from blendbench.arbitrators.base import check_unit_interval
 from blendbench.pilots.base import Pilot, register_pilot
 
@@ -28,3 +30,12 @@ class LaggyPilot(Pilot):
         if self._last is None or self.rng.random() >= self.lag_prob:
             self._last = self.base.act(observation)
         return self._last
+
+    @classmethod
+    def act_many(cls, pilots, observations):
+        ask = np.array([p._last is None or p.rng.random() >= p.lag_prob for p in pilots])
+        if ask.any():
+            asked = [p for p, a in zip(pilots, ask) if a]
+            for pilot, action in zip(asked, type(asked[0].base).act_many([p.base for p in asked], observations[ask])):
+                pilot._last = int(action)
+        return np.array([p._last for p in pilots], dtype=np.int64)

@@ -1,5 +1,7 @@
 """The `noisy` pilot of Reddy et al.: an optimal pilot whose actions are corrupted at random."""
 
+import numpy as np
+
 from blendbench.arbitrators.base import check_unit_interval
 from blendbench.pilots.base import Pilot, register_pilot
 
@@ -23,7 +25,14 @@ class NoisyPilot(Pilot):
         self.base.reset(self.rng.integers(2**63))
 
     def act(self, observation):
-        action = self.base.act(observation)
+        return self._corrupt(self.base.act(observation))
+
+    @classmethod
+    def act_many(cls, pilots, observations):
+        actions = type(pilots[0].base).act_many([p.base for p in pilots], observations)
+        return np.array([p._corrupt(int(a)) for p, a in zip(pilots, actions)], dtype=np.int64)
+
+    def _corrupt(self, action: int) -> int:
         if self.rng.random() < self.noise_prob:
             action = (action + 3) % 6
         if self.rng.random() < self.noise_prob:

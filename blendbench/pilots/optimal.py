@@ -37,3 +37,22 @@ class OptimalPilot(Pilot):
         main = 1 if main_cmd > self.main_threshold else 0
         steer = 1 if lateral_cmd < -self.steer_deadband else 2 if lateral_cmd > self.steer_deadband else 0
         return 3 * main + steer
+
+    @classmethod
+    def act_many(cls, pilots, observations):
+        """gymnasium's heuristic, the same arithmetic written for N rows at once (tested equal to `act`)."""
+        s = np.array(observations[:, :8], dtype=np.float64)
+        s[:, 0] -= observations[:, 8]
+        x, y, vx, vy, angle, spin, leg_l, leg_r = s.T
+        angle_targ = np.clip(x * 0.5 + vx * 1.0, -0.4, 0.4)
+        angle_todo = (angle_targ - angle) * 0.5 - spin * 1.0
+        hover_todo = (0.55 * np.abs(x) - y) * 0.5 - vy * 0.5
+        contact = (leg_l != 0) | (leg_r != 0)
+        angle_todo = np.where(contact, 0.0, angle_todo)
+        hover_todo = np.where(contact, -vy * 0.5, hover_todo)
+        main_cmd = np.clip(hover_todo * 20 - 1, -1, 1)
+        lateral_cmd = np.clip(-angle_todo * 20, -1, 1)
+        main_threshold = np.array([p.main_threshold for p in pilots])
+        deadband = np.array([p.steer_deadband for p in pilots])
+        steer = np.where(lateral_cmd < -deadband, 1, np.where(lateral_cmd > deadband, 2, 0))
+        return 3 * (main_cmd > main_threshold) + steer

@@ -1,0 +1,106 @@
+"""The DDQN training settings: conf/train.yaml's keys, typed and checked.
+
+The values live in one place, `conf/train.yaml` (with the source of each);
+`TrainSettings.defaults()` reads them from there for use without Hydra.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from importlib.resources import files
+
+from omegaconf import OmegaConf
+
+from blendbench.errors import BlendbenchError
+
+NOT_SETTINGS = ("defaults", "copilot", "out")  # the train.yaml keys that train_from_config reads itself
+
+# name -> (type, check, what is allowed)
+_RULES = {
+    "seed": (int, lambda v: v >= 0, "an integer >= 0"),
+    "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
+    "max_episodes": (int, lambda v: v > 0, "a positive integer"),
+    "target_mean": (float, lambda v: True, "a number"),
+    "eps_init": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
+    "eps_min": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
+    "eps_decay": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
+    "gamma": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
+    "lr": (float, lambda v: v > 0, "a positive number"),
+    "batch_size": (int, lambda v: v > 0, "a positive integer"),
+    "buffer_size": (int, lambda v: v > 0, "a positive integer"),
+    "learning_starts": (int, lambda v: v >= 0, "an integer >= 0"),
+    "target_update_interval": (int, lambda v: v > 0, "a positive integer"),
+    "num_envs": (int, lambda v: v > 0, "a positive integer"),
+    "frames_per_batch": (int, lambda v: v > 0, "a positive integer"),
+    "updates_per_batch": (int, lambda v: v >= 0, "an integer >= 0"),
+    "progress": (bool, lambda v: True, "true or false"),
+}
+
+
+@dataclasses.dataclass
+class TrainSettings:
+    """Seed, budget, stopping criterion, exploration and DDQN hyperparameters (see conf/train.yaml)."""
+
+    seed: int
+    max_env_steps: int
+    max_episodes: int
+    target_mean: float
+    eps_init: float
+    eps_min: float
+    eps_decay: float
+    gamma: float
+    lr: float
+    batch_size: int
+    buffer_size: int
+    learning_starts: int
+    target_update_interval: int
+    num_envs: int
+    frames_per_batch: int
+    updates_per_batch: int
+    progress: bool
+
+    def __post_init__(self):
+        for name, (kind, ok, allowed) in _RULES.items():
+            setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
+        if self.eps_min > self.eps_init:
+            raise BlendbenchError(f"eps_min={self.eps_min} is not allowed: it must be <= eps_init={self.eps_init}")
+        if self.buffer_size < self.batch_size:
+            raise BlendbenchError(f"buffer_size={self.buffer_size} is not allowed: it must be >= batch_size={self.batch_size}")
+        if self.frames_per_batch % self.num_envs:
+            raise BlendbenchError(
+                f"frames_per_batch={self.frames_per_batch} is not allowed: it must be a multiple of num_envs={self.num_envs}"
+            )
+
+    @classmethod
+    def from_mapping(cls, values: Mapping) -> TrainSettings:
+        """Settings from a mapping with exactly the settings' keys (plus train.yaml's `out`, `copilot`, `defaults`)."""
+        given = set(values) - set(NOT_SETTINGS)
+        unknown, missing = given - set(_RULES), set(_RULES) - given
+        if unknown:
+            raise BlendbenchError(f"unknown training settings {sorted(unknown)}: allowed are {', '.join(_RULES)}")
+        if missing:
+            raise BlendbenchError(f"training settings {sorted(missing)} are missing")
+        return cls(**{name: values[name] for name in _RULES})
+
+    @classmethod
+    def defaults(cls) -> TrainSettings:
+        """The settings in the packaged conf/train.yaml."""
+        cfg = OmegaConf.load(files("blendbench.conf").joinpath("train.yaml"))
+        return cls.from_mapping(OmegaConf.to_container(cfg))
+
+    def replace(self, **changes) -> TrainSettings:
+        """A copy with `changes` applied (and checked)."""
+        return dataclasses.replace(self, **changes)
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def _checked(name: str, value, kind: type, ok, allowed: str):
+    """`value` as `kind` if it is one and passes `ok`, else a one-line error naming it."""
+    if kind is float and isinstance(value, int) and not isinstance(value, bool):
+        value = float(value)
+    if type(value) is not kind or not ok(value):
+        raise BlendbenchError(f"{name}={value!r} is not allowed: {name} must be {allowed}")
+    return value

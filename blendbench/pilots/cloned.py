@@ -1,0 +1,106 @@
+"""The `cloned` pilot: a behaviour-cloned copy of a recorded person, flying closed loop.
+
+A small MLP classifier (15 -> 64 -> 64 -> 6, ReLU) trained on recorded pilot
+observations -> pilot actions by `blendbench-study clone` (`blendbench.study.cloning`).
+Its input is the 9-value observation and a one-hot of the pilot's previous
+action (no input at the start of an episode): a person holds a key for many
+frames, and a classifier of the state alone cannot tell "still holding" from
+"just pressed". It samples its action from the predicted probabilities with the
+pilot's seeded RNG (`greedy=true`: the most probable action).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from blendbench.envs.lunar_lander import N_ACTIONS, NO_INPUT
+from blendbench.errors import BlendbenchError
+from blendbench.pilots.base import Pilot, register_pilot
+
+KIND = "blendbench-clone"
+OBSERVATION_SIZE = 9
+IN_FEATURES = OBSERVATION_SIZE + N_ACTIONS
+HIDDEN = (64, 64)
+
+
+def clone_features(observations: np.ndarray, previous_actions: np.ndarray) -> np.ndarray:
+    """The network's inputs, shape (N, 15): observations (N, 9) and a one-hot of the previous actions (N,)."""
+    onehot = np.eye(N_ACTIONS, dtype=np.float32)[np.asarray(previous_actions, dtype=np.int64)]
+    return np.hstack([np.asarray(observations, dtype=np.float32).reshape(-1, OBSERVATION_SIZE), onehot])
+
+
+def make_clone_network():
+    """The torch classifier (logits of the 6 actions)."""
+    from torch import nn
+
+    sizes = [IN_FEATURES, *HIDDEN]
+    layers = []
+    for width_in, width_out in zip(sizes[:-1], sizes[1:]):
+        layers += [nn.Linear(width_in, width_out), nn.ReLU()]
+    return nn.Sequential(*layers, nn.Linear(sizes[-1], N_ACTIONS))
+
+
+@register_pilot("cloned")
+class ClonedPilot(Pilot):
+    """Acts as the person a `blendbench-study clone` model was trained on; `model` is its .pt file."""
+
+    def __init__(self, model: str | None = None, greedy: bool = False):
+        super().__init__()
+        if model is None:
+            raise BlendbenchError("pilot=cloned needs pilot.model=PATH: a .pt file written by blendbench-study clone")
+        self.path = Path(model)
+        self.metadata = _load_metadata(self.path)
+        self.layers = _load_layers(self.path)
+        self.greedy = greedy
+        self.previous = NO_INPUT
+
+    def reset(self, seed=None):
+        super().reset(seed)
+        self.previous = NO_INPUT
+
+    def probabilities(self, observation: np.ndarray) -> np.ndarray:
+        x = clone_features(observation, [self.previous])[0]
+        for weight, bias in self.layers[:-1]:
+            x = np.maximum(x @ weight + bias, 0.0)
+        weight, bias = self.layers[-1]
+        logits = (x @ weight + bias).astype(np.float64)
+        p = np.exp(logits - logits.max())
+        return p / p.sum()
+
+    def act(self, observation):
+        p = self.probabilities(observation)
+        self.previous = int(np.argmax(p)) if self.greedy else int(self.rng.choice(N_ACTIONS, p=p))
+        return self.previous
+
+
+def _load_metadata(path: Path) -> dict:
+    if not path.is_file():
+        raise BlendbenchError(f"cloned pilot model {path} not found: expected a .pt file written by blendbench-study clone")
+    meta_path = path.with_suffix(".json")
+    try:
+        metadata = json.loads(meta_path.read_text())
+    except (OSError, json.JSONDecodeError):
+        metadata = None
+    if not isinstance(metadata, dict) or metadata.get("kind") != KIND:
+        raise BlendbenchError(
+            f"cloned pilot model {path}: {meta_path} is missing or not a clone's metadata; expected the .pt and .json written by blendbench-study clone"
+        )
+    return metadata
+
+
+def _load_layers(path: Path) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(W transposed, b) per layer, checked against the clone network's shapes."""
+    import torch
+
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # any failure to unpickle means the file is not a model
+        raise BlendbenchError(f"cloned pilot model {path} is unreadable ({type(err).__name__}): expected a .pt file written by blendbench-study clone") from None
+    expected = {k: tuple(v.shape) for k, v in make_clone_network().state_dict().items()}
+    if not isinstance(state, dict) or {k: tuple(getattr(v, "shape", ())) for k, v in state.items()} != expected:
+        raise BlendbenchError(f"cloned pilot model {path} does not hold the clone network ({IN_FEATURES} -> {HIDDEN} -> {N_ACTIONS})")
+    indices = sorted({int(k.split(".")[0]) for k in state})
+    return [(state[f"{i}.weight"].numpy().T.copy(), state[f"{i}.bias"].numpy().copy()) for i in indices]

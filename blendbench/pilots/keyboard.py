@@ -1,0 +1,107 @@
+"""The `keyboard` pilot: a person flying with the arrow keys, in a pygame window that shows the lander in real time.
+
+UP fires the main engine, LEFT / RIGHT steer (the left / right orientation
+engine), and keys combine (UP + LEFT is action 4 = 3*1 + 1). No key held is
+action 0, "no input" (which HoAI hands to the copilot). With LEFT and RIGHT
+both held, the one pressed last counts. Esc or closing the window stops the
+session.
+
+The window shows an env, so the pilot needs it: `attach(env)`, with an env made
+with `render_mode="rgb_array"` (`blendbench-study run` does this). Each `act()`
+draws the current state with gymnasium's own renderer, waits for the next frame
+time at `fps` (the env's 50 FPS: real time, one step per frame), then reads the
+keyboard events that arrived and returns the action of the keys held. Key state
+comes only from the KEYDOWN / KEYUP events the pilot processes, so posted events
+(`pygame.event.post`, `pygame.time.set_timer`) drive it exactly as a keyboard
+does. Keys count as released when the window loses focus.
+"""
+
+from __future__ import annotations
+
+from blendbench.errors import BlendbenchError
+from blendbench.pilots.base import Pilot, register_pilot
+
+
+class WindowClosed(BlendbenchError):
+    """The participant closed the window or pressed Esc."""
+
+
+@register_pilot("keyboard")
+class KeyboardPilot(Pilot):
+    """A person at the keyboard; `scale` enlarges gymnasium's 600x400 picture."""
+
+    def __init__(self, fps: float = 50.0, scale: float = 1.0):
+        super().__init__()
+        if fps <= 0 or scale <= 0:
+            raise BlendbenchError(f"keyboard pilot fps={fps}, scale={scale} are not allowed: both must be > 0")
+        self.fps = fps
+        self.scale = scale
+        self.env = None
+        self.held: list[int] = []
+        self.episode = 0
+
+    def attach(self, env, title: str = "blendbench") -> None:
+        """Open the window on `env` (made with render_mode="rgb_array"); `title` heads it."""
+        import pygame
+
+        if getattr(env, "render_mode", None) != "rgb_array":
+            raise BlendbenchError('the keyboard pilot shows the env it flies: make the env with render_mode="rgb_array"')
+        from gymnasium.envs.box2d.lunar_lander import VIEWPORT_H, VIEWPORT_W
+
+        pygame.display.init()
+        pygame.font.init()
+        self.screen = pygame.display.set_mode((round(VIEWPORT_W * self.scale), round(VIEWPORT_H * self.scale)))
+        pygame.display.set_caption(f"blendbench: {title}")
+        self.font = pygame.font.Font(None, 24)
+        self.clock = pygame.time.Clock()
+        self.env, self.title, self.held, self.episode = env, title, [], 0
+
+    def close(self) -> None:
+        """Close the window (between trials, so it does not sit there unresponsive)."""
+        import pygame
+
+        if self.env is not None:
+            pygame.display.quit()
+            self.env = None
+
+    def reset(self, seed=None):
+        super().reset(seed)
+        self.episode += 1
+
+    def act(self, observation):
+        """The action of the keys held once this frame's time has come (`observation` is what the window shows)."""
+        if self.env is None:
+            raise BlendbenchError("the keyboard pilot has no window: attach(env) first (blendbench-study run does)")
+        self._draw()
+        self.clock.tick(self.fps)
+        self._read_events()
+        return self.action()
+
+    def action(self) -> int:
+        """3*main + steer for the keys held now."""
+        import pygame
+
+        steer_keys = [k for k in self.held if k in (pygame.K_LEFT, pygame.K_RIGHT)]
+        steer = 0 if not steer_keys else 1 if steer_keys[-1] == pygame.K_LEFT else 2
+        return 3 * (pygame.K_UP in self.held) + steer
+
+    def _read_events(self) -> None:
+        import pygame
+
+        for event in pygame.event.get():
+            if event.type == pygame.QUIT or (event.type == pygame.KEYDOWN and event.key == pygame.K_ESCAPE):
+                raise WindowClosed("the participant closed the window (or pressed Esc)")
+            if event.type == pygame.KEYDOWN and event.key in (pygame.K_UP, pygame.K_LEFT, pygame.K_RIGHT):
+                self.held = [k for k in self.held if k != event.key] + [event.key]
+            elif event.type == pygame.KEYUP:
+                self.held = [k for k in self.held if k != event.key]
+            elif event.type == pygame.WINDOWFOCUSLOST:
+                self.held = []
+
+    def _draw(self) -> None:
+        import pygame
+
+        frame = pygame.surfarray.make_surface(self.env.render().swapaxes(0, 1))
+        self.screen.blit(pygame.transform.scale(frame, self.screen.get_size()), (0, 0))
+        self.screen.blit(self.font.render(f"{self.title}   episode {self.episode}", True, (255, 255, 255)), (10, 10))
+        pygame.display.flip()

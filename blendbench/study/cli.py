@@ -1,0 +1,119 @@
+"""`blendbench-study`: run the human study, analyse it, clone a pilot, list LSL streams.
+
+    blendbench-study run participant=P01 [Hydra overrides]   fly (or resume) a participant's session (conf/study.yaml)
+    blendbench-study analyze STUDY_DIR [--last-n 30]         Tables I-III, statistics, figures
+    blendbench-study clone TRIAL_DIR... --out FILE.pt        train the `cloned` pilot on recorded trials
+    blendbench-study streams                                 the LSL streams in reach (to set up a sensor)
+
+A `BlendbenchError` is printed as one line (`blendbench-study: error: ...`), exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import sys
+from pathlib import Path
+
+import hydra
+from omegaconf import DictConfig
+
+from blendbench.errors import BlendbenchError
+
+PROG = "blendbench-study"
+
+
+def _one_line_errors(task):
+    @functools.wraps(task)
+    def wrapped(*args, **kwargs):
+        try:
+            return task(*args, **kwargs)
+        except BlendbenchError as err:
+            print(f"{PROG}: error: {err}", file=sys.stderr)
+            sys.exit(2)
+
+    return wrapped
+
+
+@hydra.main(config_path="pkg://blendbench.conf", config_name="study", version_base="1.3")
+@_one_line_errors
+def _run(cfg: DictConfig) -> None:
+    from blendbench.study.session import run_session
+
+    run_session(cfg, Path(cfg.dir))
+
+
+@_one_line_errors
+def _check_participant(args: list[str]) -> None:
+    """A missing or malformed participant id, on one line, before Hydra makes any folder for it."""
+    from blendbench.study.protocol import participant_index
+
+    given = [a.split("=", 1)[1] for a in args if a.startswith("participant=")]
+    if not given and not any(a.startswith(("-h", "--help", "--cfg", "-c", "--info")) for a in args):
+        raise BlendbenchError("which participant? blendbench-study run participant=P01")
+    for participant in given:
+        participant_index(participant)
+
+
+@_one_line_errors
+def _analyze(argv: list[str]) -> None:
+    from blendbench.study.analysis import analyze_study, parse_channels
+
+    parser = argparse.ArgumentParser(prog=f"{PROG} analyze", description="The paper's Tables I-III, statistics and figures.")
+    parser.add_argument("study_dir", type=Path)
+    parser.add_argument("--out", type=Path, default=None, help="where to write (default: STUDY_DIR/analysis)")
+    parser.add_argument("--last-n", type=int, default=30, help="episodes per trial averaged for Table I (default: %(default)s)")
+    parser.add_argument("--workload", choices=("raw", "weighted"), default="raw", help="Table I's workload: raw or weighted TLX (default: %(default)s)")
+    parser.add_argument("--physio-channels", default="HR=HR,HRV=HRV,RR=RR",
+                        help="Table III's columns as COLUMN=channel label (default: %(default)s)")
+    args = parser.parse_args(argv)
+    report = analyze_study(args.study_dir, args.out, args.last_n, args.workload, parse_channels(args.physio_channels))
+    print(report)
+
+
+@_one_line_errors
+def _clone(argv: list[str]) -> None:
+    from blendbench.study.cloning import train_clone
+
+    parser = argparse.ArgumentParser(prog=f"{PROG} clone", description="Train the `cloned` pilot on recorded trials.")
+    parser.add_argument("trials", type=Path, nargs="+", help="trial folders (e.g. study/P01/BL1-v0)")
+    parser.add_argument("--out", type=Path, required=True, help="the model file (.pt; its .json goes beside it)")
+    parser.add_argument("--epochs", type=int, default=30)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    metadata = train_clone(args.trials, args.out, args.epochs, args.seed)
+    print(f"{args.out}: {metadata['examples']} examples, held-out accuracy {metadata['held_out_accuracy']}")
+
+
+@_one_line_errors
+def _streams(argv: list[str]) -> None:
+    import pylsl
+
+    parser = argparse.ArgumentParser(prog=f"{PROG} streams", description="List the LSL streams in reach.")
+    parser.add_argument("--wait", type=float, default=2.0, help="seconds to listen (default: %(default)s)")
+    args = parser.parse_args(argv)
+    from blendbench.study.physio import channel_labels
+
+    found = pylsl.resolve_streams(args.wait)
+    for info in found:
+        labels = channel_labels(pylsl.StreamInlet(info).info(timeout=args.wait))
+        print(f"name={info.name()!r} type={info.type()!r} source_id={info.source_id()!r} "
+              f"{info.nominal_srate():g} Hz channels={labels} host={info.hostname()}")
+    if not found:
+        print(f"no LSL stream in reach after {args.wait:g} s")
+
+
+COMMANDS = {"analyze": _analyze, "clone": _clone, "streams": _streams}
+
+
+def main() -> None:
+    command, rest = (sys.argv[1], sys.argv[2:]) if len(sys.argv) > 1 else ("", [])
+    if command == "run":
+        _check_participant(rest)
+        sys.argv = [f"{sys.argv[0]} run", *rest]
+        _run()
+    elif command in COMMANDS:
+        COMMANDS[command](rest)
+    else:
+        print(__doc__.split("\n\n")[1], file=sys.stderr)
+        sys.exit(0 if command in ("-h", "--help") else 2)

@@ -1,0 +1,35 @@
+"""Writing study files so that a reader (or a resumed session) never sees half of one."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from blendbench.errors import BlendbenchError
+
+
+def write_json_atomic(path: Path, data: Any) -> None:
+    """Create or replace `path` with `data` as JSON, all or nothing (a temp file, then `os.replace`)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            json.dump(data, f, indent=2)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def read_json(path: Path, what: str) -> Any:
+    """The JSON at `path`; `what` names the file in the one-line error if it is missing or broken."""
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except FileNotFoundError:
+        raise BlendbenchError(f"{what} {path} not found") from None
+    except json.JSONDecodeError as err:
+        raise BlendbenchError(f"{what} {path} is not valid JSON ({err})") from None

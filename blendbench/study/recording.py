@@ -1,0 +1,207 @@
+"""A trial's recording: every step of every episode as a Minari dataset, stamped with wall-clock and LSL time.
+
+The study folder is a Minari datasets root: trial `BL1` of participant `P01` is
+the dataset `P01/BL1-v0` in `<study>/P01/BL1-v0/data` (a name Minari does not
+allow is changed: `A0.3` -> `A0_3-v0`). So Minari's own tools read it:
+
+    MINARI_DATASETS_PATH=study minari list local
+    minari.load_dataset("P01/BL1-v0")       # with MINARI_DATASETS_PATH=study
+
+One episode of T steps holds Minari's arrays:
+
+| array | shape | content |
+|---|---|---|
+| `observations` | (T+1, 9) | the pilot's observations, the reset one first |
+| `actions` | (T,) | the executed action (what the lander got) |
+| `rewards`, `terminations`, `truncations` | (T,) | as the lander returned them |
+| `infos[key]` | (T+1, ...) | Minari's convention: entry 0 comes from the reset, entry t+1 from step t |
+
+The infos keys: `pilot_action`, `copilot_action` (-1 at the reset), `source`
+(`pilot`, `copilot` or `blend`; '' at the reset), `q_values` (the copilot's 6;
+NaN at the reset), `outcome` ('' until the last entry: crash, success or
+timeout), `wall_time` (`time.time()`, s) and `lsl_time` (`pylsl.local_clock()`,
+s: the clock the physiology is stamped in). The times of entry t+1 are taken
+when the pilot's action for step t is known, just before the step runs; entry
+0's at the reset.
+
+Each episode's Minari metadata adds `outcome`, `on_pad`, the `terrain`, the
+`pad_bounds` and the arbitrator's `params`; the dataset's metadata adds
+`source` (`human` or `simulated`) and `blendbench`: the trial's record.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import os
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import gymnasium
+import numpy as np
+
+from blendbench import __version__
+from blendbench.arbitrators import SOURCES
+from blendbench.envs import LANDER_ID
+from blendbench.errors import BlendbenchError
+from blendbench.evaluation.episode import Episode
+from blendbench.evaluation.leaderboard import git_commit
+from blendbench.pilots import Pilot
+
+RESET = -1  # the action entries of the reset
+
+
+def stamp() -> tuple[float, float]:
+    """(wall-clock time, LSL time) now."""
+    import pylsl
+
+    return time.time(), pylsl.local_clock()
+
+
+class StampedPilot(Pilot):
+    """Wraps a pilot and notes the time of its reset and of each action it gives (entry t+1 for step t)."""
+
+    def __init__(self, pilot: Pilot):
+        super().__init__()
+        self.pilot = pilot
+        self.stamps: list[tuple[float, float]] = []
+
+    def reset(self, seed=None):
+        self.pilot.reset(seed)
+        self.stamps = [stamp()]
+
+    def act(self, observation):
+        action = self.pilot.act(observation)
+        self.stamps.append(stamp())
+        return action
+
+
+@dataclass
+class RecordedEpisode:
+    """An episode and the times of its reset and steps, shape (T+1,) each."""
+
+    episode: Episode
+    wall_time: np.ndarray
+    lsl_time: np.ndarray
+
+    @classmethod
+    def stamped(cls, episode: Episode, stamps: Sequence[tuple[float, float]]) -> RecordedEpisode:
+        times = np.asarray(stamps, dtype=np.float64)
+        return cls(episode, times[:, 0], times[:, 1])
+
+
+def lander_spec(env_config: Mapping[str, Any]) -> gymnasium.envs.registration.EnvSpec:
+    """The gymnasium spec that rebuilds the lander the trial flew (`dataset.recover_environment()`)."""
+    kwargs = {key: env_config[key] for key in ("flat", "throttle", "max_steps") if key in env_config}
+    return dataclasses.replace(gymnasium.spec(LANDER_ID), kwargs=kwargs)
+
+
+def write_dataset(root: Path, dataset_id: str, episodes: Sequence[RecordedEpisode], env_config: Mapping[str, Any],
+                  record: Mapping[str, Any], source: str, author: str) -> Path:
+    """Write the Minari dataset `dataset_id` under `root`; `record` is the trial's record, `source` human or simulated."""
+    import minari
+
+    spec = lander_spec(env_config)
+    with _datasets_root(root):
+        dataset = minari.create_dataset_from_buffers(
+            dataset_id,
+            [_buffer(i, rec) for i, rec in enumerate(episodes)],
+            env=spec,
+            eval_env=spec,
+            algorithm_name=f"{record['pilot']['name']} pilot + {record['copilot']['name']} copilot, arbitrator {record['trial']['arbitrator']}",
+            author=author,
+            author_email="",
+            code_permalink=f"blendbench {__version__} (commit {git_commit()})",
+            description=f"blendbench study, participant {record['participant']}, trial {record['trial']['name']} ({source} pilot)",
+            data_format="arrow",
+        )
+    dataset.storage.update_metadata({"source": source, "blendbench": dict(record)})
+    dataset.storage.update_episode_metadata([_episode_metadata(rec.episode) for rec in episodes], range(len(episodes)))
+    return root / dataset_id
+
+
+def read_dataset(path: Path) -> tuple[dict[str, Any], list[RecordedEpisode]]:
+    """A trial `write_dataset` wrote (its folder, or the `data` folder in it): the dataset metadata and the episodes."""
+    import minari
+
+    data = path / "data" if (path / "data").is_dir() else path
+    if not (data / "metadata.json").is_file():
+        raise BlendbenchError(f"no trial recording at {path}: expected a folder written by blendbench-study run (with data/metadata.json)")
+    dataset = minari.MinariDataset(data)
+    metadata = dataset.storage.metadata
+    if "blendbench" not in metadata:
+        raise BlendbenchError(f"{path} is a Minari dataset, but not a blendbench trial recording (no 'blendbench' metadata)")
+    episode_meta = dataset.storage.get_episode_metadata(dataset.episode_indices)
+    return metadata, [_recorded(ep, meta) for ep, meta in zip(dataset.iterate_episodes(), episode_meta)]
+
+
+@contextlib.contextmanager
+def _datasets_root(root: Path):
+    """Minari writes under $MINARI_DATASETS_PATH; point it at `root` (absolute: minari 0.5.4 fails on relative) for the duration."""
+    before = os.environ.get("MINARI_DATASETS_PATH")
+    os.environ["MINARI_DATASETS_PATH"] = str(root.resolve())
+    try:
+        yield
+    finally:
+        if before is None:
+            del os.environ["MINARI_DATASETS_PATH"]
+        else:
+            os.environ["MINARI_DATASETS_PATH"] = before
+
+
+def _buffer(index: int, rec: RecordedEpisode):
+    from minari.data_collector import EpisodeBuffer
+
+    ep, steps = rec.episode, rec.episode.steps
+    ended = ep.outcome != "timeout"
+    return EpisodeBuffer(
+        id=index,
+        seed=ep.seed,
+        observations=ep.states,
+        actions=ep.executed_actions.astype(np.int64),
+        rewards=ep.rewards.tolist(),
+        terminations=[False] * (steps - 1) + [ended],
+        truncations=[False] * (steps - 1) + [not ended],
+        infos={
+            "pilot_action": [RESET, *ep.pilot_actions.tolist()],
+            "copilot_action": [RESET, *ep.copilot_actions.tolist()],
+            "source": ["", *(SOURCES[s] for s in ep.sources)],
+            "q_values": np.vstack([np.full((1, ep.q_values.shape[1]), np.nan, np.float32), ep.q_values]),
+            "outcome": [""] * steps + [ep.outcome],
+            "wall_time": rec.wall_time.tolist(),
+            "lsl_time": rec.lsl_time.tolist(),
+        },
+    )
+
+
+def _episode_metadata(ep: Episode) -> dict[str, Any]:
+    return {
+        "outcome": ep.outcome,
+        "on_pad": ep.on_pad,
+        "terrain": ep.terrain.tolist(),
+        "pad_bounds": list(ep.pad_bounds),
+        "params": ep.params,
+    }
+
+
+def _recorded(data, meta: Mapping[str, Any]) -> RecordedEpisode:
+    infos = data.infos
+    episode = Episode(
+        seed=int(meta["seed"]),
+        states=np.asarray(data.observations, dtype=np.float32),
+        pilot_actions=np.asarray(infos["pilot_action"][1:], dtype=np.int8),
+        copilot_actions=np.asarray(infos["copilot_action"][1:], dtype=np.int8),
+        executed_actions=np.asarray(data.actions, dtype=np.int8),
+        sources=np.array([SOURCES.index(s) for s in infos["source"][1:]], dtype=np.int8),
+        rewards=np.asarray(data.rewards, dtype=np.float64),
+        q_values=np.asarray(infos["q_values"][1:], dtype=np.float32),
+        outcome=meta["outcome"],
+        on_pad=bool(meta["on_pad"]),
+        terrain=np.asarray(meta["terrain"]),
+        pad_bounds=tuple(meta["pad_bounds"]),
+        params=dict(meta["params"]),
+    )
+    return RecordedEpisode(episode, np.asarray(infos["wall_time"]), np.asarray(infos["lsl_time"]))

@@ -1,0 +1,201 @@
+"""Running a participant's session: the trials of their plan, in order, resuming where the last session stopped.
+
+For each trial that is not done yet:
+
+1. a timed break (before every trial with a person but the session's first),
+2. the experimenter starts it (Enter in the terminal),
+3. the episodes are flown and every step recorded (with the physiology streams, if any),
+4. the recording is written atomically: staged in `<participant>/.partial`, then
+   moved into place with one `os.replace`,
+5. NASA-TLX is asked (if the trial asks for it) and written to `tlx.json`.
+
+A session stopped in step 3 (Ctrl-C, the window closed) loses that trial's
+episodes and starts it again next time; nothing written before is touched. A
+session stopped in step 5 asks only the TLX next time.
+
+Recordings say where the pilot's actions came from: `source: human` for the
+keyboard pilot, `simulated` for every other pilot (and for a keyboard driven by
+a script, with `source=simulated`).
+"""
+
+from __future__ import annotations
+
+import shutil
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from blendbench import __version__
+from blendbench.arbitrators import make_arbitrator
+from blendbench.envs.shared_control import SharedLunarLander
+from blendbench.errors import BlendbenchError
+from blendbench.evaluation.episode import QCopilot, run_episode
+from blendbench.pilots import Pilot, make_pilot
+from blendbench.pilots.keyboard import WindowClosed
+from blendbench.seeding import episode_seeds
+from blendbench.study.files import write_json_atomic
+from blendbench.study.physio import PhysioRecorder, StreamRecording
+from blendbench.study.protocol import Trial, plan_trials
+from blendbench.study.recording import RecordedEpisode, StampedPilot, stamp, write_dataset
+from blendbench.study.state import ParticipantState
+from blendbench.study.tlx import ask_tlx
+
+Ask = Callable[[str], str]
+HUMAN_PILOT = "keyboard"  # the one pilot whose recordings are a person's
+
+
+class Session:
+    """One sitting of one participant: the config, the shared copilot, pilot and physiology recorder."""
+
+    def __init__(self, cfg: DictConfig, study_dir: Path, copilot: QCopilot, ask: Ask):
+        self.cfg = cfg
+        self.ask = ask
+        self.copilot = copilot
+        trials = plan_trials(OmegaConf.to_container(cfg.trials, resolve=True), cfg.participant, cfg.seed, cfg.episodes)
+        self.state = ParticipantState.open(study_dir / cfg.participant, cfg.participant, trials)
+        self.pilot_config = OmegaConf.to_container(cfg.pilot, resolve=True)
+        self.env_config = OmegaConf.to_container(cfg.env, resolve=True)
+        self.source = recording_source(self.pilot_config["name"], cfg.source)
+        self.flown_this_session = False
+
+    def run(self) -> None:
+        """Fly (and ask about) every trial not done yet."""
+        shutil.rmtree(self.state.folder / ".partial", ignore_errors=True)  # a write cut short last time
+        todo = [t for t in self.state.trials if not self.state.done(t)]
+        if not todo:
+            print(f"{self.cfg.participant} has done every trial: nothing to do")
+            return
+        pilot = make_pilot(self.pilot_config)
+        physio = self._physio(todo)
+        try:
+            for trial in todo:
+                try:
+                    self._run_trial(trial, pilot, physio)
+                except (KeyboardInterrupt, WindowClosed) as err:
+                    raise BlendbenchError(
+                        f"session stopped during trial {trial.name} ({err or 'Ctrl-C'}): every trial done before is saved; "
+                        f"`blendbench-study run participant={self.cfg.participant}` resumes at {trial.name}"
+                    ) from None
+        finally:
+            if physio is not None:
+                physio.close()
+        print(f"{self.cfg.participant}: every trial done; results in {self.state.folder}")
+
+    def _physio(self, todo: list[Trial]) -> PhysioRecorder | None:
+        streams = OmegaConf.to_container(self.cfg.physio.streams, resolve=True)
+        if not streams or not any(t.human for t in todo):
+            return None
+        return PhysioRecorder(streams, self.cfg.physio.resolve_timeout_s)
+
+    def _run_trial(self, trial: Trial, pilot: Pilot, physio: PhysioRecorder | None) -> None:
+        label = f"{trial.name} (trial {self.state.position(trial) + 1} of {len(self.state.trials)})"
+        if not self.state.flown(trial):
+            if trial.human and self.flown_this_session:
+                take_break(self.cfg.break_s)
+            if trial.human and self.cfg.confirm_start:
+                self.ask(f"{label} ({trial.episodes} episodes): press Enter to start ")
+            self._fly(trial, pilot if trial.human else make_pilot("noop"), physio if trial.human else None)
+            self.flown_this_session = True
+        if trial.tlx and not self.state.done(trial):
+            print(f"NASA-TLX for {label}:")
+            answers = ask_tlx(self.ask, self.cfg.tlx.pairwise, seed=trial.seed)
+            write_json_atomic(self.state.trial_folder(trial) / "tlx.json", {**answers.to_dict(), "source": self.source})
+        self.state.save()
+
+    def _env(self, trial: Trial, windowed: bool) -> SharedLunarLander:
+        return SharedLunarLander(
+            make_arbitrator(trial.arbitrator),
+            copilot_obs=self.copilot.view,
+            render_mode="rgb_array" if windowed else None,
+            **{k: self.env_config[k] for k in ("flat", "throttle", "max_steps") if k in self.env_config},
+        )
+
+    def _fly(self, trial: Trial, pilot: Pilot, physio: PhysioRecorder | None) -> None:
+        """Fly the trial's episodes (the keyboard pilot in its window) and write the recording."""
+        env = self._env(trial, windowed=hasattr(pilot, "attach"))
+        if hasattr(pilot, "attach"):
+            pilot.attach(env, f"{self.cfg.participant} {trial.name}")
+        stamped = StampedPilot(pilot)
+        started = stamp()
+        if physio is not None:
+            physio.start()
+        try:
+            episodes = []
+            for seed in _progress(episode_seeds(trial.seed, trial.episodes), f"{self.cfg.participant} {trial.name}", self.cfg.progress):
+                episode = run_episode(env, stamped, self.copilot, seed)
+                episodes.append(RecordedEpisode.stamped(episode, stamped.stamps))
+        finally:
+            streams = physio.stop() if physio is not None else []
+            if hasattr(pilot, "close"):
+                pilot.close()
+            env.close()
+        for stream in streams:
+            if not len(stream.timestamps):
+                print(f"warning: physiology stream {stream.name!r} sent nothing during {trial.name}: check the sensor")
+        self._write(trial, episodes, streams, started, stamp())
+
+    def _write(self, trial: Trial, episodes: list[RecordedEpisode], streams: list[StreamRecording],
+               started: tuple[float, float], ended: tuple[float, float]) -> None:
+        staging = self.state.folder / ".partial"
+        shutil.rmtree(staging, ignore_errors=True)
+        dataset_id = f"{self.cfg.participant}/{trial.dataset_name}"
+        record = self._record(trial, streams, started, ended)
+        folder = write_dataset(staging, dataset_id, episodes, self.env_config, record, self.source, self.cfg.experimenter)
+        if streams:
+            (folder / "physio").mkdir()
+            for stream in streams:
+                stream.write_csv(folder / "physio")
+        folder.replace(self.state.trial_folder(trial))
+        shutil.rmtree(staging)
+
+    def _record(self, trial: Trial, streams: list[StreamRecording], started, ended) -> dict[str, Any]:
+        """What the trial was, for the dataset's metadata."""
+        return {
+            "participant": self.cfg.participant,
+            "position": self.state.position(trial),
+            "trial": trial.to_dict(),
+            "pilot": self.pilot_config if trial.human else {"name": "noop"},
+            "copilot": {"name": getattr(self.copilot, "name", "copilot"), "metadata": getattr(self.copilot, "metadata", None)},
+            "env": self.env_config,
+            "started": {"wall_time": started[0], "lsl_time": started[1]},
+            "ended": {"wall_time": ended[0], "lsl_time": ended[1]},
+            "physio": [s.describe() for s in streams],
+            "blendbench_version": __version__,
+        }
+
+
+def recording_source(pilot: str, setting: str) -> str:
+    """`human` for the keyboard pilot, `simulated` for any other; `setting` may only force `simulated` (a scripted keyboard)."""
+    if setting not in ("auto", "simulated"):
+        raise BlendbenchError(f"source={setting!r} is not allowed: auto (human for pilot=keyboard) or simulated")
+    return "human" if pilot == HUMAN_PILOT and setting == "auto" else "simulated"
+
+
+def take_break(seconds: float) -> None:
+    """Wait `seconds`, showing the time left (the paper: 5 minutes, for the physiology to return to rest)."""
+    end = time.monotonic() + seconds
+    while (left := end - time.monotonic()) > 0:
+        print(f"\rbreak: {left:4.0f} s left ", end="", flush=True)
+        time.sleep(min(1.0, left))
+    if seconds > 0:
+        print("\rbreak over.          ")
+
+
+def _progress(seeds: list[int], description: str, show: bool):
+    from tqdm import tqdm
+
+    return tqdm(seeds, desc=description, unit="episode", disable=not show)
+
+
+def run_session(cfg: DictConfig, study_dir: Path, copilot: QCopilot | None = None, ask: Ask = input) -> ParticipantState:
+    """Run (or resume) `cfg.participant`'s session in `study_dir`; the copilot defaults to `cfg.copilot`'s."""
+    if copilot is None:
+        from blendbench.copilots.copilot import Copilot
+
+        copilot = Copilot.from_config(cfg.copilot)
+    session = Session(cfg, study_dir, copilot, ask)
+    session.run()
+    return session.state

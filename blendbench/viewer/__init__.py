@@ -1,0 +1,9 @@
+"""Rerun recordings of episodes, and the viewer layout made for reading arbitration (docs/viewer.md).
+
+`recording` opens a run's recording as `logger=` configures it; `recorder.RerunRecorder`
+logs Episodes; `blueprint` is the layout; `view` is the `blendbench-view` command.
+"""
+
+from blendbench.viewer.recording import recording
+
+__all__ = ["recording"]

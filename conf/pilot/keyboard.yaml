@@ -1,0 +1,5 @@
+# A person at the keyboard (blendbench-study run): UP main engine, LEFT/RIGHT steer, no key = no input (action 0).
+# A pygame window shows the lander in real time; Esc or closing the window stops the session.
+name: keyboard
+fps: 50        # frames (= env steps) per second: the env's 50 FPS is real time
+scale: 1.0     # window size relative to gymnasium's 600x400

@@ -1,0 +1,213 @@
+"""The DDQN copilot: the real torchrl training loop on tiny budgets, checkpoints, Q-values, the shipped copilot."""
+
+import csv
+import json
+import shutil
+from pathlib import Path
+
+import gymnasium
+import numpy as np
+import pytest
+import torch
+from omegaconf import OmegaConf
+
+from blendbench.copilots.checkpoint import load_checkpoint, metadata_path, save_checkpoint
+from blendbench.copilots.copilot import SHIPPED, Copilot
+from blendbench.copilots.ddqn import epsilon, train_copilot
+from blendbench.copilots.network import make_network
+from blendbench.copilots.settings import TrainSettings
+from blendbench.envs import LANDER_ID
+from blendbench.envs.observations import copilot_view
+from blendbench.errors import BlendbenchError
+from cli_helpers import run_cli
+
+REPO = Path(__file__).resolve().parents[1]
+# a few hundred env steps: 2 landers, updates from the 2nd batch on
+TINY = dict(max_env_steps=300, num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)
+
+
+def tiny_settings(**changes):
+    return TrainSettings.defaults().replace(**{**TINY, **changes})
+
+
+def csv_rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+# -- training ------------------------------------------------------------------
+
+
+def test_training_loop_writes_a_loadable_checkpoint_metadata_and_log(tmp_path):
+    out = tmp_path / "run" / "copilot.pt"
+    result = train_copilot(tiny_settings(), out=out, command="test")
+    assert result.env_steps >= 300 and result.episodes >= 1 and not result.reached_criterion
+    assert len(result.returns) == result.episodes and result.mean100 == pytest.approx(np.mean(result.returns))
+
+    copilot = Copilot.load(out)
+    meta = copilot.metadata
+    assert (meta["command"], meta["seed"], meta["episodes"], meta["env_steps"]) == ("test", 0, result.episodes, result.env_steps)
+    assert meta["reached_criterion"] is False and meta["weights"] == "last"
+    assert meta["observation"] == "paper" and meta["layers"] == [7, 32, 64, 32, 16, 6]
+    assert set(meta["versions"]) == {"torch", "torchrl", "gymnasium", "blendbench"} and meta["wall_s"] > 0
+    assert copilot.name == "paper" and copilot.q_values(np.zeros(7)).shape == (6,)
+
+    rows = csv_rows(out.with_suffix(".csv"))
+    assert [float(r["return"]) for r in rows] == pytest.approx(result.returns, abs=0.01)
+    assert list(rows[0]) == ["episode", "env_steps", "return", "mean100", "epsilon", "wall_s"]
+    assert sorted(p.name for p in out.parent.iterdir()) == ["copilot.csv", "copilot.json", "copilot.pt"]  # no temp files left
+
+
+def test_epsilon_decays_once_per_finished_episode(tmp_path):
+    settings = tiny_settings(max_env_steps=1500)
+    train_copilot(settings, out=tmp_path / "c.pt")
+    rows = csv_rows(tmp_path / "c.csv")
+    batch_of = [(int(r["env_steps"]) - 1) // settings.frames_per_batch for r in rows]
+    for row, batch in zip(rows, batch_of):
+        finished_before = sum(b < batch for b in batch_of)  # ε is set between batches
+        assert float(row["epsilon"]) == pytest.approx(epsilon(settings, finished_before), abs=1e-4)
+    assert epsilon(settings, 0) == 1.0 and epsilon(settings, 1) == pytest.approx(0.997)
+    assert epsilon(settings, 10_000) == settings.eps_min
+
+
+def test_the_same_seed_trains_the_same_copilot():
+    a, b, c = (train_copilot(tiny_settings(seed=s)) for s in (0, 0, 1))
+    assert a.returns == b.returns and a.returns != c.returns
+    assert all(torch.equal(a.state_dict[k], b.state_dict[k]) for k in a.state_dict)
+
+
+def test_blendbench_train_writes_its_files_to_out(tmp_path):
+    out = run_cli("max_env_steps=300", "num_envs=2", "learning_starts=64", "out=run/c.pt", cwd=tmp_path, command="blendbench-train")
+    assert out.returncode == 0, out.stderr
+    meta = json.loads((tmp_path / "run" / "c.json").read_text())
+    assert meta["command"].startswith("blendbench-train max_env_steps=300")
+    assert meta["settings"]["num_envs"] == 2 and meta["log"] == "c.csv"
+    assert Copilot.load(tmp_path / "run" / "c.pt").metadata["env_steps"] >= 300
+
+
+@pytest.mark.parametrize(
+    "override, named",
+    [("max_env_steps=-5", "max_env_steps=-5"), ("eps_decay=1.5", "eps_decay=1.5"), ("out=copilot.txt", "out='copilot.txt'")],
+)
+def test_blendbench_train_refuses_bad_values_in_one_line(tmp_path, override, named):
+    out = run_cli(override, cwd=tmp_path, command="blendbench-train")
+    assert out.returncode == 2
+    [line] = out.stderr.strip().splitlines()
+    assert line.startswith("blendbench: error: ") and named in line
+
+
+def test_settings_check_types_and_ranges():
+    with pytest.raises(BlendbenchError, match="batch_size=True"):
+        tiny_settings(batch_size=True)
+    with pytest.raises(BlendbenchError, match="multiple of num_envs"):
+        tiny_settings(frames_per_batch=63)
+    with pytest.raises(BlendbenchError, match="unknown training settings"):
+        TrainSettings.from_mapping({**TrainSettings.defaults().as_dict(), "lr_decay": 0.5})
+
+
+# -- the copilot ---------------------------------------------------------------
+
+
+def test_numpy_q_values_equal_the_torch_network():
+    state_dict, _ = load_checkpoint(SHIPPED, "paper")
+    network = make_network(7)
+    network.load_state_dict(state_dict)
+    copilot = Copilot.load()
+    obs = np.random.default_rng(0).normal(size=(256, 7)).astype(np.float32)
+    with torch.no_grad():
+        expected = network(torch.from_numpy(obs)).numpy()
+    assert copilot.q_values_batch(obs).shape == (256, 6)
+    np.testing.assert_allclose(copilot.q_values_batch(obs), expected, rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(copilot.q_values(obs[3]), expected[3], rtol=1e-5, atol=1e-5)
+    assert [copilot.act(o) for o in obs[:20]] == expected[:20].argmax(axis=1).tolist()
+    with pytest.raises(BlendbenchError, match=r"expected \(7,\)"):
+        copilot.q_values(np.zeros(9))
+
+
+def test_the_shipped_copilot_lands_alone_in_the_flat_variant():
+    copilot = Copilot.load()
+    env = gymnasium.make(LANDER_ID, flat=True)
+    returns = []
+    for seed in range(50):
+        obs, _ = env.reset(seed=seed)
+        total, done = 0.0, False
+        while not done:
+            obs, reward, terminated, truncated, _ = env.step(copilot.act(copilot_view("paper", obs, 0)))
+            total += reward
+            done = terminated or truncated
+        returns.append(total)
+    assert np.mean(returns) >= 150, f"mean {np.mean(returns):.1f} over seeds 0..49"
+
+
+def test_the_shipped_copilot_says_how_it_was_made():
+    meta = Copilot.load().metadata
+    assert meta["command"].startswith("blendbench-train") and meta["observation"] == "paper"
+    assert meta["layers"] == [7, 32, 64, 32, 16, 6] and meta["episodes"] > 100
+    assert SHIPPED.stat().st_size < 50_000 and (SHIPPED.parent / meta["log"]).is_file()
+
+
+def test_from_config_reads_the_copilot_group():
+    cfg = OmegaConf.to_container(OmegaConf.load(REPO / "conf" / "copilot" / "paper.yaml"))
+    copilot = Copilot.from_config(cfg)
+    assert (copilot.name, copilot.view) == ("paper", "paper") and copilot.metadata == Copilot.load().metadata
+    with pytest.raises(BlendbenchError, match="not allowed"):
+        Copilot.from_config({**cfg, "beta": 0.5})
+    with pytest.raises(BlendbenchError, match="unknown copilot observation 'goal'"):
+        Copilot.from_config({**cfg, "observation": "goal"})
+
+
+# -- broken checkpoints --------------------------------------------------------
+
+
+def copy_of_shipped(tmp_path):
+    path = tmp_path / "copilot.pt"
+    shutil.copy(SHIPPED, path)
+    shutil.copy(metadata_path(SHIPPED), metadata_path(path))
+    return path
+
+
+def assert_one_line_naming(error, path):
+    message = str(error.value)
+    assert str(path) in message and "\n" not in message
+    assert error.value.__suppress_context__ or error.value.__cause__ is None  # no chained traceback
+
+
+def test_a_missing_checkpoint_is_a_one_line_error(tmp_path):
+    path = tmp_path / "nowhere.pt"
+    with pytest.raises(BlendbenchError, match="not found") as error:
+        Copilot.load(path)
+    assert_one_line_naming(error, path)
+
+
+@pytest.mark.parametrize("damage", ["random bytes", "truncated"])
+def test_a_corrupt_checkpoint_is_a_one_line_error(tmp_path, damage):
+    path = copy_of_shipped(tmp_path)
+    data = path.read_bytes()
+    path.write_bytes(np.random.default_rng(0).bytes(len(data)) if damage == "random bytes" else data[: len(data) // 2])
+    with pytest.raises(BlendbenchError, match="unreadable") as error:
+        Copilot.load(path)
+    assert_one_line_naming(error, path)
+
+
+def test_a_checkpoint_for_another_view_is_a_one_line_error(tmp_path):
+    with pytest.raises(BlendbenchError, match="takes 7 inputs: expected 15 for the 'reddy' observation view") as error:
+        Copilot.load(None, view="reddy")
+    assert_one_line_naming(error, SHIPPED)
+    path = tmp_path / "wide.pt"
+    save_checkpoint(path, make_network(15).state_dict(), {"name": "wide"})
+    with pytest.raises(BlendbenchError, match="takes 15 inputs: expected 7") as error:
+        Copilot.load(path)
+    assert_one_line_naming(error, path)
+
+
+def test_missing_or_corrupt_metadata_is_a_one_line_error(tmp_path):
+    path = copy_of_shipped(tmp_path)
+    meta = metadata_path(path)
+    meta.write_text("{not json")
+    with pytest.raises(BlendbenchError, match="unreadable") as error:
+        Copilot.load(path)
+    assert_one_line_naming(error, meta)
+    meta.unlink()
+    with pytest.raises(BlendbenchError, match="not found") as error:
+        Copilot.load(path)
+    assert_one_line_naming(error, meta)
