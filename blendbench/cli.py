@@ -16,7 +16,7 @@ from omegaconf import DictConfig, OmegaConf
 from blendbench.errors import BlendbenchError
 
 CONFIG_PATH = "pkg://blendbench.conf"
-CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env", "logger")
+CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env", "logger", "comparison")
 
 
 def _one_line_errors(task):
@@ -92,7 +92,7 @@ def _evaluate(cfg: DictConfig) -> None:
     from blendbench.evaluation.table import format_table
     from blendbench.viewer import recording
 
-    conditions = [cfg.arbitrator] if "arbitrator" in cfg else cfg.comparison
+    conditions = [cfg.arbitrator] if "arbitrator" in cfg else cfg.comparison.conditions
     conditions = [OmegaConf.to_container(c, resolve=True) for c in conditions]
     check_episode_counts(cfg.episodes, cfg.last_n)
     for condition in conditions:

@@ -6,6 +6,7 @@ defaults:
   - env: lunarlander
   - pilot: laggy
   - copilot: paper
+  - comparison: default   # the conditions run when no +arbitrator= is given
   - logger: none     # logger=rerun records every episode for the Rerun viewer (docs/viewer.md)
   - _self_
 
@@ -21,13 +22,3 @@ lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, wh
 leaderboard:
   path: leaderboards/lunarlander.csv   # relative to where the command runs
   write: true
-
-# The conditions `blendbench` runs when no +arbitrator= is given.
-comparison:
-  - {name: bl}
-  - {name: ai}
-  - {name: hoai}
-  - {name: abeta, beta: 0.3}
-  - {name: abeta, beta: 0.5}
-  - {name: abeta, beta: 0.7}
-  - {name: qblend, alpha: "${alpha}"}

@@ -13,7 +13,7 @@ out: blendbench/assets/paper_copilot.pt  # the checkpoint; its .json metadata an
 progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
 
 # Budget: training stops at the criterion or at whichever cap comes first.
-max_env_steps: 1500000   # [ours] cap on env steps, ~3x what the paper's ~1300 episodes took here
+max_env_steps: 1500000   # [ours] cap on env steps; the criterion took 282k (seed 0) and 344k (seed 1) here
 max_episodes: 5000       # [ours] cap on finished episodes, ~4x the paper's ~1300
 
 # Criterion: the mean return of the last 100 training episodes (ε-greedy, flat variant).

@@ -70,6 +70,18 @@ def test_epsilon_decays_once_per_finished_episode(tmp_path):
     assert epsilon(settings, 10_000) == settings.eps_min
 
 
+def test_training_stops_at_the_criterion_or_keeps_the_best_100_episode_mean():
+    settings = tiny_settings(max_env_steps=100_000, max_episodes=110, updates_per_batch=1)
+    capped = train_copilot(settings)
+    assert not capped.reached_criterion and capped.weights == "best mean100" and capped.episodes >= 110
+    window = capped.returns[capped.weights_episode - 100 : capped.weights_episode]
+    assert capped.weights_episode >= 100 and capped.weights_mean100 == pytest.approx(np.mean(window))
+    assert capped.weights_mean100 >= capped.mean100
+
+    reached = train_copilot(settings.replace(target_mean=-1000.0))  # met as soon as 100 episodes have ended
+    assert reached.reached_criterion and reached.weights == "criterion" and 100 <= reached.episodes < 110
+
+
 def test_the_same_seed_trains_the_same_copilot():
     a, b, c = (train_copilot(tiny_settings(seed=s)) for s in (0, 0, 1))
     assert a.returns == b.returns and a.returns != c.returns
@@ -147,8 +159,8 @@ def test_the_shipped_copilot_says_how_it_was_made():
 
 
 def test_from_config_reads_the_copilot_group():
-    cfg = OmegaConf.to_container(OmegaConf.load(REPO / "conf" / "copilot" / "paper.yaml"))
-    copilot = Copilot.from_config(cfg)
+    copilot = Copilot.from_config(OmegaConf.load(REPO / "conf" / "copilot" / "paper.yaml"))
+    cfg = {"name": "paper", "observation": "paper", "checkpoint": None}
     assert (copilot.name, copilot.view) == ("paper", "paper") and copilot.metadata == Copilot.load().metadata
     with pytest.raises(BlendbenchError, match="not allowed"):
         Copilot.from_config({**cfg, "beta": 0.5})

@@ -1,8 +1,6 @@
 """The analysis: Tables I-III and the statistics, on generated study data with planted effects, and on a real mini study."""
 
 import csv
-import threading
-import uuid
 
 import minari
 import numpy as np
@@ -13,11 +11,10 @@ from scipy import stats
 from blendbench.errors import BlendbenchError
 from blendbench.study.analysis import analyze_study, kruskal_tests, per_participant, spearman_tests, table1, table2, table3
 from blendbench.study.physio import read_csv
-from blendbench.study.physio_sim import publish
 from blendbench.study.session import run_session
 from blendbench.study.study_data import StudyData
 from blendbench.study.tlx import SUBSCALES
-from test_study_support import LinearCopilot, answers, study_config
+from test_study_support import REAL_TIME, LinearCopilot, answers, simulator, study_config
 
 CONDITIONS = ["BL1", "HoAI", "A0.3", "A0.5", "A0.7", "BL2", "AI"]
 PARTICIPANTS = [f"P0{i}" for i in range(1, 7)]
@@ -111,18 +108,13 @@ def test_table2_is_relative_to_each_participants_bl1_and_table3_averages_partici
 
 @pytest.fixture(scope="module")
 def mini_study(tmp_path_factory):
-    """Two simulated participants, every trial recorded with a synthetic physiology stream, then analysed."""
+    """Two scripted participants (real time, 2 episodes a trial) with a synthetic physiology stream, then analysed."""
     root = tmp_path_factory.mktemp("mini")
-    name, stop = f"blendbench-test-{uuid.uuid4().hex[:8]}", threading.Event()
-    thread = threading.Thread(target=publish, kwargs={"name": name, "rate": 1000.0, "stop": stop}, daemon=True)
-    thread.start()
-    try:
-        for participant in ["S01", "S02"]:
-            cfg = study_config(f"participant={participant}", f"physio.streams=[{{name: {name}}}]", "episodes=3", "tlx.pairwise=true")
-            run_session(cfg, root, LinearCopilot(), ask=answers(rating=30 if participant == "S01" else 60))
-    finally:
-        stop.set()
-        thread.join()
+    with simulator(rate=500) as name:
+        for participant, rating in [("S01", 30), ("S02", 60)]:
+            cfg = study_config(f"participant={participant}", *REAL_TIME, "episodes=2", "env.max_steps=6",
+                               f"physio.streams=[{{name: {name}}}]", "tlx.pairwise=true")
+            run_session(cfg, root, LinearCopilot(), ask=answers(rating=rating))
     report = analyze_study(root, None, last_n=2, workload="weighted")
     return root, report
 

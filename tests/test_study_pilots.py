@@ -81,8 +81,6 @@ def test_the_cloned_pilot_flies_closed_loop_and_is_seeded(clone):
     first, again = fly(pilot, {"name": "bl"}, 7, 2), fly(pilot, {"name": "bl"}, 7, 2)
     assert [e.pilot_actions.tolist() for e in first] == [e.pilot_actions.tolist() for e in again]
     assert len(set(np.concatenate([e.pilot_actions for e in first]))) > 1
-    greedy = fly({**pilot, "greedy": True}, {"name": "bl"}, 7, 1)[0]
-    assert greedy.steps > 1
 
 
 def test_the_cloned_pilot_fails_clearly_on_a_missing_or_foreign_model(clone, tmp_path):

@@ -131,3 +131,12 @@ def test_a_resumed_session_must_keep_the_plan_and_leftovers_of_a_cut_write_are_r
 def test_source_may_only_be_forced_to_simulated(tmp_path):
     with pytest.raises(BlendbenchError, match="source='human' is not allowed"):
         run_session(study_config("participant=S05", "source=human"), tmp_path, LinearCopilot(), ask=answers())
+
+
+def test_participants_meet_the_same_episodes_but_a_simulated_pilot_acts_as_a_different_person(tmp_path):
+    for participant in ["S01", "S02"]:
+        run_session(study_config(f"participant={participant}", "episodes=1", "training_episodes=1"), tmp_path, LinearCopilot(), ask=answers())
+    (_, [one]), (_, [two]) = read_dataset(tmp_path / "S01" / "BL1-v0"), read_dataset(tmp_path / "S02" / "BL1-v0")
+    assert one.episode.seed == two.episode.seed and np.array_equal(one.episode.states[0], two.episode.states[0])
+    assert one.episode.terrain.tolist() == two.episode.terrain.tolist()
+    assert not np.array_equal(one.episode.pilot_actions[:50], two.episode.pilot_actions[:50])

@@ -6,9 +6,18 @@ Every recording the study tests make comes from simulated pilots and says so
 
 from __future__ import annotations
 
+import contextlib
+import subprocess
+import sys
+import uuid
+from pathlib import Path
+
 import numpy as np
 from hydra import compose, initialize_config_module
 
+BIN = Path(sys.executable).parent
+# the keyboard pilot with no key pressed, in real time (so trials last as long as a person's would); scripted: `simulated`
+REAL_TIME = ["pilot=keyboard", "source=simulated", "episodes=1", "training_episodes=1", "env.max_steps=10"]
 FAST = [
     "pilot=laggy", "episodes=2", "training_episodes=1", "break_s=0", "confirm_start=false",
     "progress=false", "env.max_steps=150", "tlx.pairwise=false",
@@ -55,3 +64,20 @@ def answers(rating: float = 50, pick: str = "1"):
         return ""
 
     return ask
+
+
+@contextlib.contextmanager
+def simulator(rate: float):
+    """`blendbench-physio-sim` in a process of its own (as a sensor's app would be), under a name of its own.
+
+    Streams are visible machine-wide: a name of its own keeps a test off anyone else's.
+    """
+    name = f"blendbench-test-{uuid.uuid4().hex[:8]}"
+    sim = subprocess.Popen([str(BIN / "blendbench-physio-sim"), "--name", name, "--rate", str(rate), "--seconds", "120"],
+                           stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    try:
+        assert "publishing" in sim.stdout.readline()
+        yield name
+    finally:
+        sim.terminate()
+        sim.wait(timeout=10)

@@ -6,7 +6,15 @@ Its input is the 9-value observation and a one-hot of the pilot's previous
 action (no input at the start of an episode): a person holds a key for many
 frames, and a classifier of the state alone cannot tell "still holding" from
 "just pressed". It samples its action from the predicted probabilities with the
-pilot's seeded RNG (`greedy=true`: the most probable action).
+pilot's seeded RNG.
+
+Measured on a recording of the simulated `laggy` pilot (300 episodes, 73,708
+steps; then 100 closed-loop episodes under BL on the recording's seeds): this
+clone predicts 88% of held-out actions and changes action 296 times a minute
+(the recording: 302); the same network on the state alone predicts 53% and
+changes action 1,437 times a minute. Taking the most probable action instead of
+sampling locks onto one key (70 changes a minute, every episode crashed), so
+the pilot always samples.
 """
 
 from __future__ import annotations
@@ -47,14 +55,13 @@ def make_clone_network():
 class ClonedPilot(Pilot):
     """Acts as the person a `blendbench-study clone` model was trained on; `model` is its .pt file."""
 
-    def __init__(self, model: str | None = None, greedy: bool = False):
+    def __init__(self, model: str | None = None):
         super().__init__()
         if model is None:
             raise BlendbenchError("pilot=cloned needs pilot.model=PATH: a .pt file written by blendbench-study clone")
         self.path = Path(model)
         self.metadata = _load_metadata(self.path)
         self.layers = _load_layers(self.path)
-        self.greedy = greedy
         self.previous = NO_INPUT
 
     def reset(self, seed=None):
@@ -62,6 +69,7 @@ class ClonedPilot(Pilot):
         self.previous = NO_INPUT
 
     def probabilities(self, observation: np.ndarray) -> np.ndarray:
+        """The clone's probability of each action, given the observation and its previous action."""
         x = clone_features(observation, [self.previous])[0]
         for weight, bias in self.layers[:-1]:
             x = np.maximum(x @ weight + bias, 0.0)
@@ -71,8 +79,7 @@ class ClonedPilot(Pilot):
         return p / p.sum()
 
     def act(self, observation):
-        p = self.probabilities(observation)
-        self.previous = int(np.argmax(p)) if self.greedy else int(self.rng.choice(N_ACTIONS, p=p))
+        self.previous = int(self.rng.choice(N_ACTIONS, p=self.probabilities(observation)))
         return self.previous
 
 

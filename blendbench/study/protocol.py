@@ -73,7 +73,8 @@ def participant_index(participant: str) -> int:
 
 def plan_trials(trials: Sequence[Mapping[str, Any]], participant: str, seed: int, episodes: int) -> list[Trial]:
     """The participant's trials in the order they fly them; `episodes` is the default per trial."""
-    defined = [_trial(spec, index, seed, episodes, len(trials)) for index, spec in enumerate(trials)]
+    seeds = episode_seeds(seed, len(trials))
+    defined = [_trial(spec, index, seeds[index], episodes) for index, spec in enumerate(trials)]
     names = [t.name for t in defined]
     if len(set(names)) != len(names) or len({t.dataset_name for t in defined}) != len(names):
         raise BlendbenchError(f"trial names {names} are not allowed: every trial needs its own name")
@@ -84,7 +85,7 @@ def plan_trials(trials: Sequence[Mapping[str, Any]], participant: str, seed: int
     return ordered
 
 
-def _trial(spec: Mapping[str, Any], index: int, seed: int, episodes: int, count: int) -> Trial:
+def _trial(spec: Mapping[str, Any], index: int, seed: int, episodes: int) -> Trial:
     unknown = set(spec) - TRIAL_KEYS
     if unknown or "name" not in spec or "arbitrator" not in spec:
         raise BlendbenchError(
@@ -101,7 +102,7 @@ def _trial(spec: Mapping[str, Any], index: int, seed: int, episodes: int, count:
         name=str(spec["name"]),
         arbitrator=arbitrator,
         episodes=n,
-        seed=episode_seeds(seed, count)[index],
+        seed=seed,
         index=index,
         human=human,
         practice=practice,

@@ -62,14 +62,24 @@ def stamp() -> tuple[float, float]:
 
 
 class StampedPilot(Pilot):
-    """Wraps a pilot and notes the time of its reset and of each action it gives (entry t+1 for step t)."""
+    """Wraps a participant's pilot: notes the time of its reset and of each action it gives (entry t+1 for step t).
 
-    def __init__(self, pilot: Pilot):
+    Every participant meets the same episodes, so a simulated pilot would act the
+    same for all of them; the wrapper gives the pilot a stream of its own per
+    participant (the episode's pilot stream, spawned once more with the
+    participant's index). The stream's entropy stays the episode seed, which is
+    what the `recorded` pilot looks episodes up by.
+    """
+
+    def __init__(self, pilot: Pilot, participant: int = 0):
         super().__init__()
         self.pilot = pilot
+        self.participant = participant
         self.stamps: list[tuple[float, float]] = []
 
     def reset(self, seed=None):
+        if isinstance(seed, np.random.SeedSequence):
+            seed = np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, self.participant))
         self.pilot.reset(seed)
         self.stamps = [stamp()]
 

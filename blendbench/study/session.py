@@ -38,7 +38,7 @@ from blendbench.pilots.keyboard import WindowClosed
 from blendbench.seeding import episode_seeds
 from blendbench.study.files import write_json_atomic
 from blendbench.study.physio import PhysioRecorder, StreamRecording
-from blendbench.study.protocol import Trial, plan_trials
+from blendbench.study.protocol import Trial, participant_index, plan_trials
 from blendbench.study.recording import RecordedEpisode, StampedPilot, stamp, write_dataset
 from blendbench.study.state import ParticipantState
 from blendbench.study.tlx import ask_tlx
@@ -118,7 +118,7 @@ class Session:
         env = self._env(trial, windowed=hasattr(pilot, "attach"))
         if hasattr(pilot, "attach"):
             pilot.attach(env, f"{self.cfg.participant} {trial.name}")
-        stamped = StampedPilot(pilot)
+        stamped = StampedPilot(pilot, participant_index(self.cfg.participant))
         started = stamp()
         if physio is not None:
             physio.start()

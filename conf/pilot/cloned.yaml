@@ -2,4 +2,3 @@
 #   blendbench pilot=cloned pilot.model=clones/P01.pt +arbitrator=abeta
 name: cloned
 model: null     # the .pt written by blendbench-study clone (its .json beside it)
-greedy: false   # true: the most probable action; false: sample from the predicted probabilities

@@ -1,0 +1,57 @@
+"""Sweeps on Hydra's launchers, and a leaderboard that parallel jobs never corrupt."""
+
+import csv
+import multiprocessing as mp
+
+from cli_helpers import run_cli
+
+from blendbench.evaluation.condition import ConditionResult
+from blendbench.evaluation.leaderboard import upsert
+from blendbench.evaluation.metrics import METRICS, Summary
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def fake_result(beta, seed, reward):
+    """A real ConditionResult with made-up numbers: this test is about the file, not the metrics."""
+    summaries = {m: Summary(reward, 1.0, reward - 1, reward + 1) for m in METRICS}
+    return ConditionResult("lunarlander", "laggy", "paper", "abeta", {"beta": beta}, seed, 10, None, summaries, 0.1)
+
+
+def _writer(path, worker):
+    for round_ in range(5):
+        # every worker writes its own rows, and all of them fight over one shared row
+        upsert(path, [fake_result(0.1 * worker, round_, float(worker)), fake_result(0.99, 0, float(worker))])
+
+
+def test_sixteen_processes_upserting_at_once_lose_no_row_and_duplicate_none(tmp_path):
+    path = tmp_path / "board.csv"
+    ctx = mp.get_context("spawn")
+    workers = [ctx.Process(target=_writer, args=(path, w)) for w in range(16)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join(120)
+        assert w.exitcode == 0
+    board = rows(path)
+    keys = [(float(r["beta"]), int(r["seed"])) for r in board]
+    expected = {(round(0.1 * w, 6), s) for w in range(16) for s in range(5)} | {(0.99, 0)}
+    assert len(keys) == len(set(keys)) and {(round(b, 6), s) for b, s in keys} == expected
+    assert not list(tmp_path.glob(".board.csv.*.tmp"))
+
+
+def test_eight_concurrent_joblib_jobs_write_eight_rows(tmp_path):
+    betas = ",".join(f"{b / 10:.1f}" for b in range(1, 9))
+    out = run_cli("-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=8", "+arbitrator=abeta", f"beta={betas}", "episodes=2", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    assert sorted(r["beta"] for r in board) == [f"{b / 10:.1g}" for b in range(1, 9)]
+
+
+def test_submitit_local_launcher_runs_a_sweep(tmp_path):
+    out = run_cli("-m", "hydra/launcher=submitit_local", "+arbitrator=abeta", "beta=0.2,0.8", "episodes=1", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert sorted(r["beta"] for r in rows(tmp_path / "leaderboards" / "lunarlander.csv")) == ["0.2", "0.8"]
