@@ -6,31 +6,16 @@ with status 2; nothing is written to the leaderboard unless every condition ran.
 
 from __future__ import annotations
 
-import functools
 import sys
 from pathlib import Path
 
 import hydra
 from omegaconf import DictConfig, OmegaConf
 
-from blendbench.errors import BlendbenchError
+from blendbench.errors import BlendbenchError, one_line_errors
 
 CONFIG_PATH = "pkg://blendbench.conf"
 CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env", "logger", "comparison")
-
-
-def _one_line_errors(task):
-    """Turn a BlendbenchError into `blendbench: error: ...` on stderr and exit status 2."""
-
-    @functools.wraps(task)
-    def wrapped(*args, **kwargs):
-        try:
-            return task(*args, **kwargs)
-        except BlendbenchError as err:
-            print(f"blendbench: error: {err}", file=sys.stderr)
-            sys.exit(2)
-
-    return wrapped
 
 
 def _store_entry_point_arbitrators() -> None:
@@ -43,7 +28,7 @@ def _store_entry_point_arbitrators() -> None:
         ConfigStore.instance().store(group="arbitrator", name=name, node={"name": name})
 
 
-@_one_line_errors
+@one_line_errors("blendbench")
 def _check_choices(args: list[str]) -> None:
     """Name an unknown arbitrator, pilot, copilot or env on one line, before Hydra composes.
 
@@ -81,7 +66,7 @@ def _in_launch_dir(path: str) -> Path:
 
 
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")
-@_one_line_errors
+@one_line_errors("blendbench")
 def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
 
@@ -132,7 +117,7 @@ def evaluate() -> None:
 
 
 @hydra.main(config_path=CONFIG_PATH, config_name="train", version_base="1.3")
-@_one_line_errors
+@one_line_errors("blendbench")
 def _train(cfg: DictConfig) -> None:
     from blendbench.copilots.ddqn import train_from_config
 

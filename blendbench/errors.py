@@ -1,5 +1,10 @@
 """The one exception type that reaches a researcher as a one-line message."""
 
+from __future__ import annotations
+
+import functools
+import sys
+
 
 class BlendbenchError(Exception):
     """Bad input or a broken file: the message names the value and what is allowed.
@@ -7,3 +12,20 @@ class BlendbenchError(Exception):
     The command-line entry points print it on one line and exit with status 2;
     every other exception is a bug and keeps its traceback.
     """
+
+
+def one_line_errors(prog: str):
+    """Decorate an entry point: a BlendbenchError becomes `<prog>: error: ...` on stderr and exit status 2."""
+
+    def decorate(task):
+        @functools.wraps(task)
+        def wrapped(*args, **kwargs):
+            try:
+                return task(*args, **kwargs)
+            except BlendbenchError as err:
+                print(f"{prog}: error: {err}", file=sys.stderr)
+                sys.exit(2)
+
+        return wrapped
+
+    return decorate

@@ -11,11 +11,35 @@ the other package's `pyproject.toml`:
 from __future__ import annotations
 
 from importlib.metadata import entry_points
-from typing import Callable, Generic, TypeVar
+from typing import Callable, ClassVar, Generic, TypeVar
+
+import numpy as np
 
 from blendbench.errors import BlendbenchError
 
 T = TypeVar("T")
+
+
+class Registered:
+    """What a registry holds (arbitrators, pilots): a class-level `name`, and a random stream.
+
+    `name` is the registered name; a class that is not registered goes by its
+    class name. Randomised behaviour draws only from `self.rng`, which `reset` seeds.
+    """
+
+    name: ClassVar[str] = ""
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if "name" not in cls.__dict__:
+            cls.name = cls.__name__
+
+    def __init__(self) -> None:
+        self.rng = np.random.default_rng()
+
+    def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
+        """Start an episode; `seed` fixes every random choice made until the next reset."""
+        self.rng = np.random.default_rng(seed)
 
 
 class Registry(Generic[T]):

@@ -1,36 +1,54 @@
-# blendbench-train: train the paper's DDQN copilot with torchrl (blendbench/copilots/ddqn.py, docs/copilot.md).
-#   blendbench-train                             retrain the shipped copilot: writes blendbench/assets/paper_copilot.{pt,json,csv}
+# blendbench-train: train a DDQN agent with torchrl (blendbench/copilots/ddqn.py, docs/copilot.md, docs/reddy.md).
+#   blendbench-train                             retrain the shipped paper copilot: writes blendbench/assets/paper_copilot.{pt,json,csv,state.pt}
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
+#   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
+#   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
+#   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
+# The values below are the paper copilot's; an `agent` (conf/agent/) overrides the ones its recipe changes.
 # Sources: [paper] Singh & Heard 2023, Sec. III-B-1; [zoo] rl-baselines3-zoo hyperparams/dqn.yml, LunarLander;
 # [reddy] Reddy et al. 2018's code (reference/reddy-and-peers.md, section 4); [probe] reference/torchrl-ddqn-probe.md;
 # [ours] chosen here, no source.
 defaults:
   - copilot: paper    # the copilot's name and observation view (its `checkpoint` is not read by training)
   - _self_
+  - agent: paper_copilot   # what to train: paper_copilot, trained_pilot, reddy_laggy, reddy_noisy, reddy_noop, reddy_sensor
 
-seed: 0                                  # fixes torch (init, ε-greedy, replay sampling), numpy and the env resets
-out: blendbench/assets/paper_copilot.pt  # the checkpoint; its .json metadata and .csv log go beside it; relative to where the command runs
+seed: 0                                  # fixes torch (init, replay sampling), numpy (ε-greedy, pilots) and the env resets
+name: ${copilot.name}                    # the agent's name (in its metadata)
+observation: ${copilot.observation}      # what it sees: paper (7 values), reddy (15, needs a pilot), full (9, the pilot's view)
+out: blendbench/assets/${name}_copilot.pt  # the checkpoint; its .json metadata, .csv log and .state.pt go beside it; relative to where the command runs
+resume: null                             # a checkpoint written by blendbench-train: continue that run (docs/copilot.md, "Resuming")
 progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
+compile: false                           # torch.compile the update (about 2x faster updates, but 10-40 s to compile)
+
+# What it flies and with whom.
+flat: true      # [paper] the training variant: flat ground, distance term -100|y| (false: the real env, random terrain and pad)
+pilot: null     # the pilot in the loop (Reddy's copilots: a conf/pilot config), else none
+alpha: null     # [reddy] Q-value blending tolerance during training (needs a pilot); > 0: no ε, the pilot's actions explore
 
 # Budget: training stops at the criterion or at whichever cap comes first.
 max_env_steps: 1500000   # [ours] cap on env steps; the criterion took 282k (seed 0) and 344k (seed 1) here
 max_episodes: 5000       # [ours] cap on finished episodes, ~4x the paper's ~1300
 
-# Criterion: the mean return of the last 100 training episodes (ε-greedy, flat variant).
+# Criterion: the mean return of the last 100 training episodes (as flown: ε-greedy, flat variant); null: none.
 target_mean: 180.0       # [paper] "trained until it achieved an average reward of 180 over the last 100 episodes"
 
 # Exploration: ε = max(eps_min, eps_init * eps_decay ** finished_episodes).
 eps_init: 1.0            # [paper] ε decays from 1 (implied: "decays exponentially with each episode")
 eps_min: 0.01            # [ours] floor; the paper names none; 0.997**1535 = 0.01
 eps_decay: 0.997         # [paper] per finished episode
+eps_decay_steps: null    # [reddy] instead: linear from eps_init to eps_min over this many env steps
 
-# Double DQN (torchrl DQNLoss, MSE loss, Adam).
+# Double DQN (torchrl DQNLoss, Adam).
+hidden: [32, 64, 32, 16]     # [paper] hidden layers (ReLU); the output is 6 Q-values
+loss: l2                     # [paper] MSE; smooth_l1 is Huber (Reddy)
+grad_clip: null              # [paper] no gradient clipping; a number clips the gradient norm (Reddy: 10)
 gamma: 0.99                  # [zoo, reddy] discount
 lr: 0.001                    # [paper] Adam learning rate
 batch_size: 128              # [zoo] transitions per gradient update
 buffer_size: 50000           # [zoo, reddy] replay buffer capacity (transitions)
 learning_starts: 1000        # [reddy] transitions collected before the first update
 target_update_interval: 250  # [zoo] copy the online network to the target every 250 updates
-num_envs: 8                  # [probe] landers stepped together: 8 cut torchrl's collection cost ~3x per frame (~600 -> ~200 µs)
-frames_per_batch: 64         # [probe] frames per collector batch (8 steps of each lander)
+num_envs: 8                  # [probe] landers stepped in lockstep: one numpy forward pass (and one pilot call) for all of them
+frames_per_batch: 64         # [probe] frames per batch (8 steps of each lander); ε, the criterion and updates run between batches
 updates_per_batch: 16        # [probe] gradient updates per batch: 0.25 per env step, SB3's default train_freq=4 (~2.4x faster than 1 per step)

@@ -100,3 +100,11 @@ def test_the_wheel_ships_the_configs_and_the_copilot(tmp_path):
                      "blendbench/conf/copilot/paper.yaml", "blendbench/conf/train.yaml", "blendbench/assets/paper_copilot.pt",
                      "blendbench/assets/paper_copilot.json"]:
         assert required in names, required
+
+
+def test_keyboard_pilot_flies_from_the_main_command_in_a_headless_window(tmp_path):
+    # no key is pressed, so the person gives no input and, flying alone under bl, the lander falls
+    out = run_cli("pilot=keyboard", "+arbitrator=bl", "episodes=1", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    assert row["pilot"] == "keyboard" and row["crash_rate"] == "1" and row["delta_actions_per_min"] == "0"

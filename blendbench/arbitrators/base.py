@@ -9,6 +9,7 @@ from typing import ClassVar
 import numpy as np
 
 from blendbench.errors import BlendbenchError
+from blendbench.registry import Registered
 
 PILOT, COPILOT, BLEND = "pilot", "copilot", "blend"
 SOURCES = (PILOT, COPILOT, BLEND)
@@ -28,28 +29,16 @@ class Decision:
     source: str
 
 
-class Arbitrator(ABC):
+class Arbitrator(Registered, ABC):
     """Decides, every step, which action the system executes.
 
     Subclasses implement `decide`. An arbitrator that reads the copilot's Q-values
     sets `needs_q_values = True`; the env then refuses to step without them.
-    Randomised arbitrators draw only from `self.rng`, which `reset` seeds.
+    Randomised arbitrators draw only from `self.rng`, which `reset(seed)` seeds
+    at the start of every episode.
     """
 
-    name: ClassVar[str] = ""  # the registered name; a class that is not registered goes by its class name
     needs_q_values: ClassVar[bool] = False
-
-    def __init_subclass__(cls, **kwargs):
-        super().__init_subclass__(**kwargs)
-        if "name" not in cls.__dict__:
-            cls.name = cls.__name__
-
-    def __init__(self) -> None:
-        self.rng = np.random.default_rng()
-
-    def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
-        """Start an episode; `seed` fixes every random choice the arbitrator makes."""
-        self.rng = np.random.default_rng(seed)
 
     @abstractmethod
     def decide(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None) -> Decision:

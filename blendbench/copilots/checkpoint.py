@@ -1,4 +1,4 @@
-"""Copilot checkpoints: a `.pt` state_dict and, beside it, a `.json` saying how it was made.
+"""Checkpoints of the DDQN agents: a `.pt` state_dict and, beside it, a `.json` saying how it was made.
 
 Both files are written atomically (a temp file in the same folder, then
 `os.replace`), so a reader never sees half a file. Loading checks everything a
@@ -8,16 +8,14 @@ names the file and what was expected.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
-import tempfile
 from pathlib import Path
-from typing import IO, Callable
 
 import torch
 
-from blendbench.copilots.network import make_network
+from blendbench.atomic import atomic_write
+from blendbench.copilots.network import HIDDEN, make_network
 from blendbench.envs.observations import VIEW_SIZES, check_view
 from blendbench.errors import BlendbenchError
 
@@ -29,22 +27,6 @@ def metadata_path(path: str | os.PathLike) -> Path:
     return Path(path).with_suffix(".json")
 
 
-def atomic_write(path: str | os.PathLike, write: Callable[[IO], None], mode: str = "wb") -> None:
-    """Create or replace `path` with what `write(file)` writes, all or nothing."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; a checkpoint is a shareable file
-        with os.fdopen(fd, mode) as file:
-            write(file)
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
-
-
 def save_checkpoint(path: str | os.PathLike, state_dict: StateDict, metadata: dict) -> None:
     """Write the weights to `path` (.pt) and `metadata` to the .json beside it."""
     atomic_write(path, lambda f: torch.save(state_dict, f))
@@ -53,46 +35,63 @@ def save_checkpoint(path: str | os.PathLike, state_dict: StateDict, metadata: di
 
 def load_checkpoint(path: str | os.PathLike, view: str) -> tuple[StateDict, dict]:
     """The weights and metadata at `path`, checked to be a copilot network for observation `view`."""
+    return load_network(path, VIEW_SIZES[check_view(view)], f"the '{view}' observation view")
+
+
+def load_network(path: str | os.PathLike, in_features: int, inputs: str, kind: str = "copilot") -> tuple[StateDict, dict]:
+    """The weights and metadata at `path`, checked to be a network of `in_features` inputs (`inputs` says which).
+
+    The hidden layers are the ones its metadata names (`layers`), else the paper's
+    32-64-32-16. `kind` (copilot, pilot) names the file in errors.
+    """
     path = Path(path)
-    state_dict = _load_weights(path)
-    _check_shapes(path, state_dict, check_view(view))
-    return state_dict, _load_metadata(metadata_path(path))
+    state_dict = _load_weights(path, kind)
+    metadata = _load_metadata(metadata_path(path), kind)
+    _check_shapes(path, state_dict, in_features, _hidden(metadata), inputs, kind)
+    return state_dict, metadata
 
 
-def _load_weights(path: Path) -> StateDict:
+def _load_weights(path: Path, kind: str) -> StateDict:
     if not path.is_file():
-        raise BlendbenchError(f"copilot checkpoint {path} not found: expected a .pt file written by blendbench-train")
+        raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by blendbench-train")
     try:
         state_dict = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:  # any failure to unpickle means the file is not a checkpoint
         raise BlendbenchError(
-            f"copilot checkpoint {path} is unreadable ({type(err).__name__}): expected a torch state_dict written by blendbench-train"
+            f"{kind} checkpoint {path} is unreadable ({type(err).__name__}): expected a torch state_dict written by blendbench-train"
         ) from None
     if not isinstance(state_dict, dict) or not all(isinstance(v, torch.Tensor) for v in state_dict.values()):
-        raise BlendbenchError(f"copilot checkpoint {path} holds a {type(state_dict).__name__}: expected a state_dict of tensors")
+        raise BlendbenchError(f"{kind} checkpoint {path} holds a {type(state_dict).__name__}: expected a state_dict of tensors")
     return state_dict
 
 
-def _check_shapes(path: Path, state_dict: StateDict, view: str) -> None:
-    expected = {k: tuple(v.shape) for k, v in make_network(VIEW_SIZES[view]).state_dict().items()}
+def _hidden(metadata: dict) -> tuple[int, ...]:
+    """The hidden layer widths the metadata's `layers` ([inputs, *hidden, 6]) names; the paper's without it."""
+    layers = metadata.get("layers")
+    if isinstance(layers, list) and len(layers) >= 3 and all(type(n) is int and n > 0 for n in layers):
+        return tuple(layers[1:-1])
+    return HIDDEN
+
+
+def _check_shapes(path: Path, state_dict: StateDict, in_features: int, hidden: tuple[int, ...], inputs: str, kind: str) -> None:
+    expected = {k: tuple(v.shape) for k, v in make_network(in_features, hidden).state_dict().items()}
     found = {k: tuple(v.shape) for k, v in state_dict.items()}
     if found == expected:
         return
     first = found.get("0.weight")
-    if first is not None and len(first) == 2 and first[1] != VIEW_SIZES[view]:
-        raise BlendbenchError(
-            f"copilot checkpoint {path} takes {first[1]} inputs: expected {VIEW_SIZES[view]} for the '{view}' observation view"
-        )
-    raise BlendbenchError(f"copilot checkpoint {path} is not a 32-64-32-16 network: expected layer shapes {expected}")
+    if first is not None and len(first) == 2 and first[1] != in_features:
+        raise BlendbenchError(f"{kind} checkpoint {path} takes {first[1]} inputs: expected {in_features} for {inputs}")
+    widths = "-".join(map(str, hidden))
+    raise BlendbenchError(f"{kind} checkpoint {path} is not a {widths} network: expected layer shapes {expected}")
 
 
-def _load_metadata(path: Path) -> dict:
+def _load_metadata(path: Path, kind: str) -> dict:
     try:
         metadata = json.loads(path.read_text())
     except FileNotFoundError:
-        raise BlendbenchError(f"copilot metadata {path} not found: every checkpoint needs its .json beside it") from None
+        raise BlendbenchError(f"{kind} metadata {path} not found: every checkpoint needs its .json beside it") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise BlendbenchError(f"copilot metadata {path} is unreadable ({type(err).__name__}): expected JSON written by blendbench-train") from None
+        raise BlendbenchError(f"{kind} metadata {path} is unreadable ({type(err).__name__}): expected JSON written by blendbench-train") from None
     if not isinstance(metadata, dict):
-        raise BlendbenchError(f"copilot metadata {path} holds a {type(metadata).__name__}: expected a JSON object")
+        raise BlendbenchError(f"{kind} metadata {path} holds a {type(metadata).__name__}: expected a JSON object")
     return metadata

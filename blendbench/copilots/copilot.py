@@ -14,11 +14,18 @@ from pathlib import Path
 import numpy as np
 
 from blendbench.copilots.checkpoint import StateDict, load_checkpoint
+from blendbench.copilots.network import forward, numpy_layers
 from blendbench.envs.observations import VIEW_SIZES
 from blendbench.errors import BlendbenchError
 
-SHIPPED = Path(__file__).resolve().parent.parent / "assets" / "paper_copilot.pt"
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+SHIPPED = ASSETS / "paper_copilot.pt"
 CONFIG_KEYS = ("name", "observation", "checkpoint")
+
+
+def shipped_checkpoint(name: str) -> Path:
+    """The shipped checkpoint of copilot `name`: `blendbench/assets/<name>_copilot.pt`."""
+    return ASSETS / f"{name}_copilot.pt"
 
 
 class Copilot:
@@ -29,12 +36,7 @@ class Copilot:
         self.metadata = metadata
         self.name = name
         self.in_features = VIEW_SIZES[view]
-        # (W transposed, b) per layer, so that x @ W + b is the torch Linear; in float64, so that a
-        # row's Q-values do not depend on the batch it came in (float32 BLAS results do, in the last bits)
-        self._layers = [
-            (state_dict[f"{i}.weight"].numpy().T.astype(np.float64), state_dict[f"{i}.bias"].numpy().astype(np.float64))
-            for i in sorted({int(key.split(".")[0]) for key in state_dict})
-        ]
+        self._layers = numpy_layers(state_dict, np.float64)  # float64: a row's Q-values do not depend on its batch
 
     @classmethod
     def load(cls, path: str | os.PathLike | None = None, view: str = "paper", name: str | None = None) -> Copilot:
@@ -45,7 +47,10 @@ class Copilot:
 
     @classmethod
     def from_config(cls, cfg: Mapping) -> Copilot:
-        """The copilot a `conf/copilot/*.yaml` group describes: `{name, observation, checkpoint}`."""
+        """The copilot a `conf/copilot/*.yaml` group describes: `{name, observation, checkpoint}`.
+
+        A null checkpoint is the shipped one of that name, `blendbench/assets/<name>_copilot.pt`.
+        """
         unknown = set(cfg) - set(CONFIG_KEYS)
         missing = set(CONFIG_KEYS) - set(cfg)
         if unknown or missing:
@@ -53,7 +58,7 @@ class Copilot:
                 f"copilot config keys {sorted(unknown or missing)} are {'not allowed' if unknown else 'missing'}: "
                 f"a copilot config has exactly {', '.join(CONFIG_KEYS)}"
             )
-        return cls.load(cfg["checkpoint"], view=cfg["observation"], name=cfg["name"])
+        return cls.load(cfg["checkpoint"] or shipped_checkpoint(cfg["name"]), view=cfg["observation"], name=cfg["name"])
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """The 6 Q-values for one observation of the copilot's view."""
@@ -74,10 +79,7 @@ class Copilot:
         return int(np.argmax(self.q_values(obs)))
 
     def _forward(self, x: np.ndarray) -> np.ndarray:
-        for weight, bias in self._layers[:-1]:
-            x = np.maximum(x @ weight + bias, 0.0)
-        weight, bias = self._layers[-1]
-        return x @ weight + bias
+        return forward(self._layers, x)
 
     def __repr__(self) -> str:
         return f"Copilot(name={self.name!r}, view={self.view!r})"

@@ -1,13 +1,20 @@
-"""Double DQN training of the paper's copilot, with torchrl (docs/copilot.md).
+"""Double DQN training with torchrl (docs/copilot.md, docs/reddy.md).
 
-One loop, read top to bottom, CleanRL-style. The copilot flies the flat
-training variant alone, seeing the state without the lander's x, until the
-last 100 episodes average `target_mean` (the paper: 180, after about 1300
-episodes) or the budget runs out. ε decays per finished episode, as in the paper.
+One loop, read top to bottom, CleanRL-style. It trains every DDQN agent of blendbench:
 
-torchrl pieces: `Collector` over a batch of landers, `QValueActor` +
-`EGreedyModule`, `TensorDictReplayBuffer` on `LazyTensorStorage`,
-`DQNLoss(double_dqn=True)` with `HardUpdate` target copies.
+- the paper's copilot (view `paper`): flies the flat variant alone, ε decaying
+  per finished episode, until the last 100 episodes average `target_mean` (180);
+- Reddy et al.'s copilots (view `reddy`): a simulated pilot in the loop, the
+  executed (arbitrated) action stored in replay, Q-value blending with α as the
+  only exploration when α > 0, ε-greedy when α = 0;
+- the trained pilot (view `full`): sees the pad, flies the real env alone.
+
+The landers are stepped in lockstep in this process and act in numpy on views
+of the network's weights (`training_env.py`, `network.py`); torchrl does the
+learning: `TensorDictReplayBuffer` on `LazyTensorStorage`, `DQNLoss(double_dqn=True)`
+and `HardUpdate` target copies. This lean loop replaced torchrl's `Collector`,
+whose per-frame TensorDict cost was larger than the lander's own
+(reference/torchrl-ddqn-probe.md).
 """
 
 from __future__ import annotations
@@ -27,24 +34,22 @@ import numpy as np
 import torch
 import torchrl
 from omegaconf import DictConfig, OmegaConf
-from tensordict.nn import TensorDictSequential
-from torchrl.collectors import Collector
-from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
-from torchrl.modules import EGreedyModule, QValueActor
+from tensordict import TensorDict
+from torchrl.data import Categorical, LazyTensorStorage, TensorDictReplayBuffer
+from torchrl.modules import QValueActor
 from torchrl.objectives import DQNLoss, HardUpdate
 from tqdm import tqdm
 
 import blendbench
+from blendbench.arbitrators.qblend import q_blend
 from blendbench.copilots.checkpoint import StateDict, save_checkpoint
-from blendbench.copilots.network import layer_sizes, make_network
+from blendbench.copilots.network import Layers, forward, layer_sizes, make_network, numpy_layers
 from blendbench.copilots.settings import TrainSettings
-from blendbench.copilots.training_env import check_trainable_view, make_training_env
+from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog
-from blendbench.envs.observations import VIEW_SIZES
+from blendbench.copilots.training_state import load_state, restore, save_state
+from blendbench.envs.lunar_lander import N_ACTIONS
 from blendbench.errors import BlendbenchError
-
-# What DQNLoss reads; storing only these makes sampling and the loss about 1.5x faster (reference/torchrl-ddqn-probe.md).
-STORED_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
 
 
 @dataclasses.dataclass
@@ -55,6 +60,7 @@ class TrainResult:
     env_steps: int
     mean100: float  # the last 100 episodes' mean return when training stopped
     reached_criterion: bool
+    stopped: str  # criterion, max_env_steps, max_episodes or interrupted
     returns: list[float]
     wall_s: float
     state_dict: StateDict  # at the criterion; else the best 100-episode mean; else (under 100 episodes) the last
@@ -63,8 +69,15 @@ class TrainResult:
     weights_episode: int
 
 
-def epsilon(settings: TrainSettings, episodes: int) -> float:
-    """The paper's ε after `episodes` finished episodes: eps_init * eps_decay**episodes, at least eps_min."""
+def epsilon(settings: TrainSettings, episodes: int, env_steps: int = 0) -> float:
+    """ε after `episodes` finished episodes and `env_steps` steps.
+
+    The paper's: eps_init * eps_decay**episodes, at least eps_min. With
+    `eps_decay_steps` (Reddy's): linear from eps_init to eps_min over that many env steps.
+    """
+    if settings.eps_decay_steps is not None:
+        fraction = min(1.0, env_steps / settings.eps_decay_steps)
+        return settings.eps_init + fraction * (settings.eps_min - settings.eps_init)
     return max(settings.eps_min, settings.eps_init * settings.eps_decay**episodes)
 
 
@@ -73,98 +86,164 @@ def train_copilot(
     *,
     view: str = "paper",
     name: str = "paper",
+    pilot: Mapping | None = None,
     out: str | Path | None = None,
     command: str | None = None,
+    resume: str | Path | None = None,
+    save_training_state: bool = False,
 ) -> TrainResult:
-    """Train a copilot (settings: conf/train.yaml's by default); with `out`, write its files there.
+    """Train an agent (settings: conf/train.yaml's by default); with `out`, write its files there.
 
-    `out` is the checkpoint (.pt); its metadata (.json) and training log (.csv)
-    go beside it. `command` is recorded in the metadata (default: this
-    process's command line). Runs on one CPU thread, the fastest for this
-    network (reference/perf-baselines.md).
+    `view` is what it observes (`paper`, `reddy`, `full`); `pilot` the config of
+    the pilot in the loop (Reddy's view only). `out` is the checkpoint (.pt); its
+    metadata (.json) and training log (.csv) go beside it, and with
+    `save_training_state` the state `resume` continues from (.state.pt,
+    `training_state.py`). `command` is recorded in the metadata (default: this
+    process's command line). Runs on one CPU thread, the fastest for these
+    networks (reference/perf-baselines.md). Ctrl-C stops it early and still
+    writes the files ("stopped": "interrupted").
     """
     settings = settings or TrainSettings.defaults()
+    check_pilot_in_the_loop(view, pilot, settings.alpha)
+    layers = layer_sizes(observation_size(view), settings.hidden)
+    state = load_state(resume, layers) if resume is not None else None
+    run_seed = settings.seed + (state["log"]["env_steps"] if state else 0)  # a resumed run draws new streams
     torch.set_num_threads(1)
-    torch.manual_seed(settings.seed)  # network init, ε-greedy draws, replay sampling
-    np.random.seed(settings.seed)
-    env = make_training_env(view, settings.num_envs, settings.seed)
+    torch.manual_seed(run_seed)  # network init, replay sampling
+    rng = np.random.default_rng([run_seed, 1])  # ε-greedy draws
+    lanes = TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot)
 
-    network = make_network(VIEW_SIZES[view])
-    actor = QValueActor(network, in_keys=["observation"], spec=env.action_spec_unbatched)
-    explore = EGreedyModule(env.action_spec_unbatched, eps_init=settings.eps_init, eps_end=settings.eps_min)
-    loss = DQNLoss(actor, loss_function="l2", delay_value=True, double_dqn=True)
+    network = make_network(observation_size(view), settings.hidden)
+    actor = QValueActor(network, in_keys=["observation"], spec=Categorical(N_ACTIONS))
+    loss = DQNLoss(actor, loss_function=settings.loss, delay_value=True, double_dqn=True)
     loss.make_value_estimator(gamma=settings.gamma)
     target_update = HardUpdate(loss, value_network_update_interval=settings.target_update_interval)
     optimizer = torch.optim.Adam(loss.parameters(), lr=settings.lr, fused=True)
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(settings.buffer_size), batch_size=settings.batch_size)
-    collector = Collector(
-        env,
-        TensorDictSequential(actor, explore),
-        frames_per_batch=settings.frames_per_batch,
-        total_frames=-(-settings.max_env_steps // settings.frames_per_batch) * settings.frames_per_batch,  # whole batches
-        auto_register_policy_transforms=False,
-    )
+    update = _make_update(loss, optimizer, settings)
     learning_starts = max(settings.learning_starts, settings.batch_size)
+    acting = numpy_layers(network.state_dict())  # views of the weights: they follow every optimizer step
 
-    log = TrainingLog()
-    best_mean100, best = -math.inf, None
-    reached = False
-    bar = tqdm(total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
-    for batch in collector:
-        batch = batch.transpose(0, 1).reshape(-1)  # [envs, T] -> time-major: frames in the order they were stepped
-        buffer.extend(batch.select(*STORED_KEYS))
-        ended = log.add(batch, epsilon=float(explore.eps))
-        bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{float(explore.eps):.3f}", steps=str(log.env_steps), refresh=False)
-        bar.update(ended)
+    log, best = restore(state, loss, optimizer) if state else (TrainingLog(), None)
+    best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
+    stopped = None
+    bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
+    try:
+        while stopped is None:
+            eps = 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
+            frames, ended = _collect(lanes, acting, settings, eps, rng, log)
+            buffer.extend(frames)
+            bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{eps:.3f}", steps=str(log.env_steps), refresh=False)
+            bar.update(ended)
 
-        # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
-        if log.full_window and log.mean100 > best_mean100:
-            best_mean100, best = log.mean100, (copy.deepcopy(network.state_dict()), log.episodes)
-            if best_mean100 >= settings.target_mean:
-                reached = True
-                break
-        if log.episodes >= settings.max_episodes:
-            break
+            # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
+            if log.full_window and log.mean100 > best_mean100:
+                best_mean100, best = log.mean100, (copy.deepcopy(network.state_dict()), log.episodes)
+                if settings.target_mean is not None and best_mean100 >= settings.target_mean:
+                    stopped = "criterion"
+            if stopped is None and log.episodes >= settings.max_episodes:
+                stopped = "max_episodes"
+            if stopped is None and log.env_steps >= settings.max_env_steps:
+                stopped = "max_env_steps"
 
-        if len(buffer) >= learning_starts:
-            for _ in range(settings.updates_per_batch):
-                loss_value = loss(buffer.sample())["loss"]
-                optimizer.zero_grad()
-                loss_value.backward()
-                optimizer.step()
-                target_update.step()
-        explore.eps.fill_(epsilon(settings, log.episodes))
+            if stopped is None and len(buffer) >= learning_starts:
+                for _ in range(settings.updates_per_batch):
+                    update(buffer.sample())
+                    target_update.step()
+    except KeyboardInterrupt:
+        stopped = "interrupted"
     bar.close()
-    collector.shutdown()
 
-    result = _result(log, reached, best, network.state_dict())
+    result = _result(log, stopped, best, network.state_dict())
     if out is not None:
-        _write_files(Path(out), result, log, settings, view, name, command or _this_command())
+        out = Path(out)
+        _write_files(out, result, log, settings, view, name, pilot, command or _this_command(), resume)
+        if save_training_state:
+            save_state(out, layers, loss, optimizer, log, best)
     return result
 
 
-def _result(log: TrainingLog, reached: bool, best: tuple | None, last: StateDict) -> TrainResult:
+def _make_update(loss: DQNLoss, optimizer: torch.optim.Optimizer, settings: TrainSettings):
+    """One gradient step on a sampled batch: the loss, backward, optional norm clipping, Adam."""
+    parameters = list(loss.parameters())
+
+    def update(batch: TensorDict) -> None:
+        loss_value = loss(batch)["loss"]
+        optimizer.zero_grad()
+        loss_value.backward()
+        if settings.grad_clip is not None:
+            torch.nn.utils.clip_grad_norm_(parameters, settings.grad_clip)
+        optimizer.step()
+
+    return torch.compile(update) if settings.compile else update
+
+
+def _collect(lanes: TrainingLanes, acting: Layers, settings: TrainSettings, eps: float, rng: np.random.Generator, log: TrainingLog):
+    """Step every lane `frames_per_batch / num_envs` times; the frames (time-major) and how many episodes ended."""
+    columns = {key: [] for key in ("observation", "action", "next_observation", "reward", "done", "terminated")}
+    ended = 0
+    for _ in range(settings.frames_per_batch // settings.num_envs):
+        observations = lanes.observations
+        actions = _choose(forward(acting, observations), lanes.pilot_actions, eps, settings.alpha, rng)
+        step = lanes.step(actions)
+        ended += log.add(step.done, step.returns, eps)
+        for key, value in zip(columns, (observations, actions, step.next_observations, step.rewards, step.done, step.terminated)):
+            columns[key].append(value)
+    c = {key: torch.from_numpy(np.concatenate(values)) for key, values in columns.items()}
+    frames = TensorDict(
+        {
+            "observation": c["observation"],
+            "action": c["action"],
+            "next": {
+                "observation": c["next_observation"],
+                "reward": c["reward"].float().unsqueeze(-1),
+                "done": c["done"].unsqueeze(-1),
+                "terminated": c["terminated"].unsqueeze(-1),
+            },
+        },
+        batch_size=[len(c["action"])],
+    )
+    return frames, ended
+
+
+def _choose(q: np.ndarray, pilot_actions: np.ndarray, eps: float, alpha: float | None, rng: np.random.Generator) -> np.ndarray:
+    """The executed actions: Q-value blending with the pilot's when α > 0 (no ε), else ε-greedy on the Q-values."""
+    if alpha:
+        return q_blend(q, pilot_actions, np.full(len(q), alpha))[0]
+    explore = rng.random(len(q)) < eps
+    return np.where(explore, rng.integers(0, N_ACTIONS, len(q)), q.argmax(axis=1))
+
+
+def _window_mean(returns: list[float], episode: int) -> float:
+    """The mean return of the 100 episodes up to `episode`; nan for none."""
+    return float(np.mean(returns[max(0, episode - WINDOW) : episode])) if episode else math.nan
+
+
+def _result(log: TrainingLog, stopped: str, best: tuple | None, last: StateDict) -> TrainResult:
+    reached = stopped == "criterion"
     if best is None:
         state_dict, weights, weights_episode = copy.deepcopy(last), "last", log.episodes
     else:
         state_dict, weights_episode = best
         weights = "criterion" if reached else "best mean100"
-    weights_mean100 = float(np.mean(log.returns[max(0, weights_episode - WINDOW) : weights_episode])) if weights_episode else math.nan
     return TrainResult(
         episodes=log.episodes,
         env_steps=log.env_steps,
         mean100=log.mean100,
         reached_criterion=reached,
+        stopped=stopped,
         returns=log.returns,
         wall_s=log.wall_s,
         state_dict=state_dict,
         weights=weights,
-        weights_mean100=weights_mean100,
+        weights_mean100=_window_mean(log.returns, weights_episode),
         weights_episode=weights_episode,
     )
 
 
-def _write_files(out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, command: str) -> None:
+def _write_files(
+    out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, pilot, command: str, resume
+) -> None:
     """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
     log_path = out.with_suffix(".csv")
     log.write_csv(log_path)
@@ -177,12 +256,17 @@ def _write_files(out: Path, result: TrainResult, log: TrainingLog, settings: Tra
         "final_mean100": _rounded(result.mean100),
         "target_mean100": settings.target_mean,
         "reached_criterion": result.reached_criterion,
+        "stopped": result.stopped,
         "weights": result.weights,
         "weights_episode": result.weights_episode,
         "weights_mean100": _rounded(result.weights_mean100),
         "wall_s": round(result.wall_s, 1),
         "observation": view,
-        "layers": layer_sizes(VIEW_SIZES[view]),
+        "layers": layer_sizes(observation_size(view), settings.hidden),
+        "env": {"flat": settings.flat},
+        "pilot": pilot,  # the pilot in the loop (Reddy's copilots), else null
+        "alpha": settings.alpha,  # the Q-value blending tolerance during training, else null
+        "resumed_from": None if resume is None else str(resume),
         "versions": {
             "torch": torch.__version__,
             "torchrl": torchrl.__version__,
@@ -207,13 +291,21 @@ def _this_command() -> str:
 
 
 def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
-    """Train as conf/train.yaml (composed by Hydra) says and write the files to `cfg.out`."""
+    """Train as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = TrainSettings.from_mapping(values)
-    copilot = values.get("copilot") or {}
-    view = check_trainable_view(copilot.get("observation", "paper"))
-    out = _checked_out(values.get("out"))
-    return train_copilot(settings, view=view, name=copilot.get("name", "paper"), out=out)
+    resume = values.get("resume")
+    if resume is not None and not isinstance(resume, str):
+        raise BlendbenchError(f"resume={resume!r} is not allowed: resume must be the path of a checkpoint written by blendbench-train")
+    return train_copilot(
+        settings,
+        view=values.get("observation", "paper"),
+        name=values.get("name", "paper"),
+        pilot=values.get("pilot"),
+        out=_checked_out(values.get("out")),
+        resume=resume,
+        save_training_state=True,
+    )
 
 
 def _checked_out(out) -> Path:

@@ -1,24 +1,57 @@
-"""The paper's copilot network: fully connected 32-64-32-16 ReLU, a linear output of 6 Q-values."""
+"""The DDQN agents' networks: fully connected ReLU layers, a linear output of 6 Q-values.
+
+The paper's copilot is 32-64-32-16 (the default); Reddy et al.'s copilots and
+pilot are 64-64 (baselines' `mlp([64, 64])`). Acting runs in numpy on the
+weights (`numpy_layers`, `forward`): about 10 µs at batch 1 against about 60 µs
+in torch (reference/perf-baselines.md, section 2).
+"""
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import torch
 from torch import nn
 
 from blendbench.envs.lunar_lander import N_ACTIONS
 
 HIDDEN = (32, 64, 32, 16)  # Singh & Heard 2023, Sec. III-B-1
 
-
-def layer_sizes(in_features: int) -> list[int]:
-    """Every layer's width, input and output included: [in_features, 32, 64, 32, 16, 6]."""
-    return [in_features, *HIDDEN, N_ACTIONS]
+Layers = list[tuple[np.ndarray, np.ndarray]]  # (W transposed, b) per layer: x @ W + b is the torch Linear
 
 
-def make_network(in_features: int) -> nn.Sequential:
+def layer_sizes(in_features: int, hidden: Sequence[int] = HIDDEN) -> list[int]:
+    """Every layer's width, input and output included: [in_features, *hidden, 6]."""
+    return [in_features, *hidden, N_ACTIONS]
+
+
+def make_network(in_features: int, hidden: Sequence[int] = HIDDEN) -> nn.Sequential:
     """The Q-network for an observation of `in_features` values (7 for the "paper" view)."""
-    sizes = layer_sizes(in_features)
+    sizes = layer_sizes(in_features, hidden)
     layers: list[nn.Module] = []
     for width_in, width_out in zip(sizes[:-2], sizes[1:-1]):
         layers += [nn.Linear(width_in, width_out), nn.ReLU()]
     layers.append(nn.Linear(sizes[-2], sizes[-1]))
     return nn.Sequential(*layers)
+
+
+def numpy_layers(state_dict: Mapping[str, torch.Tensor], dtype=None) -> Layers:
+    """The layers of a network's state_dict as numpy arrays.
+
+    With `dtype=None` they are views of the tensors (float32), so they follow the
+    training's in-place updates; with a dtype they are copies. Evaluation uses
+    float64, so that a row's Q-values do not depend on the batch it came in
+    (float32 BLAS results do, in the last bits).
+    """
+    indices = sorted({int(key.split(".")[0]) for key in state_dict})
+    layers = [(state_dict[f"{i}.weight"].detach().numpy().T, state_dict[f"{i}.bias"].detach().numpy()) for i in indices]
+    return layers if dtype is None else [(w.astype(dtype), b.astype(dtype)) for w, b in layers]
+
+
+def forward(layers: Layers, x: np.ndarray) -> np.ndarray:
+    """The Q-values of observations `x`, shape (N, d) -> (N, 6) (or (d,) -> (6,))."""
+    for weight, bias in layers[:-1]:
+        x = np.maximum(x @ weight + bias, 0.0)
+    weight, bias = layers[-1]
+    return x @ weight + bias

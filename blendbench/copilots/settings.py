@@ -14,17 +14,25 @@ from omegaconf import OmegaConf
 
 from blendbench.errors import BlendbenchError
 
-NOT_SETTINGS = ("defaults", "copilot", "out")  # the train.yaml keys that train_from_config reads itself
+# the train.yaml keys that train_from_config reads itself
+NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume")
+LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 
 # name -> (type, check, what is allowed)
 _RULES = {
     "seed": (int, lambda v: v >= 0, "an integer >= 0"),
+    "flat": (bool, lambda v: True, "true or false"),
     "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
     "max_episodes": (int, lambda v: v > 0, "a positive integer"),
-    "target_mean": (float, lambda v: True, "a number"),
+    "target_mean": (float, lambda v: True, "a number, or null for no criterion"),
+    "alpha": (float, lambda v: 0 <= v <= 1, "a number in [0, 1], or null"),
     "eps_init": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "eps_min": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "eps_decay": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
+    "eps_decay_steps": (int, lambda v: v > 0, "a positive integer, or null"),
+    "hidden": (list, lambda v: len(v) > 0 and all(type(n) is int and n > 0 for n in v), "a list of positive integers"),
+    "loss": (str, lambda v: v in LOSSES, f"one of {', '.join(LOSSES)}"),
+    "grad_clip": (float, lambda v: v > 0, "a positive number, or null"),
     "gamma": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
     "lr": (float, lambda v: v > 0, "a positive number"),
     "batch_size": (int, lambda v: v > 0, "a positive integer"),
@@ -34,8 +42,10 @@ _RULES = {
     "num_envs": (int, lambda v: v > 0, "a positive integer"),
     "frames_per_batch": (int, lambda v: v > 0, "a positive integer"),
     "updates_per_batch": (int, lambda v: v >= 0, "an integer >= 0"),
+    "compile": (bool, lambda v: True, "true or false"),
     "progress": (bool, lambda v: True, "true or false"),
 }
+NULLABLE = ("target_mean", "alpha", "eps_decay_steps", "grad_clip")  # null: no criterion, no blending, per-episode ε, no clipping
 
 
 @dataclasses.dataclass
@@ -43,12 +53,18 @@ class TrainSettings:
     """Seed, budget, stopping criterion, exploration and DDQN hyperparameters (see conf/train.yaml)."""
 
     seed: int
+    flat: bool
     max_env_steps: int
     max_episodes: int
-    target_mean: float
+    target_mean: float | None
+    alpha: float | None
     eps_init: float
     eps_min: float
     eps_decay: float
+    eps_decay_steps: int | None
+    hidden: list[int]
+    loss: str
+    grad_clip: float | None
     gamma: float
     lr: float
     batch_size: int
@@ -58,11 +74,13 @@ class TrainSettings:
     num_envs: int
     frames_per_batch: int
     updates_per_batch: int
+    compile: bool
     progress: bool
 
     def __post_init__(self):
         for name, (kind, ok, allowed) in _RULES.items():
-            setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
+            if getattr(self, name) is not None or name not in NULLABLE:
+                setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
         if self.eps_min > self.eps_init:
             raise BlendbenchError(f"eps_min={self.eps_min} is not allowed: it must be <= eps_init={self.eps_init}")
         if self.buffer_size < self.batch_size:
@@ -74,7 +92,7 @@ class TrainSettings:
 
     @classmethod
     def from_mapping(cls, values: Mapping) -> TrainSettings:
-        """Settings from a mapping with exactly the settings' keys (plus train.yaml's `out`, `copilot`, `defaults`)."""
+        """Settings from a mapping with exactly the settings' keys (plus train.yaml's NOT_SETTINGS)."""
         given = set(values) - set(NOT_SETTINGS)
         unknown, missing = given - set(_RULES), set(_RULES) - given
         if unknown:
@@ -85,7 +103,7 @@ class TrainSettings:
 
     @classmethod
     def defaults(cls) -> TrainSettings:
-        """The settings in the packaged conf/train.yaml."""
+        """The settings in the packaged conf/train.yaml: the paper copilot's."""
         cfg = OmegaConf.load(files("blendbench.conf").joinpath("train.yaml"))
         return cls.from_mapping(OmegaConf.to_container(cfg))
 

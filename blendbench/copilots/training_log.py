@@ -7,22 +7,22 @@ import math
 import time
 
 import numpy as np
-from tensordict import TensorDictBase
 
-from blendbench.copilots.checkpoint import atomic_write
+from blendbench.atomic import atomic_write
 
 WINDOW = 100  # the paper's criterion averages the last 100 episodes
 COLUMNS = ("episode", "env_steps", "return", "mean100", "epsilon", "wall_s")
 
 
 class TrainingLog:
-    """Episodes in the order they ended, read from the collector's time-major batches."""
+    """Episodes in the order they ended; `previous` continues a resumed run's log (`TrainingLog.state`)."""
 
-    def __init__(self):
-        self.returns: list[float] = []
-        self.rows: list[tuple] = []
-        self.env_steps = 0
-        self._start = time.perf_counter()
+    def __init__(self, previous: dict | None = None):
+        previous = previous or {"returns": [], "rows": [], "env_steps": 0, "wall_s": 0.0}
+        self.returns: list[float] = list(previous["returns"])
+        self.rows: list[tuple] = [tuple(row) for row in previous["rows"]]
+        self.env_steps = int(previous["env_steps"])
+        self._start = time.perf_counter() - float(previous["wall_s"])
 
     @property
     def episodes(self) -> int:
@@ -42,21 +42,23 @@ class TrainingLog:
     def wall_s(self) -> float:
         return time.perf_counter() - self._start
 
-    def add(self, batch: TensorDictBase, epsilon: float) -> int:
-        """Record the episodes that end in `batch` (flat, time-major, with RewardSum's `episode_reward`).
+    def add(self, done: np.ndarray, returns: list[float], epsilon: float) -> int:
+        """Record one lockstep step of all lanes: `done` (N,) flags the lanes whose episode ended, with `returns`.
 
-        Returns how many ended. An episode's `env_steps` counts the frames
-        collected up to and including its last one.
+        Lanes count as stepped in order, so an episode's `env_steps` counts the
+        frames up to and including its last one. Returns how many ended.
         """
-        ends = batch["next", "done"].reshape(-1)
-        returns = batch["next", "episode_reward"].reshape(-1)[ends].tolist()
-        end_steps = (self.env_steps + 1 + ends.nonzero().reshape(-1)).tolist()
+        end_steps = (self.env_steps + 1 + np.flatnonzero(done)).tolist()
         wall_s = self.wall_s
         for episode_return, steps in zip(returns, end_steps):
             self.returns.append(episode_return)
             self.rows.append((self.episodes, steps, round(episode_return, 2), round(self.mean100, 2), round(epsilon, 4), round(wall_s, 1)))
-        self.env_steps += batch.numel()
+        self.env_steps += len(done)
         return len(returns)
+
+    def state(self) -> dict:
+        """What a resumed run needs to continue this log."""
+        return {"returns": self.returns, "rows": self.rows, "env_steps": self.env_steps, "wall_s": self.wall_s}
 
     def write_csv(self, path) -> None:
         """Write one row per episode (COLUMNS), atomically."""

@@ -46,6 +46,21 @@ def check_episode_counts(episodes: int, last_n: int | None) -> None:
         raise BlendbenchError(f"last_n={last_n!r} is not allowed: it must be null or a whole number in 1..episodes ({episodes})")
 
 
+def _one_at_a_time(env: SharedLunarLander, pilot, copilot: QCopilot, seeds: list[int], on_episode) -> list[Episode]:
+    if pilot.needs_window:
+        pilot.attach(env, title=repr(env.arbitrator))
+    log = []
+    try:
+        for episode_seed in seeds:
+            log.append(run_episode(env, pilot, copilot, episode_seed))
+            if on_episode is not None:
+                on_episode(log[-1])
+    finally:
+        if pilot.needs_window:
+            pilot.close()
+    return log
+
+
 def evaluate_condition(
     env_config: Mapping[str, Any],
     pilot_config: Mapping[str, Any],
@@ -62,16 +77,19 @@ def evaluate_condition(
 
     `lanes` > 1 flies that many episodes in lockstep (`run_episodes_batched`, the
     same episodes, faster); `lanes=1` flies them one at a time through the
-    PettingZoo API. `on_episode` is called after every episode (a progress bar, a recorder).
+    PettingZoo API, as it always does for a pilot that needs a window (a person
+    at the keyboard). `on_episode` is called after every episode (a progress bar, a recorder).
     """
     check_episode_counts(episodes, last_n)
     if not isinstance(lanes, int) or lanes < 1:
         raise BlendbenchError(f"lanes={lanes!r} is not allowed: it must be a whole number >= 1")
+    pilot = make_pilot(pilot_config)
 
     def make_env() -> SharedLunarLander:
         return SharedLunarLander(
             make_arbitrator(arbitrator_config),
             copilot_obs=copilot.view,
+            render_mode="rgb_array" if pilot.needs_window else None,
             flat=env_config.get("flat", False),
             throttle=env_config.get("throttle", 0.75),
             max_steps=env_config.get("max_steps", 1000),
@@ -80,14 +98,10 @@ def evaluate_condition(
     seeds = episode_seeds(seed, episodes)
     env = make_env()
     start = time.perf_counter()
-    if lanes > 1:
+    if lanes > 1 and not pilot.needs_window:
         log = run_episodes_batched(make_env, lambda: make_pilot(pilot_config), copilot, seeds, lanes, on_episode)
     else:
-        pilot, log = make_pilot(pilot_config), []
-        for episode_seed in seeds:
-            log.append(run_episode(env, pilot, copilot, episode_seed))
-            if on_episode is not None:
-                on_episode(log[-1])
+        log = _one_at_a_time(env, pilot, copilot, seeds, on_episode)
     arbitrator = env.arbitrator
     scored = log[-last_n:] if last_n else log
     return ConditionResult(

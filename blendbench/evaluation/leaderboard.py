@@ -12,12 +12,12 @@ import csv
 import functools
 import os
 import subprocess
-import tempfile
 from pathlib import Path
 
 from filelock import FileLock
 
 import blendbench
+from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS
@@ -104,14 +104,11 @@ def upsert(path: str | os.PathLike, results: list[ConditionResult]) -> Path:
         rows = [r for r in rows if tuple(r.get(k, "") for k in KEY_COLUMNS) not in new_keys] + new_rows
         rows.sort(key=lambda r: tuple(r.get(k, "") for k in KEY_COLUMNS))
         extra = sorted({c for r in rows for c in r} - set(COLUMNS))
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w", newline="") as f:
-                writer = csv.DictWriter(f, fieldnames=list(COLUMNS) + extra, restval="")
-                writer.writeheader()
-                writer.writerows(rows)
-            os.replace(tmp, path)
-        except BaseException:
-            os.unlink(tmp)
-            raise
+
+        def write(f) -> None:
+            writer = csv.DictWriter(f, fieldnames=list(COLUMNS) + extra, restval="")
+            writer.writeheader()
+            writer.writerows(rows)
+
+        atomic_write(path, write, mode="w")
     return path

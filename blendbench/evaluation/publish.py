@@ -18,7 +18,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from blendbench.errors import BlendbenchError
+from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.evaluation.leaderboard import git_commit, read_leaderboard
 from blendbench.evaluation.plots import plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool
@@ -98,6 +98,7 @@ def render(board: Path, out_dir: Path) -> Path:
     return readme
 
 
+@one_line_errors("blendbench-publish")
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="blendbench-publish", description="Regenerate the published leaderboard, tables and plots.")
     parser.add_argument("--out", type=Path, default=Path("leaderboards"), help="folder of lunarlander.csv (default: leaderboards)")
@@ -108,13 +109,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--render-only", action="store_true", help="skip the sweep; render README.md and plots from the CSV")
     args = parser.parse_args(argv)
     board = args.out / "lunarlander.csv"
-    try:
-        if not args.render_only:
-            with tempfile.TemporaryDirectory(prefix="blendbench-publish-") as sweep_dir:
-                done = subprocess.run(sweep_command(board, args.episodes, args.seeds, args.pilots, args.jobs, Path(sweep_dir)))
-            if done.returncode != 0:
-                raise BlendbenchError(f"the sweep failed (exit status {done.returncode}); the leaderboard keeps every row written so far")
-        print(f"wrote {render(board, args.out)}")
-    except BlendbenchError as err:
-        print(f"blendbench-publish: error: {err}", file=sys.stderr)
-        sys.exit(2)
+    if not args.render_only:
+        with tempfile.TemporaryDirectory(prefix="blendbench-publish-") as sweep_dir:
+            done = subprocess.run(sweep_command(board, args.episodes, args.seeds, args.pilots, args.jobs, Path(sweep_dir)))
+        if done.returncode != 0:
+            raise BlendbenchError(f"the sweep failed (exit status {done.returncode}); the leaderboard keeps every row written so far")
+    print(f"wrote {render(board, args.out)}")

@@ -1,4 +1,4 @@
-"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor) and real ones."""
+"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; a trained one) and real ones."""
 
 from blendbench.pilots.base import Pilot, pilot_registry, register_pilot
 from blendbench.pilots.factory import make_pilot
@@ -7,12 +7,13 @@ from blendbench.pilots.noisy import NoisyPilot
 from blendbench.pilots.laggy import LaggyPilot
 from blendbench.pilots.noop import NoopPilot
 from blendbench.pilots.sensor import SensorPilot
+from blendbench.pilots.trained import TrainedPilot  # torch loads only when one is made
 from blendbench.pilots.keyboard import KeyboardPilot  # pygame, minari and torch load only when used
 from blendbench.pilots.recorded import RecordedPilot
 from blendbench.pilots.cloned import ClonedPilot
 
 __all__ = [
     "Pilot", "pilot_registry", "register_pilot", "make_pilot",
-    "OptimalPilot", "NoisyPilot", "LaggyPilot", "NoopPilot", "SensorPilot",
+    "OptimalPilot", "NoisyPilot", "LaggyPilot", "NoopPilot", "SensorPilot", "TrainedPilot",
     "KeyboardPilot", "RecordedPilot", "ClonedPilot",
 ]

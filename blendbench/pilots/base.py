@@ -7,29 +7,17 @@ from typing import ClassVar
 
 import numpy as np
 
-from blendbench.registry import Registry
+from blendbench.registry import Registered, Registry
 
 
-class Pilot(ABC):
+class Pilot(Registered, ABC):
     """Proposes one of the 6 actions each step from the pilot's 9-value observation (pad included).
 
-    Stochastic pilots draw only from `self.rng`, which `reset` seeds, so an episode
-    seed fixes every choice they make.
+    Stochastic pilots draw only from `self.rng`, which `reset(seed)` seeds at the
+    start of every episode, so an episode seed fixes every choice they make.
     """
 
-    name: ClassVar[str] = ""  # the registered name; a class that is not registered goes by its class name
-
-    def __init_subclass__(cls, **kwargs):
-        super().__init_subclass__(**kwargs)
-        if "name" not in cls.__dict__:
-            cls.name = cls.__name__
-
-    def __init__(self) -> None:
-        self.rng = np.random.default_rng()
-
-    def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
-        """Start an episode."""
-        self.rng = np.random.default_rng(seed)
+    needs_window: ClassVar[bool] = False  # True: a person flies it; call attach(env) first and close() after
 
     @abstractmethod
     def act(self, observation: np.ndarray) -> int:

@@ -30,6 +30,8 @@ class WindowClosed(BlendbenchError):
 class KeyboardPilot(Pilot):
     """A person at the keyboard; `scale` enlarges gymnasium's 600x400 picture."""
 
+    needs_window = True
+
     def __init__(self, fps: float = 50.0, scale: float = 1.0):
         super().__init__()
         if fps <= 0 or scale <= 0:

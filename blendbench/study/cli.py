@@ -11,39 +11,26 @@ A `BlendbenchError` is printed as one line (`blendbench-study: error: ...`), exi
 from __future__ import annotations
 
 import argparse
-import functools
 import sys
 from pathlib import Path
 
 import hydra
 from omegaconf import DictConfig
 
-from blendbench.errors import BlendbenchError
+from blendbench.errors import BlendbenchError, one_line_errors
 
 PROG = "blendbench-study"
 
 
-def _one_line_errors(task):
-    @functools.wraps(task)
-    def wrapped(*args, **kwargs):
-        try:
-            return task(*args, **kwargs)
-        except BlendbenchError as err:
-            print(f"{PROG}: error: {err}", file=sys.stderr)
-            sys.exit(2)
-
-    return wrapped
-
-
 @hydra.main(config_path="pkg://blendbench.conf", config_name="study", version_base="1.3")
-@_one_line_errors
+@one_line_errors(PROG)
 def _run(cfg: DictConfig) -> None:
     from blendbench.study.session import run_session
 
     run_session(cfg, Path(cfg.dir))
 
 
-@_one_line_errors
+@one_line_errors(PROG)
 def _check_participant(args: list[str]) -> None:
     """A missing or malformed participant id, on one line, before Hydra makes any folder for it."""
     from blendbench.study.protocol import participant_index
@@ -55,7 +42,7 @@ def _check_participant(args: list[str]) -> None:
         participant_index(participant)
 
 
-@_one_line_errors
+@one_line_errors(PROG)
 def _analyze(argv: list[str]) -> None:
     from blendbench.study.analysis import analyze_study, parse_channels
 
@@ -71,7 +58,7 @@ def _analyze(argv: list[str]) -> None:
     print(report)
 
 
-@_one_line_errors
+@one_line_errors(PROG)
 def _clone(argv: list[str]) -> None:
     from blendbench.study.cloning import train_clone
 
@@ -85,7 +72,7 @@ def _clone(argv: list[str]) -> None:
     print(f"{args.out}: {metadata['examples']} examples, held-out accuracy {metadata['held_out_accuracy']}")
 
 
-@_one_line_errors
+@one_line_errors(PROG)
 def _streams(argv: list[str]) -> None:
     import pylsl
 

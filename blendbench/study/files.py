@@ -3,25 +3,16 @@
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
+from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError
 
 
 def write_json_atomic(path: Path, data: Any) -> None:
-    """Create or replace `path` with `data` as JSON, all or nothing (a temp file, then `os.replace`)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(data, f, indent=2)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    """Create or replace `path` with `data` as JSON, all or nothing."""
+    atomic_write(path, lambda f: json.dump(data, f, indent=2), mode="w")
 
 
 def read_json(path: Path, what: str) -> Any:

@@ -1,0 +1,204 @@
+"""Training speed race: the paper's copilot trained by blendbench and by Stable-Baselines3's DQN.
+
+    python benchmarks/train_speed.py [--seeds 0 1 2] [--max-steps 400000]
+
+Both train on the same env (blendbench's flat variant, the lander's x hidden:
+7 values), with the same 32-64-32-16 ReLU network, 8 landers stepped in one
+process, the same seeds, until the paper's criterion (the last 100 training
+episodes average >= 180) or `--max-steps` env steps. Hyperparameters are
+conf/train.yaml's, mapped onto SB3 as closely as they go:
+
+| blendbench (conf/train.yaml) | SB3 DQN |
+|---|---|
+| Adam lr 1e-3, gamma 0.99, batch 128, buffer 50k, learning starts 1000 | the same |
+| 8 landers, 64 frames per batch, 16 updates per batch | DummyVecEnv x 8, train_freq=8 (64 frames), gradient_steps=16 |
+| hard target copy every 250 updates (= 1000 env steps) | target_update_interval=1000 (env steps) |
+| ε = max(0.01, 0.997^episodes), set per batch | the same rule, as SB3's exploration schedule, set per step |
+| no gradient clipping | max_grad_norm=inf |
+| **Double DQN, MSE loss** | **DQN, Huber loss** (SB3's DQN has no other) |
+
+Each run is a child process of this one, one at a time, blendbench then SB3 for
+each seed (interleaved, so machine drift hits both alike), on one thread. The
+wall clock covers building the model and training (not the imports). Writes
+medians over the seeds, and every run, to benchmarks/results/train_speed.json;
+the goal is blendbench's median wall clock <= 0.67x SB3's.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import platform  # noqa: E402
+import statistics  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from datetime import datetime, timezone  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+RESULTS = Path(__file__).parent / "results" / "train_speed.json"
+WINDOW, TARGET = 100, 180.0
+FRAMEWORKS = ("blendbench", "sb3")
+
+
+def run_blendbench(seed: int, max_steps: int) -> dict:
+    import torch
+
+    from blendbench.copilots.ddqn import train_copilot
+    from blendbench.copilots.settings import TrainSettings
+
+    torch.set_num_threads(1)
+    settings = TrainSettings.defaults().replace(seed=seed, max_env_steps=max_steps, progress=False)
+    start = time.perf_counter()
+    result = train_copilot(settings)
+    wall_s = time.perf_counter() - start
+    return _row(wall_s, result.env_steps, result.returns, result.reached_criterion)
+
+
+def run_sb3(seed: int, max_steps: int) -> dict:
+    import gymnasium as gym
+    import numpy as np
+    import torch
+    from stable_baselines3 import DQN
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from blendbench.copilots.settings import TrainSettings
+    from blendbench.envs.lunar_lander import BlendLunarLander
+    from blendbench.envs.observations import copilot_view, copilot_view_space
+
+    torch.set_num_threads(1)
+    s = TrainSettings.defaults()
+    num_envs = s.num_envs
+
+    class PaperView(gym.ObservationWrapper):
+        def __init__(self, env):
+            super().__init__(env)
+            self.observation_space = copilot_view_space("paper", env.observation_space)
+
+        def observation(self, obs):
+            return copilot_view("paper", obs, 0)
+
+    class Episodes(BaseCallback):
+        """Counts finished episodes (for ε), records their returns, stops at the criterion."""
+
+        def __init__(self):
+            super().__init__()
+            self.returns, self.running, self.reached = [], np.zeros(num_envs), False
+
+        def _on_step(self) -> bool:
+            self.running += self.locals["rewards"]
+            for i in np.flatnonzero(self.locals["dones"]):
+                self.returns.append(float(self.running[i]))
+                self.running[i] = 0.0
+            self.reached = len(self.returns) >= WINDOW and np.mean(self.returns[-WINDOW:]) >= TARGET
+            return not self.reached
+
+    start = time.perf_counter()
+    env = DummyVecEnv([lambda: PaperView(BlendLunarLander(flat=True))] * num_envs)
+    env.seed(seed)  # lander i gets seed + i
+    episodes = Episodes()
+    model = DQN(
+        "MlpPolicy",
+        env,
+        learning_rate=s.lr,
+        buffer_size=s.buffer_size,
+        learning_starts=s.learning_starts,
+        batch_size=s.batch_size,
+        gamma=s.gamma,
+        train_freq=s.frames_per_batch // num_envs,
+        gradient_steps=s.updates_per_batch,
+        target_update_interval=s.target_update_interval * s.frames_per_batch // s.updates_per_batch,
+        max_grad_norm=float("inf"),
+        policy_kwargs={"net_arch": list(s.hidden)},
+        seed=seed,
+        device="cpu",
+        verbose=0,
+    )
+    model.exploration_schedule = lambda _progress: max(s.eps_min, s.eps_init * s.eps_decay ** len(episodes.returns))
+    model.learn(total_timesteps=max_steps, callback=episodes)
+    wall_s = time.perf_counter() - start
+    return _row(wall_s, model.num_timesteps, episodes.returns, episodes.reached)
+
+
+def _row(wall_s: float, env_steps: int, returns: list[float], reached: bool) -> dict:
+    mean100 = sum(returns[-WINDOW:]) / len(returns[-WINDOW:]) if returns else None
+    return {
+        "wall_s": round(wall_s, 1),
+        "env_steps": env_steps,
+        "steps_per_s": round(env_steps / wall_s, 1),
+        "episodes": len(returns),
+        "final_mean100": None if mean100 is None else round(mean100, 1),
+        "reached_criterion": bool(reached),
+    }
+
+
+def child(framework: str, seed: int, max_steps: int) -> dict:
+    """Run one training in a child process of this one; its result row."""
+    command = [sys.executable, __file__, "--run", framework, "--seed", str(seed), "--max-steps", str(max_steps)]
+    out = subprocess.run(command, capture_output=True, text=True, check=True)
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def summary(rows: list[dict]) -> dict:
+    return {
+        "median_wall_s": statistics.median(r["wall_s"] for r in rows),
+        "median_env_steps": statistics.median(r["env_steps"] for r in rows),
+        "median_steps_per_s": statistics.median(r["steps_per_s"] for r in rows),
+        "median_episodes": statistics.median(r["episodes"] for r in rows),
+        "reached_criterion": sum(r["reached_criterion"] for r in rows),
+        "runs": rows,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--max-steps", type=int, default=400_000, help="env-step cap per run")
+    parser.add_argument("--run", choices=FRAMEWORKS, help=argparse.SUPPRESS)  # a child: one run, its row on stdout
+    parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.run:
+        run = run_blendbench if args.run == "blendbench" else run_sb3
+        print(json.dumps({"seed": args.seed, **run(args.seed, args.max_steps)}))
+        return
+
+    rows = {framework: [] for framework in FRAMEWORKS}
+    for seed in args.seeds:
+        for framework in FRAMEWORKS:
+            rows[framework].append(child(framework, seed, args.max_steps))
+            print(f"{framework} seed {seed}: {rows[framework][-1]}", flush=True)
+    results = {framework: summary(r) for framework, r in rows.items()}
+    ratio = results["blendbench"]["median_wall_s"] / results["sb3"]["median_wall_s"]
+    report = {
+        "what": "wall clock to the paper's criterion (last-100 mean >= 180) or the step cap, flat variant, paper view, 32-64-32-16",
+        "seeds": args.seeds,
+        "max_steps": args.max_steps,
+        "ratio_blendbench_to_sb3_median_wall_s": round(ratio, 3),
+        "goal": "ratio <= 0.67",
+        **results,
+        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "threads": 1},
+        "versions": _versions(),
+        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+    }
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(report, indent=2) + "\n")
+    print(f"blendbench {results['blendbench']['median_wall_s']} s, SB3 {results['sb3']['median_wall_s']} s (medians): ratio {ratio:.2f}")
+
+
+def _versions() -> dict:
+    import stable_baselines3
+    import torch
+    import torchrl
+
+    import blendbench
+
+    return {"blendbench": blendbench.__version__, "stable-baselines3": stable_baselines3.__version__, "torch": torch.__version__, "torchrl": torchrl.__version__}
+
+
+if __name__ == "__main__":
+    main()

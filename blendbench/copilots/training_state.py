@@ -1,0 +1,65 @@
+"""Resuming training: the state file beside a checkpoint, `<name>.state.pt`.
+
+`blendbench-train ... resume=<checkpoint>.pt` continues the run that wrote it.
+
+Restored: the online and target network weights, Adam's state, the training log
+(episodes, returns, env steps, wall time), hence the running 100-episode mean
+and ε (a function of the episodes or env steps), and the best weights so far.
+Not restored: the replay buffer (it refills; updates wait for `learning_starts`
+transitions again), the episodes in flight (the landers start new ones, reset
+with `seed + env_steps + i`), the random streams (new ones from the seed and the
+env steps) and the target-copy phase (the next copy comes
+`target_update_interval` updates after the restart). So a resumed run is a
+faithful continuation, not a bit-identical one.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+from torch import nn
+
+from blendbench.copilots.checkpoint import atomic_write
+from blendbench.copilots.training_log import TrainingLog
+from blendbench.errors import BlendbenchError
+
+
+def state_path(checkpoint: str | Path) -> Path:
+    """The state file of a checkpoint: `x.pt` -> `x.state.pt`."""
+    return Path(checkpoint).with_suffix(".state.pt")
+
+
+def save_state(checkpoint: Path, layers: list[int], loss: nn.Module, optimizer, log: TrainingLog, best: tuple | None) -> None:
+    """Write everything `load_state` gives back, atomically."""
+    state = {
+        "layers": layers,
+        "loss": loss.state_dict(),  # DQNLoss's online and target network parameters
+        "optimizer": optimizer.state_dict(),
+        "log": log.state(),
+        "best": None if best is None else {"state_dict": best[0], "episode": best[1]},
+    }
+    atomic_write(state_path(checkpoint), lambda f: torch.save(state, f))
+
+
+def load_state(checkpoint: str | Path, layers: list[int]) -> dict:
+    """The state saved beside `checkpoint`, checked to be for a network of `layers`; else a one-line error."""
+    path = state_path(checkpoint)
+    if not path.is_file():
+        raise BlendbenchError(f"resume={checkpoint}: its training state {path} is not there (blendbench-train writes it beside the checkpoint)")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # any failure to unpickle means the file is not a training state
+        raise BlendbenchError(f"resume={checkpoint}: its training state {path} is unreadable ({type(err).__name__})") from None
+    if not isinstance(state, dict) or state.get("layers") != layers:
+        found = state.get("layers") if isinstance(state, dict) else None
+        raise BlendbenchError(f"resume={checkpoint} trained a network with layers {found}: this run's are {layers} (same agent and observation needed)")
+    return state
+
+
+def restore(state: dict, loss: nn.Module, optimizer) -> tuple[TrainingLog, tuple | None]:
+    """Load the weights and Adam's state; return the continued log and the best weights so far."""
+    loss.load_state_dict(state["loss"])
+    optimizer.load_state_dict(state["optimizer"])
+    best = state["best"]
+    return TrainingLog(state["log"]), None if best is None else (best["state_dict"], best["episode"])

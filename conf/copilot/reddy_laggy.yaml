@@ -1,0 +1,5 @@
+# Reddy et al.'s copilot trained with the laggy pilot in the loop (blendbench-train agent=reddy_laggy, docs/reddy.md).
+#   blendbench copilot=reddy_laggy pilot=laggy +arbitrator=qblend alpha=...
+name: reddy_laggy
+observation: reddy    # the 9 values with the pad's x set to 0, then a one-hot of the pilot's action (15 values)
+checkpoint: null      # null: the shipped blendbench/assets/reddy_laggy_copilot.pt; else a path
