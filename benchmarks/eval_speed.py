@@ -6,9 +6,11 @@ Measures, in one process pinned to one core, interleaved repetition by repetitio
   (a) gymnasium's LunarLander-v3 with random actions (the floor: Box2D's own cost),
   (b) blendbench evaluating abeta beta=0.5 with the laggy pilot and the shipped DDQN
       copilot, one episode at a time (`run_episode`, through the PettingZoo API),
-  (c) the same episodes batched (`run_episodes_batched`).
+  (c) the same episodes batched (`run_episodes_batched`),
+  (d) for reference, blendbench's lander alone (`BlendLunarLander`) with random actions:
+      the ceiling of (c), gymnasium's continuous-mode step plus the paper's reward.
 Reports env steps/s (resets included), medians over the repetitions, and the ratios
-(b)/(a) and (c)/(a); the goal is (c) >= 0.7 (a). Writes benchmarks/results/eval_speed.json
+to (a); the goal is (c) >= 0.7 (a). Writes benchmarks/results/eval_speed.json
 and prints the ratios on its last line.
 """
 
@@ -28,6 +30,7 @@ import numpy as np  # noqa: E402
 
 from blendbench.arbitrators import make_arbitrator  # noqa: E402
 from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.envs.lunar_lander import BlendLunarLander  # noqa: E402
 from blendbench.envs.shared_control import SharedLunarLander  # noqa: E402
 from blendbench.evaluation.batched import run_episodes_batched  # noqa: E402
 from blendbench.evaluation.episode import run_episode  # noqa: E402
@@ -46,6 +49,18 @@ def bare_gymnasium(steps: int, seed: int) -> float:
     start = time.perf_counter()
     for _ in range(steps):
         _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+        if terminated or truncated:
+            env.reset()
+    return steps / (time.perf_counter() - start)
+
+
+def lander_alone(steps: int, seed: int) -> float:
+    env = BlendLunarLander()
+    env.reset(seed=seed)
+    actions = np.random.default_rng(seed).integers(0, 6, steps).tolist()
+    start = time.perf_counter()
+    for action in actions:
+        _, _, terminated, truncated, _ = env.step(action)
         if terminated or truncated:
             env.reset()
     return steps / (time.perf_counter() - start)
@@ -75,20 +90,22 @@ def main() -> None:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     copilot = Copilot.load(None)
     seeds = episode_seeds(0, args.episodes)
-    rates = {"a_gymnasium": [], "b_one_at_a_time": [], "c_batched": []}
+    rates = {"a_gymnasium": [], "b_one_at_a_time": [], "c_batched": [], "d_lander_alone": []}
     for rep in range(args.reps):
         rates["a_gymnasium"].append(bare_gymnasium(args.gym_steps, rep))
         b, single = one_at_a_time(copilot, seeds)
         c, batch = batched(copilot, seeds, args.lanes)
         rates["b_one_at_a_time"].append(b)
         rates["c_batched"].append(c)
+        rates["d_lander_alone"].append(lander_alone(args.gym_steps, rep))
         assert all(np.array_equal(x.executed_actions, y.executed_actions) for x, y in zip(single, batch)), "batched != one at a time"
-        print(f"rep {rep}: a {rates['a_gymnasium'][-1]:.0f}  b {b:.0f}  c {c:.0f} steps/s", flush=True)
+        print(f"rep {rep}: " + "  ".join(f"{k[0]} {v[-1]:.0f}" for k, v in rates.items()) + " steps/s", flush=True)
     medians = {k: statistics.median(v) for k, v in rates.items()}
     ratios = {
         "b_over_a": medians["b_one_at_a_time"] / medians["a_gymnasium"],
         "c_over_a": medians["c_batched"] / medians["a_gymnasium"],
         "c_over_b": medians["c_batched"] / medians["b_one_at_a_time"],
+        "d_over_a": medians["d_lander_alone"] / medians["a_gymnasium"],
     }
     result = {
         "what": "env steps/s, resets included; medians of interleaved repetitions on one core",

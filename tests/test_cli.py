@@ -1,6 +1,7 @@
 """The `blendbench` command line, run for real in a subprocess."""
 
 import csv
+import os
 import zipfile
 import subprocess
 import sys
@@ -92,7 +93,8 @@ def test_corrupt_checkpoint_is_one_line(tmp_path):
     assert not (tmp_path / "leaderboards").exists()
 
 
-def test_the_wheel_ships_the_configs_and_the_copilot(tmp_path):
+def test_the_installed_wheel_works_in_any_directory(tmp_path):
+    """`pip install .` (not editable): the configs and the copilot travel inside the wheel."""
     subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w", str(tmp_path), str(REPO)], check=True, capture_output=True)
     [wheel] = tmp_path.glob("blendbench-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
@@ -100,6 +102,17 @@ def test_the_wheel_ships_the_configs_and_the_copilot(tmp_path):
                      "blendbench/conf/copilot/paper.yaml", "blendbench/conf/train.yaml", "blendbench/assets/paper_copilot.pt",
                      "blendbench/assets/paper_copilot.json"]:
         assert required in names, required
+    site = tmp_path / "site"
+    subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(site), str(wheel)], check=True, capture_output=True)
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    program = ("import sys, blendbench; assert blendbench.__file__.startswith(sys.argv[1]), blendbench.__file__; "
+               "sys.argv = ['blendbench', '+arbitrator=abeta', 'episodes=1', 'progress=false']; "
+               "from blendbench.cli import evaluate; evaluate()")
+    out = subprocess.run([sys.executable, "-c", program, str(site)], cwd=elsewhere, capture_output=True, text=True,
+                         env={**os.environ, "PYTHONPATH": str(site)}, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "abeta beta=0.5" in out.stdout and (elsewhere / "leaderboards" / "lunarlander.csv").exists()
 
 
 def test_keyboard_pilot_flies_from_the_main_command_in_a_headless_window(tmp_path):
