@@ -7,8 +7,9 @@ Measures, in one process pinned to one core, interleaved repetition by repetitio
   (b) blendbench evaluating abeta beta=0.5 with the laggy pilot and the shipped DDQN
       copilot, one episode at a time (`run_episode`, through the PettingZoo API),
   (c) the same episodes batched (`run_episodes_batched`),
-  (d) for reference, blendbench's lander alone (`BlendLunarLander`) with random actions:
-      the ceiling of (c), gymnasium's continuous-mode step plus the paper's reward.
+  (d) for reference, blendbench's lander alone (`BlendLunarLander`) replaying (c)'s executed
+      actions on the same seeds: the ceiling of (c), the env's own cost on those very trajectories
+      (gymnasium's continuous-mode step plus the paper's reward), with no pilot, copilot or arbitrator.
 Reports env steps/s (resets included), medians over the repetitions, and the ratios
 to (a); the goal is (c) >= 0.7 (a). Writes benchmarks/results/eval_speed.json
 and prints the ratios on its last line.
@@ -54,16 +55,15 @@ def bare_gymnasium(steps: int, seed: int) -> float:
     return steps / (time.perf_counter() - start)
 
 
-def lander_alone(steps: int, seed: int) -> float:
+def lander_alone(episodes) -> float:
     env = BlendLunarLander()
-    env.reset(seed=seed)
-    actions = np.random.default_rng(seed).integers(0, 6, steps).tolist()
+    replays = [(e.seed, e.executed_actions.tolist()) for e in episodes]
     start = time.perf_counter()
-    for action in actions:
-        _, _, terminated, truncated, _ = env.step(action)
-        if terminated or truncated:
-            env.reset()
-    return steps / (time.perf_counter() - start)
+    for seed, actions in replays:
+        env.reset(seed=seed)
+        for action in actions:
+            env.step(action)
+    return sum(len(a) for _, a in replays) / (time.perf_counter() - start)
 
 
 def one_at_a_time(copilot, seeds) -> tuple[float, list]:
@@ -97,7 +97,7 @@ def main() -> None:
         c, batch = batched(copilot, seeds, args.lanes)
         rates["b_one_at_a_time"].append(b)
         rates["c_batched"].append(c)
-        rates["d_lander_alone"].append(lander_alone(args.gym_steps, rep))
+        rates["d_lander_alone"].append(lander_alone(batch))
         assert all(np.array_equal(x.executed_actions, y.executed_actions) for x, y in zip(single, batch)), "batched != one at a time"
         print(f"rep {rep}: " + "  ".join(f"{k[0]} {v[-1]:.0f}" for k, v in rates.items()) + " steps/s", flush=True)
     medians = {k: statistics.median(v) for k, v in rates.items()}
