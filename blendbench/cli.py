@@ -30,7 +30,7 @@ def _store_entry_point_arbitrators() -> None:
 
 @one_line_errors("blendbench")
 def _check_choices(args: list[str]) -> None:
-    """Name an unknown arbitrator, pilot, copilot or env on one line, before Hydra composes.
+    """Name an unknown choice of a config group (`CHOICE_GROUPS`) on one line, before Hydra composes.
 
     Runs that add config folders of their own (--config-dir, hydra.searchpath)
     are left to Hydra's own check, which knows those folders.
@@ -62,7 +62,7 @@ def _check_choices(args: list[str]) -> None:
 
 def _in_launch_dir(path: str) -> Path:
     """`path` relative to where the command was run (also inside multirun jobs)."""
-    return Path(hydra.utils.get_original_cwd(), path) if not Path(path).is_absolute() else Path(path)
+    return Path(hydra.utils.get_original_cwd()) / path  # an absolute `path` stays as it is
 
 
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")
