@@ -1,6 +1,6 @@
 """Training speed race: the paper's copilot trained by blendbench and by Stable-Baselines3's DQN.
 
-    python benchmarks/train_speed.py [--seeds 0 1 2] [--max-steps 400000]
+    python benchmarks/train_speed.py [--seeds 0 1 2] [--max-steps 400000] [--loss l2|smooth_l1]
 
 Both train on the same env (blendbench's flat variant, the lander's x hidden:
 7 values), with the same 32-64-32-16 ReLU network, 8 landers stepped in one
@@ -16,6 +16,9 @@ conf/train.yaml's, mapped onto SB3 as closely as they go:
 | ε = max(0.01, 0.997^episodes), set per batch | the same rule, as SB3's exploration schedule, set per step |
 | no gradient clipping | max_grad_norm=inf |
 | **Double DQN, MSE loss** | **DQN, Huber loss** (SB3's DQN has no other) |
+
+`--loss smooth_l1` gives blendbench SB3's Huber loss instead of the paper's MSE (results in
+train_speed_smooth_l1.json); Double DQN stays (blendbench's trainer has no plain DQN).
 
 Each run is a child process of this one, one at a time, blendbench then SB3 for
 each seed (interleaved, so machine drift hits both alike), on one thread. The
@@ -45,21 +48,21 @@ WINDOW, TARGET = 100, 180.0
 FRAMEWORKS = ("blendbench", "sb3")
 
 
-def run_blendbench(seed: int, max_steps: int) -> dict:
+def run_blendbench(seed: int, max_steps: int, loss: str) -> dict:
     import torch
 
     from blendbench.copilots.ddqn import train_copilot
     from blendbench.copilots.settings import TrainSettings
 
     torch.set_num_threads(1)
-    settings = TrainSettings.defaults().replace(seed=seed, max_env_steps=max_steps, progress=False)
+    settings = TrainSettings.defaults().replace(seed=seed, max_env_steps=max_steps, loss=loss, compile=True, progress=False)
     start = time.perf_counter()
     result = train_copilot(settings)
     wall_s = time.perf_counter() - start
     return _row(wall_s, result.env_steps, result.returns, result.reached_criterion)
 
 
-def run_sb3(seed: int, max_steps: int) -> dict:
+def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
     import gymnasium as gym
     import numpy as np
     import torch
@@ -137,9 +140,9 @@ def _row(wall_s: float, env_steps: int, returns: list[float], reached: bool) -> 
     }
 
 
-def child(framework: str, seed: int, max_steps: int) -> dict:
+def child(framework: str, seed: int, max_steps: int, loss: str) -> dict:
     """Run one training in a child process of this one; its result row."""
-    command = [sys.executable, __file__, "--run", framework, "--seed", str(seed), "--max-steps", str(max_steps)]
+    command = [sys.executable, __file__, "--run", framework, "--seed", str(seed), "--max-steps", str(max_steps), "--loss", loss]
     out = subprocess.run(command, capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
@@ -159,35 +162,46 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--max-steps", type=int, default=400_000, help="env-step cap per run")
+    parser.add_argument("--loss", choices=("l2", "smooth_l1"), default="l2",
+                        help="blendbench's loss: l2 (MSE, the paper's) or smooth_l1 (Huber, SB3's); other results file")
     parser.add_argument("--run", choices=FRAMEWORKS, help=argparse.SUPPRESS)  # a child: one run, its row on stdout
     parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.run:
         run = run_blendbench if args.run == "blendbench" else run_sb3
-        print(json.dumps({"seed": args.seed, **run(args.seed, args.max_steps)}))
+        print(json.dumps({"seed": args.seed, **run(args.seed, args.max_steps, args.loss)}))
         return
 
     rows = {framework: [] for framework in FRAMEWORKS}
     for seed in args.seeds:
         for framework in FRAMEWORKS:
-            rows[framework].append(child(framework, seed, args.max_steps))
+            rows[framework].append(child(framework, seed, args.max_steps, args.loss))
             print(f"{framework} seed {seed}: {rows[framework][-1]}", flush=True)
-    results = {framework: summary(r) for framework, r in rows.items()}
-    ratio = results["blendbench"]["median_wall_s"] / results["sb3"]["median_wall_s"]
+            write_report(rows, args)  # after every run, so that a cut-short race keeps what it measured
+
+
+def write_report(rows: dict, args) -> None:
+    results = {framework: summary(r) for framework, r in rows.items() if r}
+    ratio = results["blendbench"]["median_wall_s"] / results["sb3"]["median_wall_s"] if len(results) == 2 else None
     report = {
         "what": "wall clock to the paper's criterion (last-100 mean >= 180) or the step cap, flat variant, paper view, 32-64-32-16",
         "seeds": args.seeds,
         "max_steps": args.max_steps,
-        "ratio_blendbench_to_sb3_median_wall_s": round(ratio, 3),
+        "blendbench_loss": args.loss,
+        "complete": all(len(r) == len(args.seeds) for r in rows.values()),
+        "ratio_blendbench_to_sb3_median_wall_s": None if ratio is None else round(ratio, 3),
         "goal": "ratio <= 0.67",
         **results,
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "threads": 1},
         "versions": _versions(),
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(json.dumps(report, indent=2) + "\n")
-    print(f"blendbench {results['blendbench']['median_wall_s']} s, SB3 {results['sb3']['median_wall_s']} s (medians): ratio {ratio:.2f}")
+    path = RESULTS if args.loss == "l2" else RESULTS.with_name(f"train_speed_{args.loss}.json")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(report, indent=2) + "\n")
+    if ratio is not None:
+        walls = {framework: results[framework]["median_wall_s"] for framework in FRAMEWORKS}
+        print(f"medians: blendbench {walls['blendbench']} s, SB3 {walls['sb3']} s, ratio {ratio:.2f}", flush=True)
 
 
 def _versions() -> dict:
@@ -197,7 +211,8 @@ def _versions() -> dict:
 
     import blendbench
 
-    return {"blendbench": blendbench.__version__, "stable-baselines3": stable_baselines3.__version__, "torch": torch.__version__, "torchrl": torchrl.__version__}
+    modules = {"blendbench": blendbench, "stable-baselines3": stable_baselines3, "torch": torch, "torchrl": torchrl}
+    return {name: module.__version__ for name, module in modules.items()}
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ observation: ${copilot.observation}      # what it sees: paper (7 values), reddy
 out: blendbench/assets/${name}_copilot.pt  # the checkpoint; its .json metadata, .csv log and .state.pt go beside it; relative to where the command runs
 resume: null                             # a checkpoint written by blendbench-train: continue that run (docs/copilot.md, "Resuming")
 progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
+keep: best                               # the weights a run that misses the criterion keeps: best (the best 100-episode mean's) or last
 compile: false                           # torch.compile the update (about 2x faster updates, but 10-40 s to compile)
 
 # What it flies and with whom.

@@ -52,6 +52,9 @@ from blendbench.envs.lunar_lander import N_ACTIONS
 from blendbench.errors import BlendbenchError
 
 
+WARMUP_CALLS = 3  # compiled calls before dynamo's guards are skipped: the 2nd recompiles once (DQNLoss sets its keys lazily)
+
+
 @dataclasses.dataclass
 class TrainResult:
     """What a training run did, and the weights it kept."""
@@ -63,7 +66,7 @@ class TrainResult:
     stopped: str  # criterion, max_env_steps, max_episodes or interrupted
     returns: list[float]
     wall_s: float
-    state_dict: StateDict  # at the criterion; else the best 100-episode mean; else (under 100 episodes) the last
+    state_dict: StateDict  # at the criterion; else the best 100-episode mean (keep=best); else the last
     weights: str  # which of those three `state_dict` is
     weights_mean100: float
     weights_episode: int
@@ -119,7 +122,7 @@ def train_copilot(
     loss.make_value_estimator(gamma=settings.gamma)
     target_update = HardUpdate(loss, value_network_update_interval=settings.target_update_interval)
     optimizer = torch.optim.Adam(loss.parameters(), lr=settings.lr, fused=True)
-    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(settings.buffer_size), batch_size=settings.batch_size)
+    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(settings.buffer_size))
     update = _make_update(loss, optimizer, settings)
     learning_starts = max(settings.learning_starts, settings.batch_size)
     acting = numpy_layers(network.state_dict())  # views of the weights: they follow every optimizer step
@@ -139,43 +142,72 @@ def train_copilot(
             # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
             if log.full_window and log.mean100 > best_mean100:
                 best_mean100, best = log.mean100, (copy.deepcopy(network.state_dict()), log.episodes)
-                if settings.target_mean is not None and best_mean100 >= settings.target_mean:
-                    stopped = "criterion"
-            if stopped is None and log.episodes >= settings.max_episodes:
-                stopped = "max_episodes"
-            if stopped is None and log.env_steps >= settings.max_env_steps:
-                stopped = "max_env_steps"
+            stopped = _stop_reason(settings, log, best_mean100)
 
-            if stopped is None and len(buffer) >= learning_starts:
-                for _ in range(settings.updates_per_batch):
-                    update(buffer.sample())
+            if stopped is None and len(buffer) >= learning_starts and settings.updates_per_batch:
+                # the batch's minibatches in one draw: uniform with replacement, as separate draws would be, ~4x cheaper
+                for minibatch in buffer.sample(settings.updates_per_batch * settings.batch_size).split(settings.batch_size):
+                    update(minibatch)
                     target_update.step()
     except KeyboardInterrupt:
         stopped = "interrupted"
     bar.close()
 
-    result = _result(log, stopped, best, network.state_dict())
+    result = _result(log, stopped, None if settings.keep == "last" and stopped != "criterion" else best, network.state_dict())
     if out is not None:
-        out = Path(out)
-        _write_files(out, result, log, settings, view, name, pilot, command or _this_command(), resume)
+        out, earlier = Path(out), state.get("commands", []) if state else []
+        _write_files(out, result, log, settings, view, name, pilot, command or _this_command(), resume, earlier)
         if save_training_state:
-            save_state(out, layers, loss, optimizer, log, best)
+            save_state(out, layers, loss, optimizer, log, best, [*earlier, command or _this_command()])
     return result
 
 
+def _stop_reason(settings: TrainSettings, log: TrainingLog, best_mean100: float) -> str | None:
+    """Why training stops after this batch: the criterion, a cap, or not (None)."""
+    if settings.target_mean is not None and best_mean100 >= settings.target_mean:
+        return "criterion"
+    if log.episodes >= settings.max_episodes:
+        return "max_episodes"
+    if log.env_steps >= settings.max_env_steps:
+        return "max_env_steps"
+    return None
+
+
 def _make_update(loss: DQNLoss, optimizer: torch.optim.Optimizer, settings: TrainSettings):
-    """One gradient step on a sampled batch: the loss, backward, optional norm clipping, Adam."""
+    """One gradient step on a sampled batch: the loss and its gradient (compiled with `compile`), optional norm clipping, Adam."""
     parameters = list(loss.parameters())
 
+    def backward(batch: TensorDict) -> None:
+        loss(batch)["loss"].backward()
+
+    if settings.compile:
+        backward = _compiled(backward)
+
     def update(batch: TensorDict) -> None:
-        loss_value = loss(batch)["loss"]
         optimizer.zero_grad()
-        loss_value.backward()
+        backward(batch)
         if settings.grad_clip is not None:
             torch.nn.utils.clip_grad_norm_(parameters, settings.grad_clip)
         optimizer.step()
 
-    return torch.compile(update) if settings.compile else update
+    return update
+
+
+def _compiled(backward):
+    """`torch.compile(backward)`, skipping dynamo's guard checks once warm (~20% of an update).
+
+    Safe here: every minibatch has the same keys, shapes and dtypes, so no call
+    after the first few could need another graph.
+    """
+    compiled, calls = torch.compile(backward), 0
+
+    def call(batch: TensorDict) -> None:
+        nonlocal calls
+        with torch.compiler.set_stance(skip_guard_eval_unsafe=calls >= WARMUP_CALLS):
+            compiled(batch)
+        calls += 1
+
+    return call
 
 
 def _collect(lanes: TrainingLanes, acting: Layers, settings: TrainSettings, eps: float, rng: np.random.Generator, log: TrainingLog):
@@ -242,7 +274,7 @@ def _result(log: TrainingLog, stopped: str, best: tuple | None, last: StateDict)
 
 
 def _write_files(
-    out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, pilot, command: str, resume
+    out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, pilot, command: str, resume, earlier
 ) -> None:
     """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
     log_path = out.with_suffix(".csv")
@@ -267,6 +299,7 @@ def _write_files(
         "pilot": pilot,  # the pilot in the loop (Reddy's copilots), else null
         "alpha": settings.alpha,  # the Q-value blending tolerance during training, else null
         "resumed_from": None if resume is None else str(resume),
+        "earlier_commands": earlier,  # the commands of the run this one resumed, oldest first
         "versions": {
             "torch": torch.__version__,
             "torchrl": torchrl.__version__,

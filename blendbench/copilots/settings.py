@@ -17,6 +17,7 @@ from blendbench.errors import BlendbenchError
 # the train.yaml keys that train_from_config reads itself
 NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
+KEEP = ("best", "last")  # the weights a run that misses the criterion keeps: the best 100-episode mean's, or the last
 
 # name -> (type, check, what is allowed)
 _RULES = {
@@ -42,6 +43,7 @@ _RULES = {
     "num_envs": (int, lambda v: v > 0, "a positive integer"),
     "frames_per_batch": (int, lambda v: v > 0, "a positive integer"),
     "updates_per_batch": (int, lambda v: v >= 0, "an integer >= 0"),
+    "keep": (str, lambda v: v in KEEP, f"one of {', '.join(KEEP)}"),
     "compile": (bool, lambda v: True, "true or false"),
     "progress": (bool, lambda v: True, "true or false"),
 }
@@ -74,6 +76,7 @@ class TrainSettings:
     num_envs: int
     frames_per_batch: int
     updates_per_batch: int
+    keep: str
     compile: bool
     progress: bool
 

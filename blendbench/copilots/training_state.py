@@ -20,7 +20,7 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from blendbench.copilots.checkpoint import atomic_write
+from blendbench.atomic import atomic_write
 from blendbench.copilots.training_log import TrainingLog
 from blendbench.errors import BlendbenchError
 
@@ -30,10 +30,13 @@ def state_path(checkpoint: str | Path) -> Path:
     return Path(checkpoint).with_suffix(".state.pt")
 
 
-def save_state(checkpoint: Path, layers: list[int], loss: nn.Module, optimizer, log: TrainingLog, best: tuple | None) -> None:
-    """Write everything `load_state` gives back, atomically."""
+def save_state(
+    checkpoint: Path, layers: list[int], loss: nn.Module, optimizer, log: TrainingLog, best: tuple | None, commands: list[str]
+) -> None:
+    """Write everything `load_state` gives back, atomically; `commands`: every command of the run so far."""
     state = {
         "layers": layers,
+        "commands": commands,
         "loss": loss.state_dict(),  # DQNLoss's online and target network parameters
         "optimizer": optimizer.state_dict(),
         "log": log.state(),
@@ -53,7 +56,9 @@ def load_state(checkpoint: str | Path, layers: list[int]) -> dict:
         raise BlendbenchError(f"resume={checkpoint}: its training state {path} is unreadable ({type(err).__name__})") from None
     if not isinstance(state, dict) or state.get("layers") != layers:
         found = state.get("layers") if isinstance(state, dict) else None
-        raise BlendbenchError(f"resume={checkpoint} trained a network with layers {found}: this run's are {layers} (same agent and observation needed)")
+        raise BlendbenchError(
+            f"resume={checkpoint} trained a network with layers {found}: this run's are {layers} (same agent and observation needed)"
+        )
     return state
 
 

@@ -1,6 +1,6 @@
 # @package _global_
-# Reddy et al.'s DDQN recipe (reference/reddy-and-peers.md, sections 3-4), shared by the reddy_<pilot> agents
-# and the trained pilot. Only what differs from conf/train.yaml (the paper copilot's) is set here.
+# Reddy et al.'s DDQN recipe (reference/reddy-and-peers.md, sections 3-4), shared by the reddy_<pilot> agents.
+# Only what differs from conf/train.yaml (the paper copilot's) is set here.
 flat: false                  # the real env: random terrain and pad, Equation 2 reward
 target_mean: null            # no criterion: train for the budget, keep the best 100-episode mean
 hidden: [64, 64]             # [reddy] baselines mlp([64, 64])
@@ -11,5 +11,5 @@ target_update_interval: 1500 # [reddy] target copy every 1500 steps (= updates, 
 updates_per_batch: 64        # [reddy] one update per env step (Reddy ran them at episode ends; here between batches of 64 frames)
 eps_init: 1.0                # [reddy] ε-greedy only when alpha is 0 or null: linear 1 -> 0.02
 eps_min: 0.02                # [reddy]
-eps_decay_steps: 15000       # [reddy] over the first 10% of the steps (10% of the 150k budget; Reddy: of 500k)
-max_env_steps: 150000        # [ours] Reddy trained 500k steps; this is what fits a few minutes on one core
+eps_decay_steps: 20000       # [reddy] over the first 10% of the steps (10% of the 200k budget; Reddy: of 500k)
+max_env_steps: 200000        # [ours] Reddy trained 500k steps; this is what fits about 3 minutes on one core

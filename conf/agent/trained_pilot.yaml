@@ -8,5 +8,6 @@ name: trained
 observation: full
 out: blendbench/assets/trained_pilot.pt
 flat: false              # the real env
-target_mean: null        # no criterion: train for the budget, keep the best 100-episode mean
-max_env_steps: 800000    # [ours] what fits about 7 minutes on one core
+target_mean: null        # no criterion: train for the budget ...
+keep: last               # ... and keep the last weights: the best 100-episode mean's snapshot flew far worse greedily (docs/reddy.md)
+max_env_steps: 800000    # [ours] about 4 minutes on one core with compile=true

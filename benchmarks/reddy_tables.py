@@ -1,0 +1,114 @@
+"""Reddy et al.'s Tables 1 and 2 on blendbench: the α sweep and the cross-evaluation of the Reddy copilots.
+
+    python benchmarks/reddy_tables.py [--episodes 100] [--seed 0]
+
+- α sweep (Table 1 style), `leaderboards/lunarlander-qblend.csv`: each pilot (laggy,
+  noisy, noop, sensor) with its own Reddy copilot (`reddy_<pilot>`) under `qblend`,
+  α = 0, 0.1, ..., 1.0. The best α of a pilot is the one with the best mean reward
+  (Reddy's rule).
+- Cross-evaluation (Table 2), `leaderboards/lunarlander-cross.csv`: each Reddy
+  copilot, at the α it was trained with, with each pilot.
+
+Every condition is `episodes` seeded episodes of the real env (held out: Reddy's
+Table 1 read its training curves instead), evaluated and upserted exactly as
+`blendbench` does; the pilots are the conf/pilot configs (their base: `optimal`).
+Prints both tables at the end and plots the sweep (`leaderboards/lunarlander-qblend.png`).
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+from importlib.resources import files  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from omegaconf import OmegaConf  # noqa: E402
+from tqdm import tqdm  # noqa: E402
+
+from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
+from blendbench.evaluation.leaderboard import upsert  # noqa: E402
+
+PILOTS = ("laggy", "noisy", "noop", "sensor")
+ALPHAS = tuple(round(0.1 * i, 1) for i in range(11))
+LEADERBOARDS = Path(__file__).resolve().parents[1] / "leaderboards"
+
+
+def config(path: str) -> dict:
+    return OmegaConf.to_container(OmegaConf.load(files("blendbench.conf").joinpath(path)), resolve=True)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=100)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+    env = config("env/lunarlander.yaml")
+    pilots = {name: config(f"pilot/{name}.yaml") for name in PILOTS}
+    copilots = {name: Copilot.from_config(config(f"copilot/reddy_{name}.yaml")) for name in PILOTS}
+    bar = tqdm(total=(len(ALPHAS) + len(PILOTS)) * len(PILOTS) * args.episodes, unit="episode")
+
+    def evaluate(pilot: str, copilot: Copilot, alpha: float):
+        return evaluate_condition(env, pilots[pilot], copilot, {"name": "qblend", "alpha": alpha}, args.seed, args.episodes,
+                                  on_episode=lambda _: bar.update())
+
+    sweep = {(p, a): evaluate(p, copilots[p], a) for p in PILOTS for a in ALPHAS}
+    upsert(LEADERBOARDS / "lunarlander-qblend.csv", list(sweep.values()))
+    cross = {(c, p): evaluate(p, copilots[c], copilots[c].metadata["alpha"]) for c in PILOTS for p in PILOTS}
+    upsert(LEADERBOARDS / "lunarlander-cross.csv", list(cross.values()))
+    bar.close()
+    plot_sweep(sweep, LEADERBOARDS / "lunarlander-qblend.png", f"{args.episodes} episodes per point, seed {args.seed}")
+    print(format_sweep(sweep))
+    print(format_cross(cross))
+
+
+def plot_sweep(sweep: dict, path: Path, subtitle: str) -> None:
+    """Reward, success, on-pad and crash rates against α, one line per pilot (95% bootstrap intervals shaded)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = (("reward", "reward"), ("success_rate", "success rate"), ("pad_rate", "land-on-pad rate"), ("crash_rate", "crash rate"))
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), constrained_layout=True)
+    for ax, (metric, label) in zip(axes, panels):
+        for pilot in PILOTS:
+            summaries = [sweep[pilot, a].summaries[metric] for a in ALPHAS]
+            ax.plot(ALPHAS, [m.mean for m in summaries], "o-", markersize=3, label=f"{pilot} + reddy_{pilot}")
+            ax.fill_between(ALPHAS, [m.ci_low for m in summaries], [m.ci_high for m in summaries], alpha=0.15)
+        ax.set_xlabel("α (qblend tolerance; 1 = the pilot alone)")
+        ax.set_title(label)
+        if metric != "reward":
+            ax.set_ylim(-0.02, 1.02)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"Reddy's Q-value blending: each pilot with its own copilot ({subtitle})", fontsize=11)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def format_sweep(sweep: dict) -> str:
+    lines = ["α sweep (qblend, each pilot with its own Reddy copilot): best α by mean reward",
+             f"{'pilot':8} {'best α':>6} {'reward':>8} {'success':>8} {'on pad':>7} {'crash':>6}   α=1 (the pilot alone): reward, success, crash"]
+    for pilot in PILOTS:
+        best = max(ALPHAS, key=lambda a: sweep[pilot, a].summaries["reward"].mean)
+        s, solo = sweep[pilot, best].summaries, sweep[pilot, 1.0].summaries
+        lines.append(f"{pilot:8} {best:6.1f} {s['reward'].mean:8.1f} {s['success_rate'].mean:8.2f} {s['pad_rate'].mean:7.2f} "
+                     f"{s['crash_rate'].mean:6.2f}   {solo['reward'].mean:.1f}, {solo['success_rate'].mean:.2f}, {solo['crash_rate'].mean:.2f}")
+    return "\n".join(lines)
+
+
+def format_cross(cross: dict) -> str:
+    lines = ["cross-evaluation: success / on pad / crash (rows: the copilot's training pilot, at its training α; columns: the pilot flying)",
+             f"{'copilot':14}" + "".join(f"{p:>18}" for p in PILOTS)]
+    for c in PILOTS:
+        cells = [cross[c, p].summaries for p in PILOTS]
+        row = "".join(f"{s['success_rate'].mean:8.2f} /{s['pad_rate'].mean:4.2f} /{s['crash_rate'].mean:4.2f}" for s in cells)
+        lines.append(f"{'reddy_' + c:14}{row}")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    main()
