@@ -12,7 +12,9 @@
 Every condition is `episodes` seeded episodes of the real env (held out: Reddy's
 Table 1 read its training curves instead), evaluated and upserted exactly as
 `blendbench` does; the pilots are the conf/pilot configs (their base: `optimal`).
-Prints both tables at the end and plots the sweep (`leaderboards/lunarlander-qblend.png`).
+Plots the sweep (`leaderboards/lunarlander-qblend.png`), then re-renders
+`leaderboards/README.md` (`blendbench-publish --render-only`), which shows both
+tables and the plot, and prints the two tables as they are there.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ from tqdm import tqdm  # noqa: E402
 from blendbench.copilots.copilot import Copilot  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
 from blendbench.evaluation.leaderboard import upsert  # noqa: E402
+from blendbench.evaluation.publish import render, reddy_sections  # noqa: E402
 
 PILOTS = ("laggy", "noisy", "noop", "sensor")
 ALPHAS = tuple(round(0.1 * i, 1) for i in range(11))
@@ -61,8 +64,9 @@ def main() -> None:
     upsert(LEADERBOARDS / "lunarlander-cross.csv", list(cross.values()))
     bar.close()
     plot_sweep(sweep, LEADERBOARDS / "lunarlander-qblend.png", f"{args.episodes} episodes per point, seed {args.seed}")
-    print(format_sweep(sweep))
-    print(format_cross(cross))
+    readme = render(LEADERBOARDS / "lunarlander.csv", LEADERBOARDS)
+    print("\n".join(line for lines in reddy_sections(LEADERBOARDS).values() for line in lines))
+    print(f"wrote {readme}")
 
 
 def plot_sweep(sweep: dict, path: Path, subtitle: str) -> None:
@@ -87,27 +91,6 @@ def plot_sweep(sweep: dict, path: Path, subtitle: str) -> None:
     fig.suptitle(f"Reddy's Q-value blending: each pilot with its own copilot ({subtitle})", fontsize=11)
     fig.savefig(path, dpi=110)
     plt.close(fig)
-
-
-def format_sweep(sweep: dict) -> str:
-    lines = ["α sweep (qblend, each pilot with its own Reddy copilot): best α by mean reward",
-             f"{'pilot':8} {'best α':>6} {'reward':>8} {'success':>8} {'on pad':>7} {'crash':>6}   α=1 (the pilot alone): reward, success, crash"]
-    for pilot in PILOTS:
-        best = max(ALPHAS, key=lambda a: sweep[pilot, a].summaries["reward"].mean)
-        s, solo = sweep[pilot, best].summaries, sweep[pilot, 1.0].summaries
-        lines.append(f"{pilot:8} {best:6.1f} {s['reward'].mean:8.1f} {s['success_rate'].mean:8.2f} {s['pad_rate'].mean:7.2f} "
-                     f"{s['crash_rate'].mean:6.2f}   {solo['reward'].mean:.1f}, {solo['success_rate'].mean:.2f}, {solo['crash_rate'].mean:.2f}")
-    return "\n".join(lines)
-
-
-def format_cross(cross: dict) -> str:
-    lines = ["cross-evaluation: success / on pad / crash (rows: the copilot's training pilot, at its training α; columns: the pilot flying)",
-             f"{'copilot':14}" + "".join(f"{p:>18}" for p in PILOTS)]
-    for c in PILOTS:
-        cells = [cross[c, p].summaries for p in PILOTS]
-        row = "".join(f"{s['success_rate'].mean:8.2f} /{s['pad_rate'].mean:4.2f} /{s['crash_rate'].mean:4.2f}" for s in cells)
-        lines.append(f"{'reddy_' + c:14}{row}")
-    return "\n".join(lines)
 
 
 if __name__ == "__main__":

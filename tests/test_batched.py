@@ -1,7 +1,10 @@
 """Batched evaluation gives the same episodes as flying them one at a time."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
+from gymnasium.envs.box2d.lunar_lander import heuristic
 
 from blendbench.arbitrators import make_arbitrator
 from blendbench.copilots.copilot import Copilot
@@ -10,6 +13,7 @@ from blendbench.evaluation.batched import run_episodes_batched
 from blendbench.evaluation.episode import run_episode
 from blendbench.evaluation.metrics import summarize_episodes
 from blendbench.pilots import make_pilot
+from blendbench.pilots.optimal import heuristic_command
 from blendbench.seeding import episode_seeds
 
 COPILOT = Copilot.load(None)
@@ -36,10 +40,15 @@ def test_batched_equals_one_at_a_time(arbitrator, pilot):
     assert summarize_episodes(single, 0, 200) == summarize_episodes(batch, 0, 200)
 
 
-def test_vectorised_optimal_pilot_equals_gymnasiums_heuristic():
+def test_optimal_pilot_is_gymnasiums_heuristic_one_by_one_and_batched():
     rng = np.random.default_rng(0)
     states = rng.uniform(-1.5, 1.5, size=(5000, 9)).astype(np.float32)
     states[:, 6:8] = rng.integers(0, 2, size=(5000, 2))
+    continuous = SimpleNamespace(unwrapped=SimpleNamespace(continuous=True))
+    for s in states[:500]:
+        x = np.array(s[:8], dtype=np.float64)
+        x[0] -= s[8]
+        assert heuristic_command(*x.tolist()) == tuple(heuristic(continuous, x))  # the same doubles
     pilots = [make_pilot("optimal") for _ in range(5000)]
     assert np.array_equal(type(pilots[0]).act_many(pilots, states), [p.act(s) for p, s in zip(pilots, states)])
 

@@ -1,5 +1,6 @@
 """The DDQN copilot: the real torchrl training loop on tiny budgets, checkpoints, Q-values, the shipped copilot."""
 
+import copy
 import csv
 import json
 import shutil
@@ -10,10 +11,14 @@ import numpy as np
 import pytest
 import torch
 from omegaconf import OmegaConf
+from tensordict import TensorDict
+from torchrl.data import Categorical
+from torchrl.modules import QValueActor
+from torchrl.objectives import DQNLoss, HardUpdate
 
 from blendbench.copilots.checkpoint import load_checkpoint, metadata_path, save_checkpoint
 from blendbench.copilots.copilot import SHIPPED, Copilot
-from blendbench.copilots.ddqn import epsilon, train_copilot
+from blendbench.copilots.ddqn import _make_update, epsilon, train_copilot
 from blendbench.copilots.network import make_network
 from blendbench.copilots.settings import TrainSettings
 from blendbench.envs import LANDER_ID
@@ -88,6 +93,75 @@ def test_the_same_seed_trains_the_same_copilot():
     assert all(torch.equal(a.state_dict[k], b.state_dict[k]) for k in a.state_dict)
 
 
+# -- compile=true (torch.compile of the update: 10-40 s to compile) ---------------
+
+
+def test_compiled_training_runs_and_writes_a_loadable_checkpoint(tmp_path, monkeypatch):
+    compiled = []
+    real_compile = torch.compile
+    monkeypatch.setattr(torch, "compile", lambda fn, *a, **k: compiled.append(fn) or real_compile(fn, *a, **k))
+    out = tmp_path / "compiled.pt"
+    result = train_copilot(tiny_settings(compile=True), out=out, command="test")
+    assert len(compiled) == 1, "compile=True did not torch.compile the update"
+    assert result.env_steps >= 300 and result.episodes >= 1
+    copilot = Copilot.load(out)
+    assert copilot.metadata["settings"]["compile"] is True and copilot.metadata["env_steps"] == result.env_steps
+    saved, _ = load_checkpoint(out, "paper")
+    assert saved.keys() == result.state_dict.keys() and all(torch.equal(saved[k], v) for k, v in result.state_dict.items())
+    q = copilot.q_values_batch(np.random.default_rng(0).normal(size=(8, 7)).astype(np.float32))
+    assert q.shape == (8, 6) and np.isfinite(q).all()
+
+
+def _dqn_loss(network, settings):
+    """The loss module (and its target updater) as train_copilot builds them."""
+    actor = QValueActor(network, in_keys=["observation"], spec=Categorical(6))
+    loss = DQNLoss(actor, loss_function=settings.loss, delay_value=True, double_dqn=True)
+    loss.make_value_estimator(gamma=settings.gamma)
+    HardUpdate(loss, value_network_update_interval=settings.target_update_interval)
+    return loss
+
+
+def _replay_batch(generator, n=32):
+    """A minibatch shaped like the replay buffer's: paper view (7 values), 6 actions."""
+    return TensorDict(
+        {
+            "observation": torch.randn(n, 7, generator=generator),
+            "action": torch.randint(0, 6, (n,), generator=generator),
+            "next": {
+                "observation": torch.randn(n, 7, generator=generator),
+                "reward": torch.randn(n, 1, generator=generator),
+                "done": torch.rand(n, 1, generator=generator) < 0.2,
+                "terminated": torch.rand(n, 1, generator=generator) < 0.1,
+            },
+        },
+        batch_size=[n],
+    )
+
+
+def test_the_compiled_update_gives_the_eager_gradients():
+    # SGD, not Adam: Adam's first steps are about lr * sign(gradient) and would hide a wrong gradient's size.
+    # The weights move between updates, and the last ones come after ddqn stops checking dynamo's guards.
+    settings = tiny_settings(compile=True, grad_clip=None)
+    torch.manual_seed(0)
+    network = make_network(7, settings.hidden)
+    initial = next(network.parameters()).detach().clone()
+    eager_loss, compiled_loss = _dqn_loss(network, settings), _dqn_loss(copy.deepcopy(network), settings)
+    eager = _make_update(eager_loss, torch.optim.SGD(eager_loss.parameters(), lr=0.1), settings.replace(compile=False))
+    compiled = _make_update(compiled_loss, torch.optim.SGD(compiled_loss.parameters(), lr=0.1), settings)
+    generator = torch.Generator().manual_seed(1)
+    for step in range(6):
+        batch = _replay_batch(generator)
+        eager(batch.clone())
+        compiled(batch.clone())
+        pairs = list(zip(eager_loss.parameters(), compiled_loss.parameters()))
+        assert len(pairs) == 10 and all(e.grad is not None and c.grad is not None for e, c in pairs), f"update {step}: no gradient"
+        assert all(e.grad.abs().max() > 0 for e, _ in pairs[-2:]), f"update {step}: a zero gradient on the output layer"
+        for e, c in pairs:
+            torch.testing.assert_close(c.grad, e.grad, rtol=1e-4, atol=1e-6, msg=lambda m: f"update {step}: {m}")
+            torch.testing.assert_close(c.detach(), e.detach(), rtol=1e-5, atol=1e-6)
+    assert not torch.equal(next(compiled_loss.parameters()).detach(), initial), "the weights never moved"
+
+
 def test_blendbench_train_writes_its_files_to_out(tmp_path):
     out = run_cli("max_env_steps=300", "num_envs=2", "learning_starts=64", "out=run/c.pt", cwd=tmp_path, command="blendbench-train")
     assert out.returncode == 0, out.stderr
@@ -126,11 +200,11 @@ def test_numpy_q_values_equal_the_torch_network():
     network.load_state_dict(state_dict)
     copilot = Copilot.load()
     obs = np.random.default_rng(0).normal(size=(256, 7)).astype(np.float32)
-    with torch.no_grad():
-        expected = network(torch.from_numpy(obs)).numpy()
+    with torch.no_grad():  # in float64, as the copilot computes (float32 would differ in the last bits)
+        expected = network.double()(torch.from_numpy(obs).double()).numpy()
     assert copilot.q_values_batch(obs).shape == (256, 6)
-    np.testing.assert_allclose(copilot.q_values_batch(obs), expected, rtol=1e-5, atol=1e-5)
-    np.testing.assert_allclose(copilot.q_values(obs[3]), expected[3], rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(copilot.q_values_batch(obs), expected, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(copilot.q_values(obs[3]), expected[3], rtol=1e-12, atol=1e-12)
     assert [copilot.act(o) for o in obs[:20]] == expected[:20].argmax(axis=1).tolist()
     with pytest.raises(BlendbenchError, match=r"expected \(7,\)"):
         copilot.q_values(np.zeros(9))

@@ -49,3 +49,107 @@ def test_render_only_without_a_leaderboard_is_one_line(tmp_path):
     done = subprocess.run([str(Path(sys.executable).with_name("blendbench-publish")), "--out", str(tmp_path), "--render-only"],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and done.stderr.count("\n") == 1 and "no rows" in done.stderr
+
+
+# -- Reddy's tables in the README (rendered from small hand-made CSVs) ----------------
+
+RATE_STD = repr(0.05 * 10 / 1.96)  # with 100 episodes: a 95% interval of ± 0.05
+REWARD_STD = repr(10 * 10 / 1.96)  # ± 10
+
+
+def board_row(pilot, copilot, arbitrator, seed=0, alpha="", reward=0.0, reward_std=REWARD_STD, success=0.0, pad=0.0, crash=0.0):
+    from blendbench.evaluation.leaderboard import COLUMNS
+
+    row = dict.fromkeys(COLUMNS, "0")
+    row.update(env="lunarlander", pilot=pilot, copilot=copilot, arbitrator=arbitrator, beta="", alpha=alpha, params="",
+               seed=str(seed), episodes="100", last_n="", reward_mean=repr(reward), reward_std=str(reward_std))
+    for metric, value in (("success_rate", success), ("pad_rate", pad), ("crash_rate", crash)):
+        row[metric], row[f"{metric}_std"] = repr(value), RATE_STD if 0 < value < 1 else "0"
+    return row
+
+
+def write_board(path, rows):
+    import csv
+
+    from blendbench.evaluation.leaderboard import COLUMNS
+
+    with path.open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+def render_boards(tmp_path, qblend=None, cross=None, plot=False) -> str:
+    from blendbench.evaluation.publish import render
+
+    write_board(tmp_path / "lunarlander.csv", [board_row("optimal", "paper", "bl", reward=250.0, success=0.99)])
+    if qblend is not None:
+        write_board(tmp_path / "lunarlander-qblend.csv", qblend)
+    if cross is not None:
+        write_board(tmp_path / "lunarlander-cross.csv", cross)
+    if plot:
+        (tmp_path / "lunarlander-qblend.png").write_bytes(b"\x89PNG\r\n\x1a\n")
+    return render(tmp_path / "lunarlander.csv", tmp_path).read_text()
+
+
+def test_render_shows_the_alpha_sweep_per_pilot_with_the_best_alpha_marked(tmp_path):
+    qblend = [
+        board_row("laggy", "reddy_laggy", "qblend", alpha="0", reward=10.0, success=0.2, pad=0.1, crash=0.6),
+        board_row("laggy", "reddy_laggy", "qblend", alpha="0.5", reward=150.0, success=0.7, pad=0.5, crash=0.2),
+        board_row("laggy", "reddy_laggy", "qblend", alpha="1", reward=40.0, success=0.4, pad=0.3, crash=0.5),
+        # two seeds of one condition: pooled (mean 110, the spread between them)
+        board_row("noisy", "reddy_noisy", "qblend", seed=0, alpha="0.3", reward=100.0, reward_std=0, success=0.4),
+        board_row("noisy", "reddy_noisy", "qblend", seed=1, alpha="0.3", reward=120.0, reward_std=0, success=0.6),
+    ]
+    readme = render_boards(tmp_path, qblend=qblend, plot=True)
+    head, sweep = readme.split("## Reddy et al.'s copilots: the α sweep (qblend)\n")
+    assert "| bl | 250.0 [240.0, 260.0] |" in head and "[`lunarlander-qblend.csv`](lunarlander-qblend.csv)" in head.splitlines()[2]
+    assert "cross-evaluation" not in readme and "lunarlander-cross.csv" not in readme
+    assert "100 episodes per condition, seeds 0, 1" in sweep
+    assert "![reward, success, on-pad and crash rates against α](lunarlander-qblend.png)" in sweep
+    # the summary (Reddy's Table 1): the best α's metrics and the pilot alone (α = 1)
+    assert ("| laggy | reddy_laggy | 0.5 | 150.0 [140.0, 160.0] | 0.70 [0.65, 0.75] | 0.50 [0.45, 0.55] | 0.20 [0.15, 0.25] "
+            "| 40.0 [30.0, 50.0] |") in sweep
+    [noisy_summary] = [line for line in sweep.splitlines() if line.startswith("| noisy | reddy_noisy |")]
+    assert noisy_summary.startswith("| noisy | reddy_noisy | 0.3 | 110.0 [108.6, 111.4] | 0.50 [") and noisy_summary.endswith("| — |")
+    # per pilot, every α in order (the main table's pilot order: noisy before laggy), the best one marked
+    noisy, laggy = sweep.split("### pilot = noisy, copilot = reddy_noisy\n")[1].split("### pilot = laggy, copilot = reddy_laggy\n")
+    assert "| **0.3** (best) | 110.0 [108.6, 111.4] |" in noisy and noisy.count("\n| ") == 2  # the header, one α
+    rows = [line for line in laggy.splitlines() if line.startswith("| ")]
+    assert rows == [
+        "| α | reward | success | on pad | crash |",
+        "| 0 | 10.0 [0.0, 20.0] | 0.20 [0.15, 0.25] | 0.10 [0.05, 0.15] | 0.60 [0.55, 0.65] |",
+        "| **0.5** (best) | 150.0 [140.0, 160.0] | 0.70 [0.65, 0.75] | 0.50 [0.45, 0.55] | 0.20 [0.15, 0.25] |",
+        "| 1 | 40.0 [30.0, 50.0] | 0.40 [0.35, 0.45] | 0.30 [0.25, 0.35] | 0.50 [0.45, 0.55] |",
+    ]
+
+
+def test_render_shows_the_cross_evaluation_as_copilot_by_pilot_matrices(tmp_path):
+    cross = [
+        board_row("laggy", "reddy_laggy", "qblend", alpha="0.7", success=0.5, crash=0.47),
+        board_row("noop", "reddy_laggy", "qblend", alpha="0.7", success=0.0, crash=1.0),
+        board_row("laggy", "reddy_noop", "qblend", alpha="0", success=0.54, crash=0.32),
+        board_row("noop", "reddy_noop", "qblend", alpha="0", success=0.59, crash=0.12),
+    ]
+    readme = render_boards(tmp_path, cross=cross, plot=True)
+    assert "α sweep" not in readme and "lunarlander-qblend" not in readme  # no sweep CSV: neither its table nor its plot
+    assert "[`lunarlander-cross.csv`](lunarlander-cross.csv)" in readme.splitlines()[2]
+    cross_text = readme.split("## Reddy et al.'s copilots: cross-evaluation (Reddy's Table 2)\n")[1]
+    success, crash = cross_text.split("### success rate\n")[1].split("### crash rate\n")
+    table = lambda text: [line for line in text.splitlines() if line.startswith("| ")]
+    # rows: copilot at its α; columns: the pilot flying; bold: the copilot trained with that pilot
+    assert table(success) == [
+        "| copilot \\ pilot | laggy | noop |",
+        "| reddy_laggy (α 0.7) | **0.50 [0.45, 0.55]** | 0.00 [0.00, 0.00] |",
+        "| reddy_noop (α 0) | 0.54 [0.49, 0.59] | **0.59 [0.54, 0.64]** |",
+    ]
+    assert table(crash)[1:] == [
+        "| reddy_laggy (α 0.7) | **0.47 [0.42, 0.52]** | 1.00 [1.00, 1.00] |",
+        "| reddy_noop (α 0) | 0.32 [0.27, 0.37] | **0.12 [0.07, 0.17]** |",
+    ]
+
+
+def test_render_without_reddy_csvs_has_no_reddy_sections(tmp_path):
+    readme = render_boards(tmp_path, plot=True)
+    assert "Reddy" not in readme and "qblend.png" not in readme
+    assert readme.splitlines()[2].startswith("Generated by `blendbench-publish` from [`lunarlander.csv`](lunarlander.csv) (commit ")

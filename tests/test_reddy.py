@@ -9,11 +9,10 @@ from omegaconf import OmegaConf
 
 from blendbench.arbitrators.qblend import q_blend
 from blendbench.copilots.copilot import Copilot, shipped_checkpoint
-from blendbench.copilots.ddqn import _collect, train_copilot
+from blendbench.copilots.ddqn import LanePolicy, _make_collector, _replay_frames, train_copilot
 from blendbench.copilots.network import forward, make_network, numpy_layers
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes
-from blendbench.copilots.training_log import TrainingLog
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import NoopPilot, SensorPilot, register_pilot
 from cli_helpers import run_cli
@@ -42,10 +41,14 @@ class CountingPilot(NoopPilot):
 
 
 def collect(pilot, alpha, eps=0.0, steps=64):
-    lanes = TrainingLanes("reddy", 2, seed=0, flat=False, pilot=pilot)
+    """One batch of the training's own Collector: its replay frames, and the weights that chose the actions."""
     settings = reddy_settings(alpha=alpha, frames_per_batch=steps)
     layers = numpy_layers(make_network(15, settings.hidden).state_dict())
-    frames, _ = _collect(lanes, layers, settings, eps, np.random.default_rng(0), TrainingLog())
+    policy = LanePolicy(layers, alpha, np.random.default_rng(0))
+    policy.epsilon = eps
+    collector = _make_collector(TrainingLanes("reddy", 2, seed=0, flat=False, pilot=pilot), policy, settings)
+    frames = _replay_frames(next(iter(collector)))
+    collector.shutdown()
     return frames, layers
 
 
@@ -69,17 +72,16 @@ def test_with_alpha_zero_the_copilot_is_epsilon_greedy_on_its_own_q_values():
 def test_the_pilot_is_asked_once_per_state_and_is_never_blind():
     CountingPilot.asked = 0
     lanes = TrainingLanes("reddy", 3, seed=1, flat=False, pilot={"name": "test_counting"})
-    started, steps = 3, 0
-    for _ in range(300):
-        step = lanes.step(np.zeros(3, dtype=np.int64))
-        steps += 1
-        started += int(step.done.sum())
-    assert CountingPilot.asked == 3 * steps + started  # every state once: the next one of each step, each episode's first
+    steps = 300
+    rollout = lanes.rollout(steps, break_when_any_done=False)  # resets each lane whose episode ends
+    started = 3 + int(rollout["next", "done"].sum())
+    assert started > 3 and CountingPilot.asked == 3 * steps + started  # every state once: the next one of each step, each episode's first
 
     sensor = TrainingLanes("reddy", 4, seed=2, flat=False, pilot={"name": "sensor"})
-    assert np.all(sensor.observations[:, 8] == 0.0)  # the copilot does not see the pad ...
+    first = sensor.reset()
+    assert np.all(first["observation"][:, 8].numpy() == 0.0)  # the copilot does not see the pad ...
     seen = [SensorPilot().act(state) for state in sensor.states]  # ... the pilot does
-    assert sensor.pilot_actions.tolist() == seen and np.any(sensor.states[:, 8] != 0.0)
+    assert first["pilot_action"].tolist() == seen and np.any(sensor.states[:, 8] != 0.0)
 
 
 def test_training_a_reddy_copilot_records_its_pilot_and_alpha(tmp_path):

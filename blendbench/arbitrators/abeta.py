@@ -25,7 +25,7 @@ class ProbabilisticBlending(Arbitrator):
 
     @classmethod
     def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
-        coins = np.array([a.rng.random() < a.beta for a in arbitrators])  # each episode's own coin stream
+        coins = [a.rng.random() < a.beta for a in arbitrators]  # each episode's own coin stream
         return np.where(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
 
     def params(self):

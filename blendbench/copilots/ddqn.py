@@ -9,12 +9,11 @@ One loop, read top to bottom, CleanRL-style. It trains every DDQN agent of blend
   only exploration when α > 0, ε-greedy when α = 0;
 - the trained pilot (view `full`): sees the pad, flies the real env alone.
 
-The landers are stepped in lockstep in this process and act in numpy on views
-of the network's weights (`training_env.py`, `network.py`); torchrl does the
-learning: `TensorDictReplayBuffer` on `LazyTensorStorage`, `DQNLoss(double_dqn=True)`
-and `HardUpdate` target copies. This lean loop replaced torchrl's `Collector`,
-whose per-frame TensorDict cost was larger than the lander's own
-(reference/torchrl-ddqn-probe.md).
+torchrl supplies the parts: its `Collector` runs the landers, stepped in lockstep
+in this process as one batched env (`training_env.py`), with a policy acting in
+numpy on views of the network's weights (`network.py`: ~10 µs against ~70 µs in
+torch at these sizes); a `TensorDictReplayBuffer` on `LazyTensorStorage` keeps
+the frames; `DQNLoss(double_dqn=True)` and `HardUpdate` target copies learn.
 """
 
 from __future__ import annotations
@@ -35,6 +34,7 @@ import torch
 import torchrl
 from omegaconf import DictConfig, OmegaConf
 from tensordict import TensorDict
+from torchrl.collectors import Collector
 from torchrl.data import Categorical, LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.modules import QValueActor
 from torchrl.objectives import DQNLoss, HardUpdate
@@ -113,9 +113,6 @@ def train_copilot(
     run_seed = settings.seed + (state["log"]["env_steps"] if state else 0)  # a resumed run draws new streams
     torch.set_num_threads(1)
     torch.manual_seed(run_seed)  # network init, replay sampling
-    rng = np.random.default_rng([run_seed, 1])  # ε-greedy draws
-    lanes = TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot)
-
     network = make_network(observation_size(view), settings.hidden)
     actor = QValueActor(network, in_keys=["observation"], spec=Categorical(N_ACTIONS))
     loss = DQNLoss(actor, loss_function=settings.loss, delay_value=True, double_dqn=True)
@@ -125,17 +122,21 @@ def train_copilot(
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(settings.buffer_size))
     update = _make_update(loss, optimizer, settings)
     learning_starts = max(settings.learning_starts, settings.batch_size)
-    acting = numpy_layers(network.state_dict())  # views of the weights: they follow every optimizer step
+    # acting reads views of the weights (they follow every optimizer step); its rng draws the ε-greedy coins
+    policy = LanePolicy(numpy_layers(network.state_dict()), settings.alpha, np.random.default_rng([run_seed, 1]))
+    collector = _make_collector(TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot), policy, settings)
 
     log, best = restore(state, loss, optimizer) if state else (TrainingLog(), None)
     best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
     stopped = None
     bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
     try:
+        batches = iter(collector)  # collects a batch when asked for it: each with the ε set just before
         while stopped is None:
-            eps = 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
-            frames, ended = _collect(lanes, acting, settings, eps, rng, log)
-            buffer.extend(frames)
+            eps = policy.epsilon = 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
+            batch = next(batches)
+            ended = _record_episodes(batch, log, eps)
+            buffer.extend(_replay_frames(batch))
             bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{eps:.3f}", steps=str(log.env_steps), refresh=False)
             bar.update(ended)
 
@@ -151,6 +152,7 @@ def train_copilot(
                     target_update.step()
     except KeyboardInterrupt:
         stopped = "interrupted"
+    collector.shutdown()
     bar.close()
 
     result = _result(log, stopped, None if settings.keep == "last" and stopped != "criterion" else best, network.state_dict())
@@ -210,32 +212,54 @@ def _compiled(backward):
     return call
 
 
-def _collect(lanes: TrainingLanes, acting: Layers, settings: TrainSettings, eps: float, rng: np.random.Generator, log: TrainingLog):
-    """Step every lane `frames_per_batch / num_envs` times; the frames (time-major) and how many episodes ended."""
-    columns = {key: [] for key in ("observation", "action", "next_observation", "reward", "done", "terminated")}
-    ended = 0
-    for _ in range(settings.frames_per_batch // settings.num_envs):
-        observations = lanes.observations
-        actions = _choose(forward(acting, observations), lanes.pilot_actions, eps, settings.alpha, rng)
-        step = lanes.step(actions)
-        ended += log.add(step.done, step.returns, eps)
-        for key, value in zip(columns, (observations, actions, step.next_observations, step.rewards, step.done, step.terminated)):
-            columns[key].append(value)
-    c = {key: torch.from_numpy(np.concatenate(values)) for key, values in columns.items()}
-    frames = TensorDict(
-        {
-            "observation": c["observation"],
-            "action": c["action"],
-            "next": {
-                "observation": c["next_observation"],
-                "reward": c["reward"].float().unsqueeze(-1),
-                "done": c["done"].unsqueeze(-1),
-                "terminated": c["terminated"].unsqueeze(-1),
-            },
-        },
-        batch_size=[len(c["action"])],
+class LanePolicy:
+    """The executed actions of all lanes, from the Q-values of the weights `acting` (numpy views, `network.py`).
+
+    Q-value blending with the pilot's action when α > 0 (no ε), else ε-greedy;
+    `epsilon` is set before each batch. A policy as torchrl's Collector calls
+    it: it reads `in_keys` from a TensorDict and writes `out_keys` into it.
+    """
+
+    in_keys = ["observation", "pilot_action"]
+    out_keys = ["action"]
+
+    def __init__(self, acting: Layers, alpha: float | None, rng: np.random.Generator):
+        self.acting, self.alpha, self.rng = acting, alpha, rng
+        self.epsilon = 1.0
+
+    def __call__(self, tensordict: TensorDict) -> TensorDict:
+        q = forward(self.acting, tensordict["observation"].numpy())
+        tensordict["action"] = torch.from_numpy(_choose(q, tensordict["pilot_action"].numpy(), self.epsilon, self.alpha, self.rng))
+        return tensordict
+
+
+def _make_collector(lanes: TrainingLanes, policy: LanePolicy, settings: TrainSettings) -> Collector:
+    """torchrl's Collector over the lanes, `frames_per_batch` frames a batch, for as long as it is asked."""
+    return Collector(
+        lanes,
+        policy,
+        frames_per_batch=settings.frames_per_batch,
+        total_frames=-1,
+        trust_policy=True,  # used as it is: no wrapping, no device moves
+        track_traj_ids=False,  # episodes are counted from `done` (`_record_episodes`)
+        use_buffers=False,  # also spares the policy a trial call at start, which would draw from the ε stream
+        auto_register_policy_transforms=False,  # DQN needs no InitTracker
     )
-    return frames, ended
+
+
+REPLAY_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
+
+
+def _replay_frames(batch: TensorDict) -> TensorDict:
+    """The frames DQNLoss reads, flattened time-major (all lanes' first step, then their second, ...)."""
+    return batch.select(*REPLAY_KEYS).transpose(0, 1).reshape(-1)
+
+
+def _record_episodes(batch: TensorDict, log: TrainingLog, eps: float) -> int:
+    """Add the batch's steps to the log, one lockstep step at a time; how many episodes ended."""
+    done = batch["next", "done"].squeeze(-1).T.numpy()  # (steps, lanes)
+    returns = batch["next", "episode_return"].squeeze(-1).T.numpy()
+    return sum(log.add(done_t, returns_t[done_t].tolist(), eps) for done_t, returns_t in zip(done, returns))
 
 
 def _choose(q: np.ndarray, pilot_actions: np.ndarray, eps: float, alpha: float | None, rng: np.random.Generator) -> np.ndarray:

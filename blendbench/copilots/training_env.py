@@ -1,10 +1,21 @@
-"""The landers an agent trains on: a batch stepped in lockstep in this process, seen through the agent's view.
+"""The landers an agent trains on: a batched torchrl env, stepped in lockstep in this process, seen through the agent's view.
 
 | view | size | agent |
 |---|---|---|
 | `paper` | 7 | the paper's copilot (flies alone) |
 | `reddy` | 15 | Reddy et al.'s copilot: the pad's x masked, a one-hot of the pilot's action (a pilot in the loop) |
 | `full` | 9 | the trained pilot: everything, pad included |
+
+`TrainingLanes` is a torchrl `EnvBase` of batch size `num_envs`, so torchrl's
+`Collector` runs it (`ddqn.py`). Its keys:
+
+| key | shape | what |
+|---|---|---|
+| `observation` | (N, size) float32 | what the agent sees |
+| `pilot_action` | (N,) int64 | the pilot's action at this state (`NO_INPUT` with no pilot) |
+| `episode_return` | (N, 1) float64 | the episode's return so far: at a done step, the finished episode's |
+| `action` | (N,) int64 | the executed action, one of the lander's 6 |
+| `reward`, `done`, `terminated` | (N, 1) | as torchrl has them; `done` is terminated or timed out |
 
 With a pilot in the loop every lane has its own copy, asked exactly once per
 state, batched (`Pilot.act_many`), on the full state (the pilot is never blind);
@@ -17,11 +28,14 @@ step (~40 µs) is far cheaper than passing data between processes
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 
 import numpy as np
+import torch
+from tensordict import TensorDict, TensorDictBase
+from torchrl.data import Categorical, Composite, Unbounded
+from torchrl.envs import EnvBase
 
-from blendbench.envs.lunar_lander import NO_INPUT, BlendLunarLander
+from blendbench.envs.lunar_lander import N_ACTIONS, NO_INPUT, BlendLunarLander
 from blendbench.envs.observations import VIEW_SIZES, check_view, copilot_view_batch
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import make_pilot
@@ -44,55 +58,71 @@ def check_pilot_in_the_loop(view: str, pilot: Mapping | None, alpha: float | Non
         raise BlendbenchError(f"alpha={alpha} is not allowed without a pilot in the loop: Q-value blending needs the pilot's action")
 
 
-@dataclass
-class LaneStep:
-    """One lockstep step of every lane."""
-
-    next_observations: np.ndarray  # (N, d): the state each action led to (the last one of an ended episode)
-    rewards: np.ndarray  # (N,)
-    terminated: np.ndarray  # (N,) bool: crashed, out of bounds or came to rest (no bootstrapping)
-    done: np.ndarray  # (N,) bool: terminated or timed out; that lane has started its next episode
-    returns: list[float]  # the returns of the episodes that ended, in lane order
-
-
-class TrainingLanes:
-    """`num_envs` landers; lander i is reset with `seed + i` once and then continues its own RNG."""
+class TrainingLanes(EnvBase):
+    """`num_envs` landers; the first reset seeds lander i with `seed + i`, later ones continue its own RNG."""
 
     def __init__(self, view: str, num_envs: int, seed: int, flat: bool, pilot: Mapping | None = None):
-        observation_size(view)
-        self.view = view
-        self.envs = [BlendLunarLander(flat=flat) for _ in range(num_envs)]
-        self.pilots = [make_pilot(pilot) for _ in range(num_envs)] if pilot is not None else None
+        super().__init__(batch_size=torch.Size([num_envs]))
+        n, size = num_envs, observation_size(view)
+        self.view, self.seed = view, seed
+        self.envs = [BlendLunarLander(flat=flat) for _ in range(n)]
+        self.pilots = [make_pilot(pilot) for _ in range(n)] if pilot is not None else None
         self.rng = np.random.default_rng(seed)  # the pilots' episode seeds
-        self.states = np.stack([env.reset(seed=seed + i)[0] for i, env in enumerate(self.envs)])
-        self.returns = np.zeros(num_envs)
-        self.pilot_actions = self._new_pilot_episodes(np.arange(num_envs))
+        self.states: np.ndarray | None = None  # (N, 9): the landers' full states, once reset
+        self.pilot_actions = np.full(n, NO_INPUT, dtype=np.int64)
+        self.returns = np.zeros(n)
+        self.observation_spec = Composite(
+            observation=Unbounded(shape=(n, size)),
+            pilot_action=Categorical(N_ACTIONS, shape=(n,)),
+            episode_return=Unbounded(shape=(n, 1), dtype=torch.float64),
+            shape=(n,),
+        )
+        self.action_spec = Categorical(N_ACTIONS, shape=(n,))
+        self.reward_spec = Unbounded(shape=(n, 1))
 
-    @property
-    def observations(self) -> np.ndarray:
-        """What the agent sees of the current states, (N, d)."""
-        return self._view(self.states, self.pilot_actions)
+    def _reset(self, tensordict: TensorDictBase | None, **kwargs) -> TensorDict:
+        """Reset the lanes flagged by `_reset` (all without it: seeded the first time); the others report their current state."""
+        everyone = np.arange(len(self.envs))
+        if self.states is None:
+            self.states, lanes = np.stack([env.reset(seed=self.seed + i)[0] for i, env in enumerate(self.envs)]), everyone
+        else:
+            flagged = tensordict is not None and "_reset" in tensordict.keys()
+            lanes = np.flatnonzero(tensordict["_reset"].reshape(-1).numpy()) if flagged else everyone
+            for i in lanes:
+                self.states[i] = self.envs[i].reset()[0]
+        self.returns[lanes] = 0.0
+        self.pilot_actions[lanes] = self._new_pilot_episodes(lanes)
+        not_done = torch.zeros(len(self.envs), 1, dtype=torch.bool)
+        return self._output(self.states, not_done, not_done)
 
-    def step(self, actions: np.ndarray) -> LaneStep:
-        """Step lane i with `actions[i]`; lanes whose episode ended start the next one."""
+    def _step(self, tensordict: TensorDictBase) -> TensorDict:
+        """Step lane i with `action[i]`; the next state's pilot action is asked here, once."""
         n = len(self.envs)
         states, rewards = np.empty_like(self.states), np.empty(n)
-        terminated, done = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
-        for i, (env, action) in enumerate(zip(self.envs, actions)):
-            states[i], rewards[i], terminated[i], truncated, _ = env.step(int(action))
-            done[i] = terminated[i] or truncated
+        terminated, truncated = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
+        for i, (env, action) in enumerate(zip(self.envs, tensordict["action"].tolist())):
+            states[i], rewards[i], terminated[i], truncated[i], _ = env.step(action)
+        # in place: EnvBase is a torch Module, whose attribute assignment is slow
+        self.states[:], self.pilot_actions[:] = states, self._ask_pilots(np.arange(n), states)
         self.returns += rewards
-        pilot_actions = self._ask_pilots(np.arange(n), states)
-        step = LaneStep(self._view(states, pilot_actions), rewards, terminated, done, self.returns[done].tolist())
-        ended = np.flatnonzero(done)
-        for i in ended:
-            states[i] = self.envs[i].reset()[0]
-            self.returns[i] = 0.0
-        self.states = states
-        if len(ended):
-            pilot_actions[ended] = self._new_pilot_episodes(ended)
-        self.pilot_actions = pilot_actions
-        return step
+        out = self._output(states, torch.from_numpy(terminated | truncated).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1))
+        out["reward"] = torch.from_numpy(rewards).float().unsqueeze(-1)
+        return out
+
+    def _set_seed(self, seed: int | None) -> None:
+        """The lanes are seeded at construction (`seed`); torchrl's seed is not used."""
+
+    def _output(self, states: np.ndarray, done: torch.Tensor, terminated: torch.Tensor) -> TensorDict:
+        return TensorDict(
+            {
+                "observation": torch.from_numpy(self._view(states, self.pilot_actions)),
+                "pilot_action": torch.from_numpy(self.pilot_actions.copy()),
+                "episode_return": torch.from_numpy(self.returns.copy()).unsqueeze(-1),
+                "done": done,
+                "terminated": terminated,
+            },
+            batch_size=self.batch_size,
+        )
 
     def _new_pilot_episodes(self, lanes: np.ndarray) -> np.ndarray:
         """Reset the pilots of `lanes` for a new episode and ask them about its first state."""
@@ -108,6 +138,6 @@ class TrainingLanes:
         return np.asarray(type(pilots[0]).act_many(pilots, states), dtype=np.int64)
 
     def _view(self, states: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
-        if self.view == FULL:
-            return states.astype(np.float32)
-        return np.asarray(copilot_view_batch(self.view, states, pilot_actions), dtype=np.float32)
+        """What the agent sees of `states`: a new array, never a view of them (the states change in place)."""
+        view = states if self.view == FULL else copilot_view_batch(self.view, states, pilot_actions)
+        return np.array(view, dtype=np.float32)

@@ -8,8 +8,11 @@ one `q_values_batch` call, and the arbitration is asked together
 Each episode is reset exactly as `run_episode` resets it and its pilot and
 arbitrator draw from the same per-episode streams, so the batched path gives the
 same episodes, step for step, as flying them one at a time (`tests/test_batched.py`).
-The envs are stepped in this process: on this machine a Box2D step (~40 µs) is
-far cheaper than passing data to a subprocess (perf-baselines.md, section 1).
+The envs are stepped in this process: on this machine a lander step (~43 µs, 18
+of them Box2D's world step) is far cheaper than passing data to a subprocess
+(perf-baselines.md, section 1). The lander is about three quarters of a batched
+step; the rest is the copilot's forward pass, the pilots, resets and recording
+(benchmarks/README.md, "Evaluation speed").
 """
 
 from __future__ import annotations
@@ -26,14 +29,24 @@ from blendbench.pilots import Pilot
 
 
 class _Lane:
+    """One env with its own pilot and arbitrator, flying the episodes it is given one after another."""
+
     def __init__(self, env: SharedLunarLander, pilot: Pilot):
-        self.env, self.pilot = env, pilot
-        self.index = -1
+        self.env, self.pilot, self.arbitrator = env, pilot, env.arbitrator
+        self.index = -1  # the running episode's position in `seeds`
         self.recorder: EpisodeRecorder | None = None
 
     def start(self, index: int, seed: int) -> None:
         self.index = index
         self.recorder = start_episode(self.env, self.pilot, seed)
+
+    def step(self, a_h: int, a_r: int, a_x: int, source: str, q: np.ndarray) -> Episode | None:
+        """Step the env with the decided action `a_x` and record the step; the Episode when that step ended it."""
+        reward, terminated, truncated, info = self.env.execute(a_h, a_x)
+        self.recorder.record(a_h, a_r, a_x, source, reward, q, self.env.state())
+        if terminated or truncated:
+            return self.recorder.finish(self.env, info)
+        return None
 
 
 def run_episodes_batched(
@@ -53,25 +66,13 @@ def run_episodes_batched(
         active.append(lane)
     episodes: list[Episode | None] = [None] * len(seeds)
     emitted = 0  # episodes reach `on_episode` in seed order, as they do one at a time
-    view = active[0].env.copilot_obs if active else "paper"
     while active:
-        states = np.stack([lane.env.state() for lane in active])
-        pilot_actions = type(active[0].pilot).act_many([lane.pilot for lane in active], states)
-        q = copilot.q_values_batch(copilot_view_batch(view, states, pilot_actions))
-        copilot_actions = q.argmax(axis=1)
-        arbitrators: list[Arbitrator] = [lane.env.arbitrator for lane in active]
-        executed, sources = type(arbitrators[0]).decide_many(arbitrators, pilot_actions, copilot_actions, q)
-        still_active = []
-        for i, lane in enumerate(active):
-            episode = _step_lane(lane, int(pilot_actions[i]), int(copilot_actions[i]), int(executed[i]), sources[i], q[i])
-            if episode is None:
-                still_active.append(lane)
-                continue
+        for lane, episode in _step_lanes(active, copilot):
             episodes[lane.index] = episode
             if pending:
                 lane.start(*pending.pop())
-                still_active.append(lane)
-        active = still_active
+            else:
+                active.remove(lane)
         while emitted < len(episodes) and episodes[emitted] is not None:
             if on_episode is not None:
                 on_episode(episodes[emitted])
@@ -79,10 +80,14 @@ def run_episodes_batched(
     return episodes
 
 
-def _step_lane(lane: _Lane, a_h: int, a_r: int, a_x: int, source: str, q: np.ndarray) -> Episode | None:
-    """Step one lane with the decided action and record it; its Episode when that step ended it."""
-    reward, terminated, truncated, info = lane.env.execute(a_h, a_x)
-    lane.recorder.record(a_h, a_r, a_x, source, reward, q, lane.env.state())
-    if terminated or truncated:
-        return lane.recorder.finish(lane.env, info)
-    return None
+def _step_lanes(lanes: list[_Lane], copilot) -> list[tuple[_Lane, Episode]]:
+    """One step of every lane: pilots, copilot and arbitrators asked once for all; the lanes whose episode ended, with it."""
+    states = np.array([lane.env.state() for lane in lanes])  # (N, 9); np.array is ~4x faster than np.stack here
+    pilot_actions = type(lanes[0].pilot).act_many([lane.pilot for lane in lanes], states)
+    q = copilot.q_values_batch(copilot_view_batch(lanes[0].env.copilot_obs, states, pilot_actions))
+    copilot_actions = q.argmax(axis=1)
+    arbitrators: list[Arbitrator] = [lane.arbitrator for lane in lanes]
+    executed, sources = type(arbitrators[0]).decide_many(arbitrators, pilot_actions, copilot_actions, q)
+    a_h, a_r, a_x = np.asarray(pilot_actions).tolist(), copilot_actions.tolist(), np.asarray(executed).tolist()  # Python ints
+    decided = zip(lanes, a_h, a_r, a_x, sources, q)
+    return [(lane, episode) for lane, *step in decided if (episode := lane.step(*step)) is not None]

@@ -61,26 +61,24 @@ class EpisodeRecorder:
 
     def __init__(self, seed: int, first_state: np.ndarray):
         self.seed = seed
-        self.states, self.a_h, self.a_r, self.a_x, self.src, self.rew, self.qs = [first_state], [], [], [], [], [], []
+        self.states, self.qs = [first_state], []
+        self.steps: list[tuple[int, int, int, int, float]] = []  # (a_h, a_r, a_x, source index, reward) per step
 
     def record(self, pilot_action, copilot_action, executed_action, source, reward, q_values, state) -> None:
-        self.a_h.append(pilot_action)
-        self.a_r.append(copilot_action)
-        self.a_x.append(executed_action)
-        self.src.append(self._SOURCE_INDEX[source])
-        self.rew.append(reward)
+        self.steps.append((pilot_action, copilot_action, executed_action, self._SOURCE_INDEX[source], reward))
         self.qs.append(q_values)
         self.states.append(state)
 
     def finish(self, env: SharedLunarLander, final_info: dict) -> Episode:
+        a_h, a_r, a_x, src, rew = zip(*self.steps)  # an episode has at least one step
         return Episode(
             seed=self.seed,
             states=np.array(self.states, dtype=np.float32),
-            pilot_actions=np.array(self.a_h, dtype=np.int8),
-            copilot_actions=np.array(self.a_r, dtype=np.int8),
-            executed_actions=np.array(self.a_x, dtype=np.int8),
-            sources=np.array(self.src, dtype=np.int8),
-            rewards=np.array(self.rew, dtype=np.float64),
+            pilot_actions=np.array(a_h, dtype=np.int8),
+            copilot_actions=np.array(a_r, dtype=np.int8),
+            executed_actions=np.array(a_x, dtype=np.int8),
+            sources=np.array(src, dtype=np.int8),
+            rewards=np.array(rew, dtype=np.float64),
             q_values=np.array(self.qs, dtype=np.float32),
             outcome=final_info["outcome"],
             on_pad=bool(final_info["on_pad"]),

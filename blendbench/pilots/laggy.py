@@ -33,9 +33,10 @@ class LaggyPilot(Pilot):
 
     @classmethod
     def act_many(cls, pilots, observations):
-        ask = np.array([p._last is None or p.rng.random() >= p.lag_prob for p in pilots])
-        if ask.any():
-            asked = [p for p, a in zip(pilots, ask) if a]
-            for pilot, action in zip(asked, type(asked[0].base).act_many([p.base for p in asked], observations[ask])):
-                pilot._last = int(action)
+        """`act` for each pilot; the base pilots are asked together, only the rows that do not lag."""
+        asked = [i for i, p in enumerate(pilots) if p._last is None or p.rng.random() >= p.lag_prob]
+        if asked:
+            bases = [pilots[i].base for i in asked]
+            for i, action in zip(asked, type(bases[0]).act_many(bases, observations[asked]).tolist()):
+                pilots[i]._last = action
         return np.array([p._last for p in pilots], dtype=np.int64)

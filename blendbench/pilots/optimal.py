@@ -1,13 +1,24 @@
 """The `optimal` pilot: gymnasium's heuristic lander, aimed at the pad."""
 
-from types import SimpleNamespace
-
 import numpy as np
-from gymnasium.envs.box2d.lunar_lander import heuristic
 
 from blendbench.pilots.base import Pilot, register_pilot
 
-_CONTINUOUS_ENV = SimpleNamespace(unwrapped=SimpleNamespace(continuous=True))
+
+def heuristic_command(x, y, vx, vy, angle, spin, leg_l, leg_r) -> tuple[float, float]:
+    """gymnasium's `heuristic` in continuous mode, `[main, lateral]` in [-1, 1], on Python floats.
+
+    The same arithmetic in the same order (min/max for its clipping), so the same
+    values come out (`tests/test_batched.py` checks it against gymnasium's); on
+    floats it takes about 1 µs, against about 5 µs for gymnasium's numpy version.
+    """
+    angle_targ = min(max(x * 0.5 + vx * 1.0, -0.4), 0.4)  # tilt towards the pad, at most 0.4 rad
+    angle_todo = (angle_targ - angle) * 0.5 - spin * 1.0
+    hover_todo = (0.55 * abs(x) - y) * 0.5 - vy * 0.5  # hold a height that shrinks as the pad comes under
+    if leg_l or leg_r:  # a leg is down: stop steering, only brake the fall
+        angle_todo = 0.0
+        hover_todo = -vy * 0.5
+    return min(max(hover_todo * 20 - 1, -1.0), 1.0), min(max(-angle_todo * 20, -1.0), 1.0)
 
 
 @register_pilot("optimal")
@@ -31,28 +42,17 @@ class OptimalPilot(Pilot):
         self.steer_deadband = steer_deadband
 
     def act(self, observation):
-        state = np.array(observation[:8], dtype=np.float64)
-        state[0] -= observation[8]
-        main_cmd, lateral_cmd = heuristic(_CONTINUOUS_ENV, state)
-        main = 1 if main_cmd > self.main_threshold else 0
-        steer = 1 if lateral_cmd < -self.steer_deadband else 2 if lateral_cmd > self.steer_deadband else 0
-        return 3 * main + steer
+        return self._act(np.asarray(observation).tolist())
 
     @classmethod
     def act_many(cls, pilots, observations):
-        """gymnasium's heuristic, the same arithmetic written for N rows at once (tested equal to `act`)."""
-        s = np.array(observations[:, :8], dtype=np.float64)
-        s[:, 0] -= observations[:, 8]
-        x, y, vx, vy, angle, spin, leg_l, leg_r = s.T
-        angle_targ = np.clip(x * 0.5 + vx * 1.0, -0.4, 0.4)
-        angle_todo = (angle_targ - angle) * 0.5 - spin * 1.0
-        hover_todo = (0.55 * np.abs(x) - y) * 0.5 - vy * 0.5
-        contact = (leg_l != 0) | (leg_r != 0)
-        angle_todo = np.where(contact, 0.0, angle_todo)
-        hover_todo = np.where(contact, -vy * 0.5, hover_todo)
-        main_cmd = np.clip(hover_todo * 20 - 1, -1, 1)
-        lateral_cmd = np.clip(-angle_todo * 20, -1, 1)
-        main_threshold = np.array([p.main_threshold for p in pilots])
-        deadband = np.array([p.steer_deadband for p in pilots])
-        steer = np.where(lateral_cmd < -deadband, 1, np.where(lateral_cmd > deadband, 2, 0))
-        return 3 * (main_cmd > main_threshold) + steer
+        """`act` row by row on Python floats: up to a few dozen rows, faster than numpy on whole columns."""
+        return np.array([p._act(row) for p, row in zip(pilots, np.asarray(observations).tolist())], dtype=np.int64)
+
+    def _act(self, state: list[float]) -> int:
+        """The action for the 9 observation values, as floats."""
+        x, y, vx, vy, angle, spin, leg_l, leg_r, pad_x = state
+        main_cmd, lateral_cmd = heuristic_command(x - pad_x, y, vx, vy, angle, spin, leg_l, leg_r)
+        main = 1 if main_cmd > self.main_threshold else 0
+        steer = 1 if lateral_cmd < -self.steer_deadband else 2 if lateral_cmd > self.steer_deadband else 0
+        return 3 * main + steer

@@ -11,5 +11,5 @@ target_update_interval: 1500 # [reddy] target copy every 1500 steps (= updates, 
 updates_per_batch: 64        # [reddy] one update per env step (Reddy ran them at episode ends; here between batches of 64 frames)
 eps_init: 1.0                # [reddy] ε-greedy only when alpha is 0 or null: linear 1 -> 0.02
 eps_min: 0.02                # [reddy]
-eps_decay_steps: 20000       # [reddy] over the first 10% of the steps (10% of the 200k budget; Reddy: of 500k)
-max_env_steps: 200000        # [ours] Reddy trained 500k steps; this is what fits about 3 minutes on one core
+eps_decay_steps: 50000       # [reddy] over the first 10% of the 500k steps
+max_env_steps: 500000        # [reddy] 500k env steps (about 7 minutes on one core here)
