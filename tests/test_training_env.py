@@ -38,3 +38,10 @@ def test_lane_i_replays_a_lander_reset_with_seed_plus_i():
         state, *_ = lander.step(4)
     expected = copilot_view("paper", state, 0).astype(np.float32)
     assert np.array_equal(rollout["next", "observation"][2, -1].numpy(), expected)
+
+
+def test_a_reset_that_flags_no_lane_changes_nothing():
+    lanes = TrainingLanes("reddy", 2, seed=0, flat=False, pilot=LAGGY)
+    first = lanes.reset()
+    again = lanes.reset(first.set("_reset", torch.zeros(2, 1, dtype=torch.bool)))
+    assert torch.equal(again["observation"], first["observation"])

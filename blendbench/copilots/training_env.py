@@ -132,7 +132,7 @@ class TrainingLanes(EnvBase):
         return self._ask_pilots(lanes, self.states[lanes])
 
     def _ask_pilots(self, lanes: np.ndarray, states: np.ndarray) -> np.ndarray:
-        if self.pilots is None:
+        if self.pilots is None or len(lanes) == 0:
             return np.full(len(lanes), NO_INPUT, dtype=np.int64)
         pilots = [self.pilots[i] for i in lanes]
         return np.asarray(type(pilots[0]).act_many(pilots, states), dtype=np.int64)
