@@ -28,7 +28,7 @@ pilot: null     # the pilot in the loop (Reddy's copilots: a conf/pilot config),
 alpha: null     # [reddy] Q-value blending tolerance during training (needs a pilot); > 0: no ε, the pilot's actions explore
 
 # Budget: training stops at the criterion or at whichever cap comes first.
-max_env_steps: 1500000   # [ours] cap on env steps; the criterion took 282k (seed 0) and 344k (seed 1) here
+max_env_steps: 1500000   # [ours] cap on env steps; the criterion took 271k (seed 0) here, 246k-304k (seeds 0-2, compile=true)
 max_episodes: 5000       # [ours] cap on finished episodes, ~4x the paper's ~1300
 
 # Criterion: the mean return of the last 100 training episodes (as flown: ε-greedy, flat variant); null: none.

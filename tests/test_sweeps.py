@@ -2,11 +2,12 @@
 
 import csv
 import multiprocessing as mp
+import subprocess
 
 from cli_helpers import run_cli
 
 from blendbench.evaluation.condition import ConditionResult
-from blendbench.evaluation.leaderboard import upsert
+from blendbench.evaluation.leaderboard import git_commit, upsert
 from blendbench.evaluation.metrics import METRICS, Summary
 
 
@@ -55,3 +56,29 @@ def test_submitit_local_launcher_runs_a_sweep(tmp_path):
     out = run_cli("-m", "hydra/launcher=submitit_local", "+arbitrator=abeta", "beta=0.2,0.8", "episodes=1", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     assert sorted(r["beta"] for r in rows(tmp_path / "leaderboards" / "lunarlander.csv")) == ["0.2", "0.8"]
+
+
+def test_the_commit_stamp_is_dirty_for_changed_code_or_configs_not_for_results(tmp_path):
+    """A sweep rewrites leaderboards/ as it runs: that must not mark its own rows as made by uncommitted code."""
+
+    def git(*args):
+        subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
+
+    def stamp():
+        git_commit.cache_clear()  # it is asked once per process
+        return git_commit(tmp_path / "pkg")
+
+    for name in ("pkg/code.py", "conf/config.yaml", "leaderboards/lunarlander.csv"):
+        (tmp_path / name).parent.mkdir(exist_ok=True)
+        (tmp_path / name).write_text("v1\n")
+    git("init", "-q")
+    git("add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "v1")
+    clean = stamp()
+    assert len(clean) == 12 and not clean.endswith("-dirty")
+    (tmp_path / "leaderboards/lunarlander.csv").write_text("v2\n")
+    assert stamp() == clean
+    for name in ("conf/config.yaml", "pkg/code.py"):
+        (tmp_path / name).write_text("v2\n")
+        assert stamp() == clean + "-dirty", name
+        git("checkout", "--", name)
