@@ -1,7 +1,6 @@
 """The DDQN copilot: the real torchrl training loop on tiny budgets, checkpoints, Q-values, the shipped copilot."""
 
 import copy
-import csv
 import json
 import shutil
 from pathlib import Path
@@ -25,21 +24,9 @@ from blendbench.envs import LANDER_ID
 from blendbench.envs.observations import copilot_view
 from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli
+from training_helpers import csv_rows, tiny_settings
 
 REPO = Path(__file__).resolve().parents[1]
-# a few hundred env steps: 2 landers, updates from the 2nd batch on
-TINY = dict(max_env_steps=300, num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)
-
-
-def tiny_settings(**changes):
-    return TrainSettings.defaults().replace(**{**TINY, **changes})
-
-
-def csv_rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
 # -- training ------------------------------------------------------------------
 
 

@@ -1,6 +1,5 @@
 """Training quality of life: resuming from a checkpoint, the new settings, ε schedules, one-line errors."""
 
-import csv
 import json
 
 import pytest
@@ -11,17 +10,9 @@ from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_state import state_path
 from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli
+from training_helpers import csv_rows as rows, tiny_settings
 
-TINY = dict(max_env_steps=640, num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)
-
-
-def tiny_settings(**changes):
-    return TrainSettings.defaults().replace(**{**TINY, **changes})
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+FIRST_RUN = 640  # env steps of the run that is resumed: 10 batches
 
 
 def adam_steps(path):
@@ -31,7 +22,7 @@ def adam_steps(path):
 
 def test_resume_restores_weights_optimizer_and_log_and_continues(tmp_path):
     first = tmp_path / "first.pt"
-    done = train_copilot(tiny_settings(), out=first, command="first", save_training_state=True)
+    done = train_copilot(tiny_settings(max_env_steps=FIRST_RUN), out=first, command="first", save_training_state=True)
     [updates] = adam_steps(first)
     assert updates == 16 * (done.env_steps // 64 - 1)  # 16 per batch, none after the last
 
@@ -54,7 +45,7 @@ def test_resume_restores_weights_optimizer_and_log_and_continues(tmp_path):
 
 def test_resume_refuses_a_missing_state_or_another_network_in_one_line(tmp_path):
     with pytest.raises(BlendbenchError, match="is not there") as error:
-        train_copilot(tiny_settings(), resume=tmp_path / "nowhere.pt")
+        train_copilot(tiny_settings(max_env_steps=FIRST_RUN), resume=tmp_path / "nowhere.pt")
     assert "\n" not in str(error.value)
     train_copilot(tiny_settings(max_env_steps=64), out=tmp_path / "paper.pt", save_training_state=True)
     with pytest.raises(BlendbenchError, match=r"layers \[7, 32, 64, 32, 16, 6\]: this run's are \[9, 32, 64, 32, 16, 6\]"):
