@@ -9,7 +9,9 @@ Measures, in one process pinned to one core, interleaved repetition by repetitio
   (c) the same episodes batched (`run_episodes_batched`),
   (d) for reference, blendbench's lander alone (`BlendLunarLander`) replaying (c)'s executed
       actions on the same seeds: the ceiling of (c), the env's own cost on those very trajectories
-      (gymnasium's continuous-mode step plus the paper's reward), with no pilot, copilot or arbitrator.
+      (gymnasium's continuous-mode step plus the paper's reward), with no pilot, copilot or arbitrator;
+  (e) for reference, gymnasium's own `LunarLander.step` replaying (c)'s engine commands on the same
+      terrain: (d) without blendbench's wrapper, the ceiling of any lander built on gymnasium's step.
 Reports env steps/s (resets included), medians over the repetitions, and the ratios
 to (a); the goal is (c) >= 0.7 (a). Writes benchmarks/results/eval_speed.json
 and prints the ratios on its last line.
@@ -28,6 +30,7 @@ from pathlib import Path  # noqa: E402
 
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
+from gymnasium.envs.box2d.lunar_lander import LunarLander  # noqa: E402
 
 from blendbench.arbitrators import make_arbitrator  # noqa: E402
 from blendbench.copilots.copilot import Copilot  # noqa: E402
@@ -66,6 +69,17 @@ def lander_alone(episodes) -> float:
     return sum(len(a) for _, a in replays) / (time.perf_counter() - start)
 
 
+def gymnasium_step_alone(episodes) -> float:
+    env = BlendLunarLander()
+    replays = [(e.seed, [env.continuous_command(a) for a in e.executed_actions.tolist()]) for e in episodes]
+    start = time.perf_counter()
+    for seed, commands in replays:
+        env.reset(seed=seed)
+        for command in commands:
+            LunarLander.step(env, command)  # gymnasium's step on blendbench's terrain, nothing of blendbench's around it
+    return sum(len(c) for _, c in replays) / (time.perf_counter() - start)
+
+
 def one_at_a_time(copilot, seeds) -> tuple[float, list]:
     env, pilot = SharedLunarLander(make_arbitrator(ARBITRATOR)), make_pilot(PILOT)
     start = time.perf_counter()
@@ -90,7 +104,7 @@ def main() -> None:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     copilot = Copilot.load(None)
     seeds = episode_seeds(0, args.episodes)
-    rates = {"a_gymnasium": [], "b_one_at_a_time": [], "c_batched": [], "d_lander_alone": []}
+    rates = {"a_gymnasium": [], "b_one_at_a_time": [], "c_batched": [], "d_lander_alone": [], "e_gymnasium_step_alone": []}
     for rep in range(args.reps):
         rates["a_gymnasium"].append(bare_gymnasium(args.gym_steps, rep))
         b, single = one_at_a_time(copilot, seeds)
@@ -98,6 +112,7 @@ def main() -> None:
         rates["b_one_at_a_time"].append(b)
         rates["c_batched"].append(c)
         rates["d_lander_alone"].append(lander_alone(batch))
+        rates["e_gymnasium_step_alone"].append(gymnasium_step_alone(batch))
         assert all(np.array_equal(x.executed_actions, y.executed_actions) for x, y in zip(single, batch)), "batched != one at a time"
         print(f"rep {rep}: " + "  ".join(f"{k[0]} {v[-1]:.0f}" for k, v in rates.items()) + " steps/s", flush=True)
     medians = {k: statistics.median(v) for k, v in rates.items()}
@@ -106,6 +121,7 @@ def main() -> None:
         "c_over_a": medians["c_batched"] / medians["a_gymnasium"],
         "c_over_b": medians["c_batched"] / medians["b_one_at_a_time"],
         "d_over_a": medians["d_lander_alone"] / medians["a_gymnasium"],
+        "e_over_a": medians["e_gymnasium_step_alone"] / medians["a_gymnasium"],
     }
     result = {
         "what": "env steps/s, resets included; medians of interleaved repetitions on one core",
