@@ -12,10 +12,13 @@ from pathlib import Path
 import hydra
 from omegaconf import DictConfig, OmegaConf
 
-from blendbench.errors import BlendbenchError, one_line_errors
+from blendbench.errors import one_line_errors
+from blendbench.run_dirs import register_resolver
+from blendbench.run_settings import check_evaluate, check_train
 
 CONFIG_PATH = "pkg://blendbench.conf"
-CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env", "logger", "comparison")
+INTERRUPTED = "the run stopped before its end: the leaderboard was not touched"
+register_resolver()  # `${blendbench_runs:}` in the configs' hydra.run.dir (run_dirs.py)
 
 
 def _store_entry_point_arbitrators() -> None:
@@ -28,36 +31,13 @@ def _store_entry_point_arbitrators() -> None:
         ConfigStore.instance().store(group="arbitrator", name=name, node={"name": name})
 
 
-@one_line_errors("blendbench")
-def _check_choices(args: list[str]) -> None:
-    """Name an unknown choice of a config group (`CHOICE_GROUPS`) on one line, before Hydra composes.
+def _before_hydra(command: str, config_name: str, check, check_sweep=None) -> None:
+    """`--help` (cli_help), or every job of the command line composed and checked (cli_preflight) before Hydra runs."""
+    from blendbench.cli_help import print_help_if_asked
+    from blendbench.cli_preflight import preflight
 
-    Runs that add config folders of their own (--config-dir, hydra.searchpath)
-    are left to Hydra's own check, which knows those folders.
-    """
-    if any(a.startswith(("--config-dir", "-cd", "hydra.searchpath", "--info", "--help", "-h")) for a in args):
-        return
-    from hydra import initialize_config_module
-    from hydra.core.global_hydra import GlobalHydra
-    from hydra.core.override_parser.overrides_parser import OverridesParser
-    from hydra.errors import HydraException
-
-    try:
-        overrides = OverridesParser.create().parse_overrides([a for a in args if not a.startswith("-")])
-    except HydraException:
-        return  # a syntax error: Hydra says where
-    with initialize_config_module("blendbench.conf", version_base="1.3"):
-        loader = GlobalHydra.instance().config_loader()
-        for override in overrides:
-            group = override.key_or_group
-            if group not in CHOICE_GROUPS or override.is_delete():
-                continue
-            values = override.sweep_string_iterator() if override.is_sweep_override() else [override.get_value_element_as_str()]
-            allowed = loader.get_group_options(group)
-            for value in values:
-                if value not in allowed:
-                    raise BlendbenchError(f"unknown {group} '{value}': allowed are {', '.join(allowed)}")
-    GlobalHydra.instance().clear()
+    print_help_if_asked(command, sys.argv[1:])
+    preflight(config_name, sys.argv[1:], check, check_sweep)
 
 
 def _in_launch_dir(path: str) -> Path:
@@ -66,9 +46,11 @@ def _in_launch_dir(path: str) -> Path:
 
 
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")
-@one_line_errors("blendbench")
+@one_line_errors("blendbench", INTERRUPTED)
 def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
+
+    from blendbench.console import print_whole
 
     from blendbench.arbitrators import make_arbitrator
     from blendbench.copilots.copilot import Copilot
@@ -77,9 +59,11 @@ def _evaluate(cfg: DictConfig) -> None:
     from blendbench.evaluation.table import format_table
     from blendbench.viewer import recording
 
+    check_evaluate(cfg)  # again in the job: preflight leaves some command lines to Hydra
     conditions = [cfg.arbitrator] if "arbitrator" in cfg else cfg.comparison.conditions
     conditions = [OmegaConf.to_container(c, resolve=True) for c in conditions]
     check_episode_counts(cfg.episodes, cfg.last_n)
+    _clean_leftovers(cfg)
     for condition in conditions:
         make_arbitrator(condition)  # every condition's parameters are checked before any episode runs
     copilot = Copilot.from_config(cfg.copilot)
@@ -101,30 +85,48 @@ def _evaluate(cfg: DictConfig) -> None:
             results.append(
                 evaluate_condition(env, pilot, copilot, condition, cfg.seed, cfg.episodes, cfg.last_n, cfg.bootstrap, on_episode, cfg.lanes)
             )
-    print(format_table(results))
+    report = [format_table(results)]
     if recorder:
-        print(f"recording: {len(conditions) * cfg.episodes} episode(s) written to {recorder.target}")
+        report.append(f"recording: {len(conditions) * cfg.episodes} episode(s) written to {recorder.target}")
     if cfg.leaderboard.write:
         path = upsert(_in_launch_dir(cfg.leaderboard.path), results)
-        print(f"leaderboard: {len(results)} row(s) written to {path}")
+        report.append(f"leaderboard: {len(results)} row(s) written to {path}")
+    print_whole("\n".join(report))  # in one piece: a joblib sweep's jobs share this stdout
 
 
+def _clean_leftovers(cfg: DictConfig) -> None:
+    """Remove what killed runs left: temp files beside the leaderboard, recordings' `.part` files (leftovers.py)."""
+    from blendbench.leftovers import remove_dead_parts, remove_stale_temps
+    from blendbench.run_dirs import runs_root
+
+    remove_stale_temps(_in_launch_dir(cfg.leaderboard.path))
+    remove_dead_parts(runs_root(), recursive=True)
+
+
+@one_line_errors("blendbench", INTERRUPTED)
 def evaluate() -> None:
     """`blendbench`: evaluate conditions, print the table, update the leaderboard."""
+    from blendbench.unused_settings import check_knobs_used
+
     _store_entry_point_arbitrators()
-    _check_choices(sys.argv[1:])
+    _before_hydra("blendbench", "config", check_evaluate, check_knobs_used)
     _evaluate()
 
 
+TRAIN_INTERRUPTED = "training stopped; the checkpoint files are as the last completed write left them"
+
+
 @hydra.main(config_path=CONFIG_PATH, config_name="train", version_base="1.3")
-@one_line_errors("blendbench")
+@one_line_errors("blendbench", TRAIN_INTERRUPTED)
 def _train(cfg: DictConfig) -> None:
     from blendbench.copilots.ddqn import train_from_config
 
+    check_train(cfg)
     train_from_config(cfg)
 
 
+@one_line_errors("blendbench", TRAIN_INTERRUPTED)
 def train() -> None:
     """`blendbench-train`: train a copilot and write its checkpoint and metadata."""
-    _check_choices(sys.argv[1:])
+    _before_hydra("blendbench-train", "train", check_train)
     _train()

@@ -14,8 +14,14 @@ class BlendbenchError(Exception):
     """
 
 
-def one_line_errors(prog: str):
-    """Decorate an entry point: a BlendbenchError becomes `<prog>: error: ...` on stderr and exit status 2."""
+INTERRUPTED = 130  # the shell's status for a command ended by Ctrl-C (128 + SIGINT)
+
+
+def one_line_errors(prog: str, interrupted: str = "nothing was written"):
+    """Decorate an entry point: a BlendbenchError becomes `<prog>: error: ...` on stderr and exit status 2.
+
+    Ctrl-C becomes `<prog>: interrupted (Ctrl-C): <interrupted>` and exit status 130.
+    """
 
     def decorate(task):
         @functools.wraps(task)
@@ -25,6 +31,9 @@ def one_line_errors(prog: str):
             except BlendbenchError as err:
                 print(f"{prog}: error: {err}", file=sys.stderr)
                 sys.exit(2)
+            except KeyboardInterrupt:
+                print(f"\n{prog}: interrupted (Ctrl-C): {interrupted}", file=sys.stderr)
+                sys.exit(INTERRUPTED)
 
         return wrapped
 

@@ -22,3 +22,11 @@ lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, wh
 leaderboard:
   path: leaderboards/lunarlander.csv   # relative to where the command runs
   write: true
+
+# Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
+# (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/run_dirs.py and docs/quickstart.md.
+hydra:
+  run:
+    dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
+  sweep:
+    dir: ${blendbench_runs:}/multirun/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}

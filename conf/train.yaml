@@ -53,3 +53,11 @@ target_update_interval: 250  # [zoo] copy the online network to the target every
 num_envs: 8                  # [probe] landers stepped in lockstep: one numpy forward pass (and one pilot call) for all of them
 frames_per_batch: 64         # [probe] frames per batch (8 steps of each lander); ε, the criterion and updates run between batches
 updates_per_batch: 16        # [probe] gradient updates per batch: 0.25 per env step, SB3's default train_freq=4 (~2.4x faster than 1 per step)
+
+# Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
+# (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/run_dirs.py and docs/quickstart.md.
+hydra:
+  run:
+    dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
+  sweep:
+    dir: ${blendbench_runs:}/multirun/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}

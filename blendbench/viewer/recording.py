@@ -9,8 +9,10 @@ blueprint, to one of three sinks:
 | `spawn` | a Rerun viewer started for the run |
 | `connect` | the Rerun viewer already running at `logger.url` |
 
-A file is written beside its path (`<path>.part`) and moved there when the run ends,
-so a failed run leaves no half-written recording behind.
+A file is written beside its path (`<path>.<host>-<pid>.part`) and moved there when the
+run ends, so a failed run leaves no half-written recording behind; the `.part` of a run
+that was killed outright is removed by the next run that records beside it
+(`blendbench.leftovers`).
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 from omegaconf import DictConfig, OmegaConf
 
 from blendbench.errors import BlendbenchError
+from blendbench.leftovers import part_path, remove_dead_parts
 from blendbench.viewer.view import viewer_executable
 
 if TYPE_CHECKING:
@@ -87,7 +90,8 @@ def _save_to_part(stream: rr.RecordingStream, path: Path, blueprint: rrb.Bluepri
     """Write `stream` to `<path>.part`, which `recording` moves to `path` at the end."""
     if path.is_dir():
         raise BlendbenchError(f"logger.path={path} is a folder: give the path of the .rrd file to write")
-    part = path.with_name(path.name + ".part")
+    part = part_path(path)
+    remove_dead_parts(path.parent)
     try:
         part.parent.mkdir(parents=True, exist_ok=True)
         stream.save(part, default_blueprint=blueprint)

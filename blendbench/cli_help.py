@@ -1,0 +1,120 @@
+"""`--help` for the Hydra commands: what the command does, its common command lines, its groups and settings.
+
+Hydra's own `--help` opens with "<app> is powered by Hydra." and lists every
+config group of the package, most of which a given command never reads. This
+help is built from the command's own config file instead: its header comment's
+command lines, the groups its defaults list picks from (with the options there
+are now, entry-point arbitrators included), and each top-level setting with its
+default and its comment. Hydra's flags stay behind `--hydra-help`.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from importlib.resources import files
+
+HELP_FLAGS = ("--help", "-h")
+
+
+@dataclass(frozen=True)
+class Command:
+    """What `--help` says about one command beyond what its config file says."""
+
+    usage: str
+    summary: str
+    config: str
+    groups: tuple[str, ...]  # the config groups it reads, in the order shown; `+` marks one added with `+group=`
+    logs: str = ""  # where Hydra's log and config of a run go; "" for runs_root()'s
+
+
+COMMANDS = {
+    "blendbench": Command(
+        "blendbench [-m] [GROUP=OPTION | KEY=VALUE ...]",
+        "Evaluate shared control between a pilot (simulated, or a person at the keyboard) and an AI copilot on the "
+        "Lunar Lander. Each condition (an arbitrator with its settings) flies `episodes` episodes; the run prints a "
+        "table of metrics and writes one leaderboard row per condition. Without +arbitrator= it runs the comparison "
+        "(every built-in arbitrator); pick one condition with +arbitrator=NAME.",
+        "config",
+        ("+arbitrator", "pilot", "copilot", "comparison", "env", "logger"),
+    ),
+    "blendbench-train": Command(
+        "blendbench-train [GROUP=OPTION | KEY=VALUE ...]",
+        "Train a DDQN agent with torchrl (the paper's copilot, Reddy's pilot-conditioned copilots, the trained pilot) "
+        "and write its checkpoint, metadata, training log and resume state.",
+        "train",
+        ("agent", "copilot"),
+    ),
+    "blendbench-study run": Command(
+        "blendbench-study run participant=ID [GROUP=OPTION | KEY=VALUE ...]",
+        "Fly (or resume) one participant's session of the paper's human study: every trial of the protocol in the "
+        "participant's order, each recorded, with NASA-TLX after it and the physiological streams beside it.",
+        "study",
+        ("pilot", "copilot", "env"),
+        "Each session's config and log go to DIR/ID/sessions/<date>_<time>/ (docs/study.md).",
+    ),
+}
+
+
+def print_help_if_asked(command: str, args: Sequence[str]) -> None:
+    """Print `command`'s help and exit 0 if `args` ask for it (`--help`, `-h`)."""
+    if any(a in HELP_FLAGS for a in args):
+        print(help_text(command))
+        sys.exit(0)
+
+
+def help_text(command: str) -> str:
+    """The whole help of `command` (a key of `COMMANDS`)."""
+    spec = COMMANDS[command]
+    text = files("blendbench.conf").joinpath(f"{spec.config}.yaml").read_text()
+    lines = [f"usage: {spec.usage}", "", *_wrap(spec.summary), "", "Common command lines:"]
+    lines += [f"  {example}" for example in _examples(text)]
+    lines += ["", "Config groups (GROUP=OPTION):"]
+    options = _group_options(spec.config)
+    lines += [f"  {group:<12} {', '.join(options.get(group.lstrip('+'), [])) or '(none)'}" for group in spec.groups]
+    lines += ["", f"Settings (KEY=VALUE; the defaults of conf/{spec.config}.yaml):"]
+    lines += [f"  {key}={value:<14} {comment}" for key, value, comment in _settings(text)]
+    logs = spec.logs or f"Hydra keeps each run's log and config under {_runs_hint()} (docs/quickstart.md)."
+    lines += ["", *_wrap(f"{logs} `--cfg job` prints the composed config; `--hydra-help` lists Hydra's own flags."), ""]
+    return "\n".join(lines)
+
+
+def _examples(config_text: str) -> list[str]:
+    """The command lines of the config file's header comment (`#   <command line>   what it does`)."""
+    return [line[1:].strip() for line in config_text.splitlines() if re.match(r"#\s{2,}\S", line)]
+
+
+def _settings(config_text: str) -> list[tuple[str, str, str]]:
+    """(key, default, comment) of each top-level scalar setting of a config file."""
+    found = []
+    for line in config_text.splitlines():
+        match = re.match(r"^(\w+):\s*([^#\s][^#]*?)?\s*(?:#\s*(.*))?$", line)
+        if match and match[1] not in ("defaults", "hydra") and match[2] is not None:
+            found.append((match[1], match[2], match[3] or ""))
+    return found
+
+
+def _group_options(config_name: str) -> dict[str, list[str]]:
+    """Each config group's options as Hydra finds them now (the package's YAMLs and the ConfigStore's)."""
+    from hydra import initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    with initialize_config_module("blendbench.conf", version_base="1.3"):
+        loader = GlobalHydra.instance().config_loader()
+        groups = {g: loader.get_group_options(g) for g in loader.get_config_groups() if not g.startswith("hydra")}
+    GlobalHydra.instance().clear()
+    return groups
+
+
+def _runs_hint() -> str:
+    from blendbench.run_dirs import runs_root
+
+    return f"{runs_root()}/runs/ (sweeps: .../multirun/)"
+
+
+def _wrap(text: str, width: int = 100) -> list[str]:
+    import textwrap
+
+    return textwrap.wrap(text, width)

@@ -1,0 +1,142 @@
+"""Composing every job of a command line before Hydra starts it, so a mistake is one line and nothing is made.
+
+Hydra itself composes the config only once it runs, after making the run's
+folders, and reports a bad override over several lines with exit status 1.
+`preflight` composes the same config (every job of a `-m` sweep) with Hydra's
+`compose` API first, turns Hydra's refusals into one line (`hydra_errors`),
+and hands each composed job to the command's own checks (`run_settings`), so
+every refusal comes before any folder, import of torch, or episode.
+
+Command lines that Hydra reads in ways `compose` does not (`--config-path`,
+a search path of their own together with --config-dir, a sweeper other than
+the basic one) are left to Hydra and to the same checks made inside the job.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from blendbench.errors import BlendbenchError
+from blendbench.hydra_errors import one_line
+
+CONFIG_MODULE = "blendbench.conf"
+INFO_FLAGS = ("--help", "-h", "--hydra-help", "--info", "-i", "--cfg", "-c", "--package", "-p", "--shell-completion", "-sc",
+              "--version", "--resolve", "--experimental-rerun", "--config-path", "-cp")
+VALUE_FLAGS = ("--config-dir", "-cd", "--config-name", "-cn")
+MULTIRUN_FLAGS = ("-m", "--multirun")
+
+Check = Callable[[DictConfig], None]
+SweepCheck = Callable[[Sequence[DictConfig], Sequence[str]], None]
+
+
+def preflight(config_name: str, args: Sequence[str], check: Check, check_sweep: SweepCheck | None = None) -> list[DictConfig]:
+    """Compose every job of `args` (a command line for `config_name`) and run `check` on each; [] if left to Hydra.
+
+    `check_sweep(jobs, overrides)` then sees all jobs at once (a setting that no job uses).
+    """
+    from hydra.errors import HydraException
+
+    parsed = _split_flags(args)
+    if parsed is None:
+        return []
+    config_name, overrides, multirun = parsed[0] or config_name, parsed[1], parsed[2]
+    try:
+        jobs = [_compose(config_name, job) for job in _jobs(overrides, multirun)]
+        for cfg in jobs:
+            check(cfg)
+        if check_sweep is not None:
+            check_sweep(jobs, overrides)
+    except (HydraException, OmegaConfBaseException) as err:
+        raise one_line(err, lambda path: _keys_at(config_name, path)) from None
+    finally:
+        _clear()
+    return jobs
+
+
+def _split_flags(args: Sequence[str]) -> tuple[str, list[str], bool] | None:
+    """(config name, overrides, multirun?) from Hydra's command line; None for what `compose` cannot follow."""
+    config_name, overrides, multirun, config_dir = None, [], False, None
+    items = iter(args)
+    for arg in items:
+        flag, _, inline = arg.partition("=") if arg.startswith("-") else (arg, "", "")
+        if flag in INFO_FLAGS:
+            return None
+        if flag in MULTIRUN_FLAGS:
+            multirun = True
+        elif flag in VALUE_FLAGS:
+            value = inline or next(items, "")
+            if flag in ("--config-name", "-cn"):
+                config_name = value
+            else:
+                config_dir = value
+        elif arg.startswith("-"):
+            return None  # a flag Hydra will explain
+        else:
+            overrides.append(arg)
+    if config_dir is not None:
+        if any(o.lstrip("+~").startswith("hydra.searchpath") for o in overrides):
+            return None
+        overrides.append(f"hydra.searchpath=[file://{Path(config_dir).resolve()}]")
+    return config_name, overrides, multirun
+
+
+def _jobs(overrides: list[str], multirun: bool) -> list[list[str]]:
+    """The overrides of each job: one job, or the product of a `-m` sweep's values (Hydra's basic sweeper)."""
+    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.errors import OverrideParseException
+
+    parser = OverridesParser.create()
+    parsed = []
+    for override in overrides:
+        try:
+            parsed.extend(parser.parse_overrides([override]))
+        except OverrideParseException as err:
+            raise BlendbenchError(f"{override!r} cannot be read: {one_line(err)}") from None
+    if not multirun:
+        return [overrides]
+    [batch] = BasicSweeper.split_arguments(parsed, max_batch_size=None)
+    return batch
+
+
+def _compose(config_name: str, overrides: list[str]) -> DictConfig:
+    from hydra import compose, initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+
+    if not GlobalHydra.instance().is_initialized():
+        initialize_config_module(CONFIG_MODULE, version_base="1.3")
+    cfg = compose(config_name, overrides)
+    OmegaConf.resolve(_without_hydra_resolvers(cfg))
+    return cfg
+
+
+def _without_hydra_resolvers(cfg: DictConfig) -> DictConfig:
+    """`cfg` less the settings that name Hydra's run (`${hydra:...}`), which only a running job can resolve."""
+    plain = OmegaConf.to_container(cfg, resolve=False)
+    return OmegaConf.create(_drop_hydra(plain))
+
+
+def _drop_hydra(node):
+    if isinstance(node, dict):
+        return {k: _drop_hydra(v) for k, v in node.items() if not (isinstance(v, str) and "${hydra:" in v)}
+    if isinstance(node, list):
+        return [_drop_hydra(v) for v in node]
+    return node
+
+
+def _keys_at(config_name: str, path: str) -> list[str]:
+    """The settings under `path` of the config composed without overrides."""
+    node = _compose(config_name, [])
+    for part in filter(None, path.split(".")):
+        node = node.get(part) if isinstance(node, DictConfig) else None
+    return list(node.keys()) if isinstance(node, DictConfig) else []
+
+
+def _clear() -> None:
+    from hydra.core.global_hydra import GlobalHydra
+
+    GlobalHydra.instance().clear()

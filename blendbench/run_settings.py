@@ -1,0 +1,82 @@
+"""Checks of a run's top-level settings (seed, bootstrap, lanes, β, α, ...), made on the composed config.
+
+They run before Hydra starts the run (`cli_preflight`) and again at the top of
+each job, so a bad value stops the run before the first episode, on one line
+that names the value and what is allowed. They import nothing heavy: no torch,
+no env, so a refusal costs only the config's composition.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from blendbench.errors import BlendbenchError
+
+
+def whole_number(key: str, value: Any, minimum: int) -> int:
+    """`value` if it is an int (not a bool) >= `minimum`, else a one-line error naming `key`."""
+    if type(value) is not int or value < minimum:
+        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be a whole number >= {minimum}")
+    return value
+
+
+def number(key: str, value: Any) -> float:
+    """`value` if it is a number (an int or a float, not a bool or a string), else a one-line error."""
+    if type(value) not in (int, float):
+        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be a number, e.g. {key}=0.5")
+    return float(value)
+
+
+def flag(key: str, value: Any) -> bool:
+    """`value` if it is true or false, else a one-line error."""
+    if type(value) is not bool:
+        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be true or false")
+    return value
+
+
+def check_evaluate(cfg: Mapping[str, Any]) -> None:
+    """The settings of `blendbench` (conf/config.yaml) that no later check looks at before the first episode."""
+    whole_number("seed", cfg["seed"], 0)
+    whole_number("episodes", cfg["episodes"], 1)
+    if cfg["last_n"] is not None and not 1 <= whole_number("last_n", cfg["last_n"], 1) <= cfg["episodes"]:
+        raise BlendbenchError(f"last_n={cfg['last_n']} is not allowed: it must be null or a whole number in 1..episodes ({cfg['episodes']})")
+    whole_number("bootstrap", cfg["bootstrap"], 1)
+    whole_number("lanes", cfg["lanes"], 1)
+    flag("progress", cfg["progress"])
+    flag("leaderboard.write", cfg["leaderboard"]["write"])
+    for key in ("beta", "alpha"):
+        number(key, cfg[key])
+    for condition in conditions_of(cfg):
+        _check_condition_numbers(condition)
+
+
+def check_train(cfg: Mapping[str, Any]) -> None:
+    """The settings of `blendbench-train` (conf/train.yaml) checked before anything is built."""
+    whole_number("seed", cfg["seed"], 0)
+    flag("progress", cfg["progress"])
+    flag("compile", cfg["compile"])
+    flag("flat", cfg["flat"])
+
+
+def conditions_of(cfg: Mapping[str, Any]) -> Sequence[Mapping[str, Any]]:
+    """The run's arbitrator configs: the `+arbitrator=` one, else the comparison's."""
+    if "arbitrator" in cfg:
+        return [cfg["arbitrator"]]
+    return list(cfg["comparison"]["conditions"])
+
+
+def _check_condition_numbers(condition: Mapping[str, Any]) -> None:
+    """β and α given to an arbitrator are numbers: `true` is not taken for 1."""
+    for key in ("beta", "alpha"):
+        if key in condition and isinstance(condition[key], (bool, str)):
+            raise BlendbenchError(f"arbitrator.{key}={_shown(condition[key])} is not allowed: {key} must be a number in [0, 1]")
+
+
+def _shown(value: Any) -> str:
+    """A value as the user typed it: `true`, `abc`, `1.5`, `null`."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if value is None:
+        return "null"
+    return str(value)
