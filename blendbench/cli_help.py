@@ -72,10 +72,10 @@ def help_text(command: str) -> str:
     lines = [f"usage: {spec.usage}", "", *_wrap(spec.summary), "", "Common command lines:"]
     lines += [f"  {example}" for example in _examples(text)]
     lines += ["", "Config groups (GROUP=OPTION):"]
-    options = _group_options(spec.config)
+    options = _group_options([g.lstrip("+") for g in spec.groups])
     lines += [f"  {group:<12} {', '.join(options.get(group.lstrip('+'), [])) or '(none)'}" for group in spec.groups]
     lines += ["", f"Settings (KEY=VALUE; the defaults of conf/{spec.config}.yaml):"]
-    lines += [f"  {key}={value:<14} {comment}" for key, value, comment in _settings(text)]
+    lines += [f"  {key + '=' + value:<24} {comment}" for key, value, comment in _settings(text)]
     logs = spec.logs or f"Hydra keeps each run's log and config under {_runs_hint()} (docs/quickstart.md)."
     lines += ["", *_wrap(f"{logs} `--cfg job` prints the composed config; `--hydra-help` lists Hydra's own flags."), ""]
     return "\n".join(lines)
@@ -96,16 +96,16 @@ def _settings(config_text: str) -> list[tuple[str, str, str]]:
     return found
 
 
-def _group_options(config_name: str) -> dict[str, list[str]]:
-    """Each config group's options as Hydra finds them now (the package's YAMLs and the ConfigStore's)."""
+def _group_options(groups: Sequence[str]) -> dict[str, list[str]]:
+    """Each of `groups`' options as Hydra finds them now (the package's YAMLs and the ConfigStore's)."""
     from hydra import initialize_config_module
     from hydra.core.global_hydra import GlobalHydra
 
     with initialize_config_module("blendbench.conf", version_base="1.3"):
         loader = GlobalHydra.instance().config_loader()
-        groups = {g: loader.get_group_options(g) for g in loader.get_config_groups() if not g.startswith("hydra")}
+        options = {g: loader.get_group_options(g) for g in groups}
     GlobalHydra.instance().clear()
-    return groups
+    return options
 
 
 def _runs_hint() -> str:

@@ -23,8 +23,8 @@ T = TypeVar("T")
 class Registered:
     """What a registry holds (arbitrators, pilots): a class-level `name`, and a random stream.
 
-    `name` is the registered name; a class that is not registered goes by its
-    class name. Randomised behaviour draws only from `self.rng`, which `reset` seeds.
+    `name` is the registered name; a class that is not registered goes by
+    `module.Class` (so two classes of one name never share a leaderboard row). Randomised behaviour draws only from `self.rng`, which `reset` seeds.
     """
 
     name: ClassVar[str] = ""
@@ -32,7 +32,7 @@ class Registered:
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
         if "name" not in cls.__dict__:
-            cls.name = cls.__name__
+            cls.name = f"{cls.__module__}.{cls.__qualname__}"
 
     def __init__(self) -> None:
         self.rng = np.random.default_rng()
@@ -72,6 +72,20 @@ class Registry(Generic[T]):
     def external_names(self) -> list[str]:
         """Names offered by other packages' entry points (without importing them)."""
         return sorted(ep.name for ep in entry_points(group=self.entry_point_group))
+
+    def name_of(self, cls: type) -> str:
+        """The name `cls` goes by: the one it is registered under (built-in or entry point), else `module.Class`.
+
+        Entry points are matched by the `module:Class` they name, without loading any.
+        """
+        for name, registered in self._classes.items():
+            if registered is cls:
+                return name
+        spelled = f"{cls.__module__}:{cls.__qualname__}"
+        for ep in entry_points(group=self.entry_point_group):
+            if ep.value.replace(" ", "") == spelled:
+                return ep.name
+        return f"{cls.__module__}.{cls.__qualname__}"
 
     def names(self) -> list[str]:
         self._load_entry_points()

@@ -1,7 +1,11 @@
 # blendbench: evaluate shared-control conditions.
-#   blendbench                                       the default comparison (every built-in arbitrator)
-#   blendbench +arbitrator=abeta beta=0.5 pilot=laggy one condition
+#   blendbench                                         the default comparison (every built-in arbitrator)
+#   blendbench +arbitrator=abeta beta=0.5 pilot=laggy  one condition: the arbitrator is picked with +arbitrator=
+#   blendbench +arbitrator=qblend alpha=0.3 pilot=noisy episodes=30   Reddy's Q-value blending
+#   blendbench +arbitrator=hoai pilot=keyboard episodes=5   fly it yourself (arrow keys, in a window)
+#   blendbench +arbitrator=abeta logger=rerun          record every episode (blendbench-view PATH opens it)
 #   blendbench -m +arbitrator=abeta beta=0.1,0.5,0.9 pilot=noisy,laggy seed=0,1,2   a sweep
+#   blendbench -m ... hydra/launcher=joblib            the sweep's jobs in parallel (the sweep extra)
 defaults:
   - env: lunarlander
   - pilot: laggy

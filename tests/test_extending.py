@@ -57,7 +57,19 @@ def test_hydra_target_arbitrator_runs_from_a_config_dir_and_from_the_command_lin
                   cwd=tmp_path, env_extra=env)
     assert out.returncode == 0, out.stderr
     assert sorted(r["params"] for r in board(tmp_path)) == ["margin=2", "margin=5"]
-    assert {r["arbitrator"] for r in board(tmp_path)} == {"MarginSwitch"}
+    assert {r["arbitrator"] for r in board(tmp_path)} == {"margin"}  # one name, whichever way it was loaded
+
+
+def test_a_bare_target_is_named_module_class_and_a_given_name_wins(tmp_path, outside_package):
+    only_module = tmp_path / "only_module"  # the class, without the entry point that names it
+    only_module.mkdir()
+    (only_module / "my_arbitrators.py").write_text((outside_package / "my_arbitrators.py").read_text())
+    env = {"PYTHONPATH": str(only_module)}
+    for extra in ([], ["+arbitrator.name=mine"]):
+        out = run_cli("+arbitrator._target_=my_arbitrators.MarginSwitch", "+arbitrator.margin=5.0", *extra, "pilot=noisy",
+                      "episodes=1", cwd=tmp_path, env_extra=env)
+        assert out.returncode == 0, out.stderr
+    assert sorted(r["arbitrator"] for r in board(tmp_path)) == ["mine", "my_arbitrators.MarginSwitch"]
 
 
 def test_entry_point_arbitrator_builds_in_python(outside_package, monkeypatch):

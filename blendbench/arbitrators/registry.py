@@ -14,10 +14,13 @@ register_arbitrator = arbitrator_registry.register
 
 
 def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
-    """Build an arbitrator from a name or a config.
+    """Build an arbitrator from a name or a config, named the same however it was loaded.
 
     A config is either `{"name": <registered name>, **params}` or a Hydra-style
     `{"_target_": "package.module.Class", **params}` naming any Arbitrator subclass.
+    A `_target_` one is named by the config's `name` if it has one, else by the
+    name its class is registered under (an entry point's, a built-in's), else
+    `module.Class` (`arbitrator_registry.name_of`).
     """
     if isinstance(config, str):
         config = {"name": config}
@@ -27,11 +30,13 @@ def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
         from hydra.utils import instantiate
 
         target = params["_target_"]
-        params.pop("name", None)
+        name = params.pop("name", None)
         try:
             arbitrator = instantiate(params, _convert_="all")
         except InstantiationException as err:
             raise BlendbenchError(f"arbitrator _target_={target!r} could not be built: {err}".splitlines()[0]) from None
+        if isinstance(arbitrator, Arbitrator):
+            arbitrator.name = str(name) if name else arbitrator_registry.name_of(type(arbitrator))
     else:
         if "name" not in params:
             raise BlendbenchError("an arbitrator config needs 'name' (a registered arbitrator) or '_target_' (a class)")
@@ -40,6 +45,8 @@ def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
             arbitrator = cls(**params)
         except TypeError as err:
             raise BlendbenchError(f"arbitrator '{cls.name}' does not take these parameters: {err}") from None
+        except ValueError as err:  # a plugin's own check of its parameters
+            raise BlendbenchError(f"arbitrator '{cls.name}' refused {params}: {str(err).splitlines()[0] if str(err) else 'ValueError'}") from None
     if not isinstance(arbitrator, Arbitrator):
         raise BlendbenchError(f"{arbitrator!r} is not an Arbitrator: subclass blendbench.arbitrators.Arbitrator")
     return arbitrator

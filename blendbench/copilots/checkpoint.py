@@ -74,7 +74,8 @@ def _hidden(metadata: dict) -> tuple[int, ...]:
 
 
 def _check_shapes(path: Path, state_dict: StateDict, in_features: int, hidden: tuple[int, ...], inputs: str, kind: str) -> None:
-    expected = {k: tuple(v.shape) for k, v in make_network(in_features, hidden).state_dict().items()}
+    with torch.device("meta"):  # shapes only: metadata naming huge layers allocates nothing
+        expected = {k: tuple(v.shape) for k, v in make_network(in_features, hidden).state_dict().items()}
     found = {k: tuple(v.shape) for k, v in state_dict.items()}
     if found == expected:
         return

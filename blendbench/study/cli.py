@@ -1,9 +1,21 @@
 """`blendbench-study`: run the human study, analyse it, clone a pilot, list LSL streams.
 
-    blendbench-study run participant=P01 [Hydra overrides]   fly (or resume) a participant's session (conf/study.yaml)
-    blendbench-study analyze STUDY_DIR [--last-n 30]         Tables I-III, statistics, figures
-    blendbench-study clone TRIAL_DIR... --out FILE.pt        train the `cloned` pilot on recorded trials
-    blendbench-study streams                                 the LSL streams in reach (to set up a sensor)
+usage: blendbench-study COMMAND [ARGS ...]
+
+The paper's human study (Singh & Heard 2023): a person flies the lander with the keyboard under each
+arbitrator, NASA-TLX after each trial, physiological streams (LSL) recorded beside the episodes.
+
+commands:
+  run participant=P01 [Hydra overrides]   fly (or resume) a participant's session (conf/study.yaml)
+  analyze STUDY_DIR [--last-n 30]         Tables I-III, statistics, figures
+  clone TRIAL_DIR... --out FILE.pt        train the `cloned` pilot on recorded trials
+  streams                                 the LSL streams in reach (to set up a sensor)
+
+common command lines:
+  blendbench-study run participant=P01                                              a person at the keyboard
+  blendbench-study run participant=S01 pilot=laggy break_s=0 confirm_start=false   a dry run, no one at the keyboard
+  blendbench-study analyze study
+  blendbench-study COMMAND --help                                                   each command's own help
 
 A `BlendbenchError` is printed as one line (`blendbench-study: error: ...`), exit status 2.
 """
@@ -23,7 +35,7 @@ PROG = "blendbench-study"
 
 
 @hydra.main(config_path="pkg://blendbench.conf", config_name="study", version_base="1.3")
-@one_line_errors(PROG)
+@one_line_errors(PROG, "the trial in flight is not saved; every trial done before is")
 def _run(cfg: DictConfig) -> None:
     from blendbench.study.session import run_session
 
@@ -31,15 +43,35 @@ def _run(cfg: DictConfig) -> None:
 
 
 @one_line_errors(PROG)
-def _check_participant(args: list[str]) -> None:
-    """A missing or malformed participant id, on one line, before Hydra makes any folder for it."""
-    from blendbench.study.protocol import participant_index
+def _before_hydra(args: list[str]) -> None:
+    """`run --help`, or the composed config checked (the participant id first) before Hydra makes any folder for it."""
+    from blendbench.cli_help import print_help_if_asked
+    from blendbench.cli_preflight import preflight
 
-    given = [a.split("=", 1)[1] for a in args if a.startswith("participant=")]
-    if not given and not any(a.startswith(("-h", "--help", "--cfg", "-c", "--info")) for a in args):
+    print_help_if_asked("blendbench-study run", args)
+    preflight("study", args, check_study)
+
+
+def check_study(cfg: DictConfig) -> None:
+    """The settings a session needs right, checked on the composed config (so `++participant=` is seen too)."""
+    from omegaconf import OmegaConf
+
+    from blendbench.run_settings import flag, number, whole_number
+    from blendbench.study.protocol import participant_index
+    from blendbench.study.session import recording_source
+
+    if OmegaConf.is_missing(cfg, "participant"):
         raise BlendbenchError("which participant? blendbench-study run participant=P01")
-    for participant in given:
-        participant_index(participant)
+    participant_index(cfg.participant)
+    whole_number("seed", cfg.seed, 0)
+    whole_number("episodes", cfg.episodes, 1)
+    whole_number("training_episodes", cfg.training_episodes, 1)
+    if number("break_s", cfg.break_s) < 0:
+        raise BlendbenchError(f"break_s={cfg.break_s} is not allowed: break_s must be a number of seconds >= 0")
+    for key in ("confirm_start", "progress"):
+        flag(key, cfg[key])
+    flag("tlx.pairwise", cfg.tlx.pairwise)
+    recording_source(cfg.pilot.name, cfg.source)
 
 
 @one_line_errors(PROG)
@@ -96,11 +128,17 @@ COMMANDS = {"analyze": _analyze, "clone": _clone, "streams": _streams}
 def main() -> None:
     command, rest = (sys.argv[1], sys.argv[2:]) if len(sys.argv) > 1 else ("", [])
     if command == "run":
-        _check_participant(rest)
+        _before_hydra(rest)
         sys.argv = [f"{sys.argv[0]} run", *rest]
         _run()
     elif command in COMMANDS:
         COMMANDS[command](rest)
+    elif command in ("-h", "--help"):
+        print(USAGE)
     else:
-        print(__doc__.split("\n\n")[1], file=sys.stderr)
-        sys.exit(0 if command in ("-h", "--help") else 2)
+        print(USAGE if not command else f"{USAGE}\n{PROG}: error: unknown command {command!r}: choose run, {', '.join(COMMANDS)}",
+              file=sys.stderr)
+        sys.exit(2)
+
+
+USAGE = __doc__.split("\n\n", 1)[1].rsplit("\n\n", 1)[0]

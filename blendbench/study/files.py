@@ -22,5 +22,11 @@ def read_json(path: Path, what: str) -> Any:
             return json.load(f)
     except FileNotFoundError:
         raise BlendbenchError(f"{what} {path} not found") from None
+    except IsADirectoryError:
+        raise BlendbenchError(f"{what} {path} is a folder: expected a JSON file") from None
+    except UnicodeDecodeError:
+        raise BlendbenchError(f"{what} {path} is binary, not JSON text") from None
     except json.JSONDecodeError as err:
         raise BlendbenchError(f"{what} {path} is not valid JSON ({err})") from None
+    except OSError as err:
+        raise BlendbenchError(f"{what} {path} cannot be read ({err.strerror or type(err).__name__})") from None

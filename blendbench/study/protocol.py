@@ -24,6 +24,7 @@ from blendbench.seeding import episode_seeds
 from blendbench.study.latin_square import order_for
 
 PARTICIPANT_RE = re.compile(r"[A-Za-z][A-Za-z0-9_-]*?(\d+)")
+MAX_PARTICIPANT_ID = 32  # a folder name and a Minari dataset id with room to spare
 TRIAL_KEYS = {"name", "arbitrator", "episodes", "counterbalance", "human", "practice", "tlx"}
 
 
@@ -62,6 +63,11 @@ def dataset_name(trial_name: str) -> str:
 
 def participant_index(participant: str) -> int:
     """The 0-based index of a participant id that ends in its number: `P01` -> 0."""
+    if not isinstance(participant, str):
+        raise BlendbenchError(f"participant={participant!r} is not allowed: an id is text such as P01")
+    if len(participant) > MAX_PARTICIPANT_ID:
+        raise BlendbenchError(f"participant={participant[:20]}... ({len(participant)} characters) is not allowed: "
+                              f"an id has at most {MAX_PARTICIPANT_ID} characters, such as P01")
     match = PARTICIPANT_RE.fullmatch(participant)
     if not match or int(match.group(1)) < 1:
         raise BlendbenchError(

@@ -10,6 +10,7 @@ import pandas as pd
 
 from blendbench.study.analysis import TABLE1
 from blendbench.study.study_data import StudyData
+from blendbench.study.answers import MODEL
 from blendbench.study.tlx import TITLES as TLX_TITLES
 
 TITLES = {
@@ -27,6 +28,10 @@ def markdown_report(data: StudyData, values: pd.DataFrame, tables: Mapping[str, 
     simulated = sorted(values[values.human & (values.source != "human")].participant.unique())
     if simulated:
         lines += [f"> **Simulated data.** The pilots of {', '.join(simulated)} were simulated, not people: these numbers describe no one.", ""]
+    modelled = sorted(data.trials[data.trials.tlx_by == "model"].participant.unique())
+    if modelled:
+        lines += [f"> **Modelled workload.** The NASA-TLX answers of {', '.join(modelled)} came from blendbench's seeded answer "
+                  f"model ({MODEL}), not from a person.", ""]
     lines += [
         f"{len(participants)} participant(s): {', '.join(participants)}. Episodes per trial: {episodes.min()} to {episodes.max()}; "
         f"Table I averages the last {last_n} of each trial (fewer where a trial has fewer). Workload: {workload} NASA-TLX. "

@@ -15,7 +15,9 @@ session stopped in step 5 asks only the TLX next time.
 
 Recordings say where the pilot's actions came from: `source: human` for the
 keyboard pilot, `simulated` for every other pilot (and for a keyboard driven by
-a script, with `source=simulated`).
+a script, with `source=simulated`). A simulated participant also answers the
+NASA-TLX by itself, from a seeded model (`answers.py`), which its `tlx.json`
+names; a person answers in the terminal.
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ from blendbench.evaluation.episode import QCopilot, run_episode
 from blendbench.pilots import Pilot, make_pilot
 from blendbench.pilots.keyboard import WindowClosed
 from blendbench.seeding import episode_seeds
+from blendbench.study.answers import SimulatedAnswers, terminal
 from blendbench.study.files import write_json_atomic
 from blendbench.study.physio import PhysioRecorder, StreamRecording
 from blendbench.study.protocol import Trial, participant_index, plan_trials
@@ -50,7 +53,7 @@ HUMAN_PILOT = "keyboard"  # the one pilot whose recordings are a person's
 class Session:
     """One sitting of one participant: the config, the shared copilot, pilot and physiology recorder."""
 
-    def __init__(self, cfg: DictConfig, study_dir: Path, copilot: QCopilot, ask: Ask):
+    def __init__(self, cfg: DictConfig, study_dir: Path, copilot: QCopilot, ask: Ask | None):
         self.cfg = cfg
         self.ask = ask
         self.copilot = copilot
@@ -96,14 +99,35 @@ class Session:
             if trial.human and self.flown_this_session:
                 take_break(self.cfg.break_s)
             if trial.human and self.cfg.confirm_start:
-                self.ask(f"{label} ({trial.episodes} episodes): press Enter to start ")
+                self._ask_or_stop(trial, f"{label} ({trial.episodes} episodes): press Enter to start ", self.ask or terminal)
             self._fly(trial, pilot if trial.human else make_pilot("noop"), physio if trial.human else None)
             self.flown_this_session = True
         if trial.tlx and not self.state.done(trial):
             print(f"NASA-TLX for {label}:")
-            answers = ask_tlx(self.ask, self.cfg.tlx.pairwise, seed=trial.seed)
-            write_json_atomic(self.state.trial_folder(trial) / "tlx.json", {**answers.to_dict(), "source": self.source})
+            ask, answered_by = self._tlx_answerer(trial)
+            answers = self._ask_or_stop(trial, None, lambda _: ask_tlx(ask, self.cfg.tlx.pairwise, seed=trial.seed))
+            write_json_atomic(self.state.trial_folder(trial) / "tlx.json",
+                              {**answers.to_dict(), "source": self.source, "answered_by": answered_by})
         self.state.save()
+
+    def _tlx_answerer(self, trial: Trial) -> tuple[Ask, dict]:
+        """Who answers the trial's TLX: the session's `ask` if one was given, the model for a simulated participant, else the person."""
+        if self.ask is not None:
+            return self.ask, {"by": "script"}
+        if self.source == "simulated":
+            model = SimulatedAnswers(trial.seed + participant_index(self.cfg.participant))
+            return model, model.describe()
+        return terminal, {"by": "person"}
+
+    def _ask_or_stop(self, trial: Trial, prompt: str | None, ask):
+        """`ask(prompt)`, with the end of input (Ctrl-D, a closed stdin) as one line saying how to go on."""
+        try:
+            return ask(prompt)
+        except EOFError:
+            raise BlendbenchError(
+                f"input ended (Ctrl-D or no terminal) during trial {trial.name}'s questions: every trial flown is saved; "
+                f"`blendbench-study run participant={self.cfg.participant}` asks them again"
+            ) from None
 
     def _env(self, trial: Trial, windowed: bool) -> SharedLunarLander:
         return SharedLunarLander(
@@ -190,8 +214,12 @@ def _progress(seeds: list[int], description: str, show: bool):
     return tqdm(seeds, desc=description, unit="episode", disable=not show)
 
 
-def run_session(cfg: DictConfig, study_dir: Path, copilot: QCopilot | None = None, ask: Ask = input) -> ParticipantState:
-    """Run (or resume) `cfg.participant`'s session in `study_dir`; the copilot defaults to `cfg.copilot`'s."""
+def run_session(cfg: DictConfig, study_dir: Path, copilot: QCopilot | None = None, ask: Ask | None = None) -> ParticipantState:
+    """Run (or resume) `cfg.participant`'s session in `study_dir`; the copilot defaults to `cfg.copilot`'s.
+
+    `ask` answers every question (tests script it); None: the person at the
+    terminal, or for a simulated participant the seeded TLX model.
+    """
     if copilot is None:
         from blendbench.copilots.copilot import Copilot
 

@@ -35,8 +35,12 @@ class ParticipantState:
         """The participant's state, created on their first session; a different plan is an error."""
         plan = [t.to_dict() for t in trials]
         path = folder / STATE_FILE
+        if not path.exists() and folder.is_dir():
+            from blendbench.study.state_rebuild import rebuild_lost_state
+
+            rebuild_lost_state(folder, participant, plan)  # refuses recordings of another plan
         if path.exists():
-            data = read_json(path, "participant state file")
+            data = read_state(path)
             if data.get("plan") != plan:
                 raise BlendbenchError(
                     f"{participant} started with another plan ({path}): {_names(data.get('plan', []))}, this run asks for "
@@ -66,6 +70,33 @@ class ParticipantState:
         self.data["completed"] = [t.name for t in self.trials if self.done(t)]
         self.data["sessions"][-1]["saved"] = _now()
         write_json_atomic(self.folder / STATE_FILE, self.data)
+
+
+STATE_KEYS = {"participant": str, "created": str, "plan": list, "completed": list, "sessions": list}
+
+
+def read_state(path: Path) -> dict:
+    """The state file at `path`, checked to have the shape `open` writes (else one line saying what it holds)."""
+    data = read_json(path, "participant state file")
+    problem = _shape_problem(data)
+    if problem:
+        raise BlendbenchError(
+            f"participant state file {path} is not a blendbench state ({problem}): expected a JSON object with "
+            f"{', '.join(STATE_KEYS)}; move it away and run again to rebuild it from the recordings"
+        )
+    return data
+
+
+def _shape_problem(data) -> str:
+    """What is wrong with a state file's content; '' if nothing."""
+    if not isinstance(data, dict):
+        return f"it holds a JSON {type(data).__name__}"
+    for key, kind in STATE_KEYS.items():
+        if not isinstance(data.get(key), kind):
+            return f"'{key}' is {'missing' if key not in data else 'a ' + type(data[key]).__name__}, not a {kind.__name__}"
+    if not all(isinstance(t, dict) for t in data["plan"]) or not all(isinstance(s, dict) for s in data["sessions"]):
+        return "its plan or sessions hold something other than objects"
+    return ""
 
 
 def _names(plan) -> list[str]:

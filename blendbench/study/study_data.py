@@ -3,7 +3,7 @@
 | table | one row per | columns |
 |---|---|---|
 | `episodes` | episode | participant, condition, episode (0-based), source, and the benchmark's per-episode metrics (`evaluation/metrics.py`) |
-| `trials` | trial | participant, condition, index (the config's order), position, human, arbitrator, source, TLX (six subscales, raw, weighted), and one column per physiological measure: its mean over the trial |
+| `trials` | trial | participant, condition, index (the config's order), position, human, arbitrator, source, TLX (six subscales, raw, weighted, `tlx_by`: person, model or script), and one column per physiological measure: its mean over the trial |
 
 Practice trials (the training block) are left out. A trial's physiology is the
 mean of the samples whose LSL time falls between the trial's first and last step.
@@ -89,12 +89,15 @@ def _label(arbitrator: Mapping) -> str:
     return f"{arbitrator.get('name', arbitrator.get('_target_', '?'))} {params}".strip()
 
 
-def _tlx_columns(path: Path) -> dict[str, float]:
+def _tlx_columns(path: Path) -> dict[str, float | str]:
+    """The TLX ratings and scores, and `tlx_by`: who answered (person, model, script; '' without a TLX)."""
     if not path.is_file():
-        return {**{s: np.nan for s in SUBSCALES}, "tlx_raw": np.nan, "tlx_weighted": np.nan}
-    tlx = TLX.from_dict(read_json(path, "NASA-TLX file"))
+        return {**{s: np.nan for s in SUBSCALES}, "tlx_raw": np.nan, "tlx_weighted": np.nan, "tlx_by": ""}
+    data = read_json(path, "NASA-TLX file")
+    tlx = TLX.from_dict(data)
     weighted = tlx.weighted
-    return {**tlx.ratings, "tlx_raw": tlx.raw, "tlx_weighted": np.nan if weighted is None else weighted}
+    by = (data.get("answered_by") or {}).get("by", "person") if isinstance(data, dict) else "person"
+    return {**tlx.ratings, "tlx_raw": tlx.raw, "tlx_weighted": np.nan if weighted is None else weighted, "tlx_by": by}
 
 
 def _physio_means(folder: Path, streams: list[Mapping], channels: Mapping[str, str], start: float, end: float) -> dict[str, float]:
