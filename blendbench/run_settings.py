@@ -2,8 +2,8 @@
 
 They run before Hydra starts the run (`cli_preflight`) and again at the top of
 each job, so a bad value stops the run before the first episode, on one line
-that names the value and what is allowed. They import nothing heavy: no torch,
-no env, so a refusal costs only the config's composition.
+that names the value and what is allowed. They import nothing heavy (no torch),
+so a refusal costs little more than the config's composition.
 """
 
 from __future__ import annotations
@@ -47,8 +47,13 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
     flag("leaderboard.write", cfg["leaderboard"]["write"])
     for key in ("beta", "alpha"):
         number(key, cfg[key])
+    from omegaconf import OmegaConf
+
+    from blendbench.arbitrators import make_arbitrator  # numpy and the env's constants: no torch
+
     for condition in conditions_of(cfg):
         _check_condition_numbers(condition)
+        make_arbitrator(OmegaConf.to_container(condition, resolve=True))  # its parameters, before any episode
 
 
 def check_train(cfg: Mapping[str, Any]) -> None:

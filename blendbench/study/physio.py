@@ -86,11 +86,24 @@ def open_inlet(query: Mapping[str, str], timeout_s: float):
             f"no LSL stream with {predicate(query)} found within {timeout_s:g} s: is the sensor's LSL app running "
             "(or blendbench-physio-sim)? `blendbench-study streams` lists the streams in reach"
         )
+    _refuse_ambiguous(query, found + pylsl.resolve_bypred(predicate(query), 2, min(0.5, timeout_s)))
     if found[0].channel_format() == pylsl.cf_string:
         raise BlendbenchError(f"LSL stream {found[0].name()!r} carries text: physiology streams must be numeric")
     inlet = pylsl.StreamInlet(found[0], processing_flags=pylsl.proc_clocksync)
     inlet.open_stream(timeout=timeout_s)
     return inlet
+
+
+def _refuse_ambiguous(query: Mapping[str, str], found) -> None:
+    """One line listing the candidates when more than one stream matches `query` (recording one of them would be a guess)."""
+    streams = {info.uid(): info for info in found}
+    if len(streams) > 1:
+        candidates = "; ".join(f"name={i.name()!r} type={i.type()!r} source_id={i.source_id()!r} host={i.hostname()}"
+                               for i in streams.values())
+        raise BlendbenchError(
+            f"physio stream {dict(query)} is ambiguous: {len(streams)} LSL streams match ({candidates}); "
+            "name the one to record by more properties, e.g. add its source_id"
+        )
 
 
 class _Reader(threading.Thread):
