@@ -59,6 +59,7 @@ def check_study(cfg: DictConfig) -> None:
     from blendbench.run_settings import flag, number, whole_number
     from blendbench.study.protocol import participant_index
     from blendbench.study.session import recording_source
+    from blendbench.study.state import STATE_FILE, read_state
 
     if OmegaConf.is_missing(cfg, "participant"):
         raise BlendbenchError("which participant? blendbench-study run participant=P01")
@@ -72,6 +73,9 @@ def check_study(cfg: DictConfig) -> None:
         flag(key, cfg[key])
     flag("tlx.pairwise", cfg.tlx.pairwise)
     recording_source(cfg.pilot.name, cfg.source)
+    state = Path(cfg.dir, cfg.participant, STATE_FILE)
+    if state.exists():
+        read_state(state)  # a broken state file, refused before Hydra adds a session folder beside it
 
 
 @one_line_errors(PROG)
