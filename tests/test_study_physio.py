@@ -55,3 +55,14 @@ def test_a_stream_that_is_not_there_is_a_one_line_error():
         PhysioRecorder([{"name": f"nobody-{uuid.uuid4().hex}"}], resolve_timeout_s=0.3)
     with pytest.raises(BlendbenchError, match="name it by one or more of name, type, source_id"):
         PhysioRecorder([{"colour": "red"}])
+
+
+def test_two_streams_of_one_name_are_refused_with_the_candidates():
+    name = f"twin-{uuid.uuid4().hex}"
+    outlets = [pylsl.StreamOutlet(pylsl.StreamInfo(name, "Physio", 1, 10, pylsl.cf_float32, f"strap-{side}")) for side in "ab"]
+    with pytest.raises(BlendbenchError, match=r"is ambiguous: 2 LSL streams match .*source_id='strap-a'.*; name the one") as err:
+        PhysioRecorder([{"name": name}], resolve_timeout_s=5)
+    assert "source_id='strap-b'" in str(err.value) and "\n" not in str(err.value)
+    recorder = PhysioRecorder([{"name": name, "source_id": "strap-b"}], resolve_timeout_s=5)
+    recorder.close()
+    del outlets
