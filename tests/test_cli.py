@@ -117,7 +117,7 @@ def test_the_installed_wheel_works_in_any_directory(tmp_path):
 
 def test_keyboard_pilot_flies_from_the_main_command_in_a_headless_window(tmp_path):
     # no key is pressed, so the person gives no input and, flying alone under bl, the lander falls
-    out = run_cli("pilot=keyboard", "+arbitrator=bl", "episodes=1", cwd=tmp_path)
+    out = run_cli("pilot=keyboard", "+arbitrator=bl", "episodes=1", "pilot.outcome_s=0", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
     assert row["pilot"] == "keyboard" and row["crash_rate"] == "1" and row["delta_actions_per_min"] == "0"

@@ -102,3 +102,61 @@ def test_the_pilot_needs_a_window_on_an_rgb_array_env():
         pilot.attach(SharedLunarLander("bl"))
     with pytest.raises(BlendbenchError, match="fps"):
         make_pilot({"name": "keyboard", "fps": 0})
+
+
+def shown():
+    return pygame.surfarray.array3d(pygame.display.get_surface()).swapaxes(0, 1)
+
+
+def test_the_caption_names_the_condition_and_the_band_lights_the_keys_held(flying):
+    pilot, env = flying
+    hud_env = SharedLunarLander({"name": "abeta", "beta": 0.3}, render_mode="rgb_array", max_steps=25)
+    pilot.attach(hud_env)  # no title: the condition's name, not the arbitrator object's repr
+    assert pygame.display.get_caption()[0] == "blendbench: abeta beta=0.3"
+    hud_env.reset(seed=0)
+    pilot.act(hud_env.state())
+    unlit = shown()[:40].copy()
+    press(pygame.K_UP)
+    pilot.act(hud_env.state())  # draws, then reads the key: the next frame shows it held
+    pilot.act(hud_env.state())
+    lit = shown()[:40]
+    right = slice(pilot.screen.get_width() // 2, None)
+    assert (lit[:, right] != unlit[:, right]).any()  # the UP key lights up in the band
+    yellow = lambda band: ((band[..., 0] > 200) & (band[..., 1] > 150) & (band[..., 2] < 120)).sum()
+    assert yellow(lit[:, right]) > 20 and yellow(unlit[:, right]) == 0
+    hud_env.close()
+
+
+def test_the_outcome_stays_up_then_a_countdown_and_keys_pressed_meanwhile_count(flying):
+    pilot, env = flying
+    pilot.outcome_s, pilot.countdown_s = 0.3, 0.3
+    pilot.hud.outcome_s, pilot.hud.countdown_s = 0.3, 0.3
+    run_episode(env, pilot, LinearCopilot(), seed=1)
+    before = shown().copy()
+    start = time.perf_counter()
+    pilot.episode_over("success", True)
+    assert time.perf_counter() - start >= 0.3
+    after = shown()
+    centre = (slice(150, 250), slice(100, 500))
+    assert (after[centre] != before[centre]).any()  # the words are on the last frame
+    press(pygame.K_LEFT)  # during the countdown
+    start = time.perf_counter()
+    pilot.reset(seed=2)
+    assert time.perf_counter() - start >= 0.3
+    env.reset(seed=2)
+    assert pilot.act(env.state()) == 1
+
+
+def test_an_episode_that_falls_behind_real_time_is_warned_about_and_recorded(flying, capsys):
+    from blendbench.pilots.keyboard_hud import outcome_text
+
+    pilot, env = flying
+    pilot.fps = pilot.real_time.fps = 100_000.0  # 100000 frames a second: no window drawing 600x400 keeps up
+    run_episode(env, pilot, LinearCopilot(), seed=1)
+    pilot.outcome_s = pilot.hud.outcome_s = 0
+    pilot.episode_over("crash", False)
+    assert "warning: the keyboard window fell behind real time in episode 1" in capsys.readouterr().err
+    timing = pilot.real_time.describe()
+    assert timing["behind"] == 1 and timing["real_time_ratio"][0] < 0.9 and pilot.hud.warning.startswith("behind real time")
+    assert [outcome_text(*o)[0] for o in [("crash", False), ("success", False), ("success", True), ("timeout", False)]] == [
+        "CRASHED", "LANDED", "LANDED ON THE PAD", "TIME UP"]

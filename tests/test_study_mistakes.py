@@ -90,7 +90,7 @@ def test_the_docs_dry_run_needs_no_typing_and_a_lost_state_is_rebuilt_or_refused
 
 def test_the_end_of_input_during_a_persons_tlx_is_one_line(tmp_path):
     out = study("run", "participant=P01", "pilot=keyboard", "break_s=0", "confirm_start=false", "episodes=1",
-                "training_episodes=1", "env.max_steps=10", "progress=false", "tlx.pairwise=false", cwd=tmp_path)
+                "training_episodes=1", "env.max_steps=10", "progress=false", "tlx.pairwise=false", "pilot.outcome_s=0", cwd=tmp_path)
     assert_one_line(out, "input ended (Ctrl-D or no terminal) during trial BL1's questions")
     assert (tmp_path / "study" / "P01" / "BL1-v0").is_dir()  # the flown trial is kept; the next run asks its TLX
 

@@ -17,7 +17,8 @@ from hydra import compose, initialize_config_module
 
 BIN = Path(sys.executable).parent
 # the keyboard pilot with no key pressed, in real time (so trials last as long as a person's would); scripted: `simulated`
-REAL_TIME = ["pilot=keyboard", "source=simulated", "episodes=1", "training_episodes=1", "env.max_steps=10"]
+NO_PAUSES = ["pilot.outcome_s=0", "pilot.countdown_s=0"]  # the keyboard window's outcome and countdown screens, skipped
+REAL_TIME = ["pilot=keyboard", "source=simulated", "episodes=1", "training_episodes=1", "env.max_steps=10", *NO_PAUSES]
 FAST = [
     "pilot=laggy", "episodes=2", "training_episodes=1", "break_s=0", "confirm_start=false",
     "progress=false", "env.max_steps=150", "tlx.pairwise=false",

@@ -48,11 +48,13 @@ def check_episode_counts(episodes: int, last_n: int | None) -> None:
 
 def _one_at_a_time(env: SharedLunarLander, pilot, copilot: QCopilot, seeds: list[int], on_episode) -> list[Episode]:
     if pilot.needs_window:
-        pilot.attach(env, title=repr(env.arbitrator))
+        pilot.attach(env)  # its caption names the condition
     log = []
     try:
         for episode_seed in seeds:
             log.append(run_episode(env, pilot, copilot, episode_seed))
+            if pilot.needs_window:
+                pilot.episode_over(log[-1].outcome, log[-1].on_pad)  # the person sees how it ended
             if on_episode is not None:
                 on_episode(log[-1])
     finally:

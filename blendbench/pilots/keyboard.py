@@ -14,12 +14,18 @@ keyboard events that arrived and returns the action of the keys held. Key state
 comes only from the KEYDOWN / KEYUP events the pilot processes, so posted events
 (`pygame.event.post`, `pygame.time.set_timer`) drive it exactly as a keyboard
 does. Keys count as released when the window loses focus.
+
+What the window shows besides the lander (the keys, each episode's outcome, a
+countdown to the next) is `keyboard_hud.py`; whether it keeps real time,
+`real_time.py` (`self.real_time`, which the study writes into each recording).
 """
 
 from __future__ import annotations
 
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.pilots.keyboard_hud import KeyboardHud, condition_label
+from blendbench.pilots.real_time import WARN_BELOW, RealTimeMeter
 
 
 class WindowClosed(BlendbenchError):
@@ -32,18 +38,22 @@ class KeyboardPilot(Pilot):
 
     needs_window = True
 
-    def __init__(self, fps: float = 50.0, scale: float = 1.0):
+    def __init__(self, fps: float = 50.0, scale: float = 1.0, outcome_s: float = 2.0, countdown_s: float = 3.0):
         super().__init__()
         if fps <= 0 or scale <= 0:
             raise BlendbenchError(f"keyboard pilot fps={fps}, scale={scale} are not allowed: both must be > 0")
+        if outcome_s < 0 or countdown_s < 0:
+            raise BlendbenchError(f"keyboard pilot outcome_s={outcome_s}, countdown_s={countdown_s} are not allowed: both must be >= 0")
         self.fps = fps
         self.scale = scale
+        self.outcome_s, self.countdown_s = outcome_s, countdown_s
+        self.real_time = RealTimeMeter(fps)
         self.env = None
         self.held: list[int] = []
         self.episode = 0
 
-    def attach(self, env, title: str = "blendbench") -> None:
-        """Open the window on `env` (made with render_mode="rgb_array"); `title` heads it."""
+    def attach(self, env, title: str | None = None) -> None:
+        """Open the window on `env` (made with render_mode="rgb_array"); `title` (default: the condition) heads it."""
         import pygame
 
         if getattr(env, "render_mode", None) != "rgb_array":
@@ -53,8 +63,10 @@ class KeyboardPilot(Pilot):
         pygame.display.init()
         pygame.font.init()
         self.screen = pygame.display.set_mode((round(VIEWPORT_W * self.scale), round(VIEWPORT_H * self.scale)))
+        title = title or condition_label(env.arbitrator)
         pygame.display.set_caption(f"blendbench: {title}")
-        self.font = pygame.font.Font(None, 24)
+        self.hud = KeyboardHud(self.screen, self._read_events, self.outcome_s, self.countdown_s)
+        self.real_time = RealTimeMeter(self.fps)  # this window's episodes only
         self.clock = pygame.time.Clock()
         self.env, self.title, self.held, self.episode = env, title, [], 0
 
@@ -63,12 +75,27 @@ class KeyboardPilot(Pilot):
         import pygame
 
         if self.env is not None:
+            self._finish_episode()
             pygame.display.quit()
             self.env = None
 
     def reset(self, seed=None):
         super().reset(seed)
         self.episode += 1
+        if self.env is not None and self.episode > 1:
+            self._finish_episode()
+            self.hud.countdown(self.episode)
+
+    def episode_over(self, outcome: str, on_pad: bool) -> None:
+        """Show the episode's outcome (crash, success, timeout; on the pad) for `outcome_s` seconds."""
+        if self.env is not None:
+            self._finish_episode()
+            self.hud.show_outcome(outcome, on_pad)
+
+    def _finish_episode(self) -> None:
+        ratio = self.real_time.finish(self.episode)
+        if ratio is not None:
+            self.hud.warning = f"behind real time: {ratio:.0%}" if ratio < WARN_BELOW else ""
 
     def act(self, observation):
         """The action of the keys held once this frame's time has come (`observation` is what the window shows)."""
@@ -76,6 +103,7 @@ class KeyboardPilot(Pilot):
             raise BlendbenchError("the keyboard pilot has no window: attach(env) first (blendbench-study run does)")
         self._draw()
         self.clock.tick(self.fps)
+        self.real_time.frame()
         self._read_events()
         return self.action()
 
@@ -105,5 +133,5 @@ class KeyboardPilot(Pilot):
 
         frame = pygame.surfarray.make_surface(self.env.render().swapaxes(0, 1))
         self.screen.blit(pygame.transform.scale(frame, self.screen.get_size()), (0, 0))
-        self.screen.blit(self.font.render(f"{self.title}   episode {self.episode}", True, (255, 255, 255)), (10, 10))
+        self.hud.draw_band(self.title, self.episode, self.held)
         pygame.display.flip()

@@ -151,11 +151,14 @@ class Session:
             for seed in _progress(episode_seeds(trial.seed, trial.episodes), f"{self.cfg.participant} {trial.name}", self.cfg.progress):
                 episode = run_episode(env, stamped, self.copilot, seed)
                 episodes.append(RecordedEpisode.stamped(episode, stamped.stamps))
+                if hasattr(pilot, "episode_over"):
+                    pilot.episode_over(episode.outcome, episode.on_pad)  # the person sees how it ended
         finally:
             streams = physio.stop() if physio is not None else []
             if hasattr(pilot, "close"):
                 pilot.close()
             env.close()
+        self.real_time = pilot.real_time.describe() if hasattr(pilot, "real_time") else None
         for stream in streams:
             if not len(stream.timestamps):
                 print(f"warning: physiology stream {stream.name!r} sent nothing during {trial.name}: check the sensor")
@@ -187,6 +190,7 @@ class Session:
             "started": {"wall_time": started[0], "lsl_time": started[1]},
             "ended": {"wall_time": ended[0], "lsl_time": ended[1]},
             "physio": [s.describe() for s in streams],
+            "real_time": self.real_time,  # the keyboard window's frame rate against real time (pilots/real_time.py)
             "blendbench_version": __version__,
         }
 

@@ -3,3 +3,5 @@
 name: keyboard
 fps: 50        # frames (= env steps) per second: the env's 50 FPS is real time
 scale: 1.0     # window size relative to gymnasium's 600x400
+outcome_s: 2.0     # how long each episode's outcome (crashed, landed, on the pad, time up) stays on screen
+countdown_s: 3.0   # the countdown before each episode after the first
