@@ -2,6 +2,10 @@
 
 Both print a `BlendbenchError` as one line (`blendbench: error: ...`) and exit
 with status 2; nothing is written to the leaderboard unless every condition ran.
+Before Hydra starts, `--help` is answered (cli_help.py) and every job of the
+command line is composed and checked (cli_preflight.py, run_settings.py,
+unused_settings.py), so a mistake is refused before any folder or episode.
+Hydra's own folders go to the user's state folder (run_dirs.py).
 """
 
 from __future__ import annotations
@@ -50,9 +54,8 @@ def _in_launch_dir(path: str) -> Path:
 def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
 
-    from blendbench.console import print_whole
-
     from blendbench.arbitrators import make_arbitrator
+    from blendbench.console import print_whole
     from blendbench.copilots.copilot import Copilot
     from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
     from blendbench.evaluation.leaderboard import upsert

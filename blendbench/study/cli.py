@@ -35,7 +35,7 @@ PROG = "blendbench-study"
 
 
 @hydra.main(config_path="pkg://blendbench.conf", config_name="study", version_base="1.3")
-@one_line_errors(PROG, "the trial in flight is not saved; every trial done before is")
+@one_line_errors(PROG, "every trial flown is saved; the same command resumes where this one stopped")
 def _run(cfg: DictConfig) -> None:
     from blendbench.study.session import run_session
 
