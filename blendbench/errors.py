@@ -17,7 +17,7 @@ class BlendbenchError(Exception):
 INTERRUPTED = 130  # the shell's status for a command ended by Ctrl-C (128 + SIGINT)
 
 
-def one_line_errors(prog: str, interrupted: str = "nothing was written"):
+def one_line_errors(prog: str, interrupted: str = "stopped before it finished"):
     """Decorate an entry point: a BlendbenchError becomes `<prog>: error: ...` on stderr and exit status 2.
 
     Ctrl-C becomes `<prog>: interrupted (Ctrl-C): <interrupted>` and exit status 130.

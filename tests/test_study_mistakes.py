@@ -12,8 +12,10 @@ DRY_RUN = ["run", "participant=S01", "pilot=laggy", "break_s=0", "confirm_start=
 SMALL = ["episodes=1", "training_episodes=1", "env.max_steps=60", "progress=false", "dir=study"]
 
 
-def study(*args, cwd, stdin=subprocess.DEVNULL):
-    return subprocess.run([str(BIN / "blendbench-study"), *args], cwd=cwd, capture_output=True, text=True, stdin=stdin,
+def study(*args, cwd, typed=None):
+    """The command, its answers `typed` into a pipe (None: no input at all)."""
+    stdin = {"stdin": subprocess.DEVNULL} if typed is None else {"input": typed}
+    return subprocess.run([str(BIN / "blendbench-study"), *args], cwd=cwd, capture_output=True, text=True, **stdin,
                           env={"PATH": str(BIN), "SDL_VIDEODRIVER": "dummy", "OMP_NUM_THREADS": "1", "HOME": str(cwd)}, timeout=300)
 
 
@@ -88,10 +90,14 @@ def test_the_docs_dry_run_needs_no_typing_and_a_lost_state_is_rebuilt_or_refused
     assert rebuilt["plan"] == state["plan"] and rebuilt["completed"] == state["completed"] and "rebuilt" in rebuilt
 
 
-def test_the_end_of_input_during_a_persons_tlx_is_one_line(tmp_path):
+def test_piped_tlx_answers_keep_one_prompt_a_line_and_the_end_of_input_is_one_line(tmp_path):
     out = study("run", "participant=P01", "pilot=keyboard", "break_s=0", "confirm_start=false", "episodes=1",
-                "training_episodes=1", "env.max_steps=10", "progress=false", "tlx.pairwise=false", "pilot.outcome_s=0", cwd=tmp_path)
-    assert_one_line(out, "input ended (Ctrl-D or no terminal) during trial BL1's questions")
-    assert (tmp_path / "study" / "P01" / "BL1-v0").is_dir()  # the flown trial is kept; the next run asks its TLX
+                "training_episodes=1", "env.max_steps=10", "progress=false", "tlx.pairwise=false", "pilot.outcome_s=0",
+                "pilot.countdown_s=0", cwd=tmp_path, typed="50\n" * 6)  # BL1's six ratings, then input ends during HoAI's
+    assert_one_line(out, "input ended (Ctrl-D or no terminal) during trial HoAI's questions")
+    prompts = [line for line in out.stdout.splitlines() if "(0 " in line]
+    assert len(prompts) == 7 and all(line.count("?") == 1 for line in prompts), out.stdout  # each prompt on its own line
+    assert (tmp_path / "study" / "P01" / "BL1-v0" / "tlx.json").is_file()
+    assert (tmp_path / "study" / "P01" / "HoAI-v0").is_dir()  # flown and kept; the next run asks only its TLX
 
 
