@@ -125,7 +125,16 @@ def _train(cfg: DictConfig) -> None:
     from blendbench.copilots.ddqn import train_from_config
 
     check_train(cfg)
+    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / cfg.out)
     train_from_config(cfg)
+
+
+def _clean_train_leftovers(out: Path) -> None:
+    """Remove the temp files a killed training left beside its checkpoint, metadata, log and resume state."""
+    from blendbench.leftovers import remove_stale_temps
+
+    for suffix in (".pt", ".json", ".csv", ".state.pt"):
+        remove_stale_temps(out.with_suffix(suffix))
 
 
 @one_line_errors("blendbench", TRAIN_INTERRUPTED)

@@ -15,7 +15,7 @@ from omegaconf import OmegaConf
 from blendbench.errors import BlendbenchError
 
 # the train.yaml keys that train_from_config reads itself
-NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume")
+NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 KEEP = ("best", "last")  # the weights a run that misses the criterion keeps: the best 100-episode mean's, or the last
 
