@@ -63,6 +63,7 @@ class Session:
         self.env_config = OmegaConf.to_container(cfg.env, resolve=True)
         self.source = recording_source(self.pilot_config["name"], cfg.source)
         self.flown_this_session = False
+        self.real_time = None  # the last flown trial's keyboard-window timing (pilots/real_time.py), for its record
 
     def run(self) -> None:
         """Fly (and ask about) every trial not done yet."""
