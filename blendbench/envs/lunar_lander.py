@@ -1,8 +1,10 @@
 """# Lunar Lander with a random landing pad (`blendbench/LunarLander-v0`)
 
 gymnasium's Box2D Lunar Lander, changed as the shared-autonomy papers describe
-(Reddy et al. 2018; Singh & Heard 2023). Only what differs is written here: the
-physics, the lander and the rendering are gymnasium's.
+(Reddy et al. 2018; Singh & Heard 2023). The world, the lander's bodies, the
+reset and the rendering are gymnasium's; the step is blendbench's own
+(`lander_step.py`, batched over landers), held bit-identical to gymnasium's
+continuous-mode step by `tests/test_lander_equivalence.py`.
 
 | | |
 |---|---|
@@ -14,7 +16,7 @@ physics, the lander and the rendering are gymnasium's.
 
 **Actions.** Action 0 is "no input": both engines off, which the paper's HoAI
 arbitrator reads as "the human suggests nothing". The engines are driven as in
-Reddy's code, through gymnasium's continuous mode with a fixed throttle
+Reddy's code, as gymnasium's continuous mode drives them with a fixed throttle
 magnitude (0.75: main engine at 87.5% power, side engines at 75%). Steer 1 fires
 the left orientation engine (gymnasium's discrete action 1), steer 2 the right one.
 
@@ -43,6 +45,7 @@ from gymnasium import spaces
 from gymnasium.envs.box2d.lunar_lander import LEG_DOWN, SCALE, VIEWPORT_H, VIEWPORT_W, LunarLander
 from Box2D.b2 import edgeShape
 
+from blendbench.envs.lander_step import DispersionStream, shaping, step_landers
 from blendbench.errors import BlendbenchError
 
 N_ACTIONS = 6
@@ -94,19 +97,21 @@ class BlendLunarLander(LunarLander):
         high = np.append(self.observation_space.high, 1.0).astype(np.float32)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
         self.action_space = spaces.Discrete(N_ACTIONS)
-        self._main_power = (throttle + 1.0) * 0.5  # gymnasium's 0.5..1.0 throttle map
-        self._side_power = throttle
-        self._commands = [self.continuous_command(a) for a in range(N_ACTIONS)]
-        self._fuel_cost = [0.30 * self._main_power * (a // 3) + 0.03 * self._side_power * (a % 3 != 0) for a in range(N_ACTIONS)]
+        self.main_power = (throttle + 1.0) * 0.5  # gymnasium's 0.5..1.0 throttle map
+        self.side_power = throttle
+        self.fuel_cost = [0.30 * self.main_power * (a // 3) + 0.03 * self.side_power * (a % 3 != 0) for a in range(N_ACTIONS)]
         self._in_reset = False
         self.pad_chunk = CHUNKS // 2
         self.pad_x = 0.0
         self.steps = 0
-        self._prev_shaping = 0.0
+        self.last_shaping = 0.0  # the previous step's Eq. 2 potential
+        self.dispersion: DispersionStream | None = None
 
     # -- reset ------------------------------------------------------------------
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if self.dispersion is not None:
+            self.dispersion.sync()  # an unseeded reset draws on from the same generator
         self._in_reset = True  # gymnasium's reset ends with a step of its own
         try:
             state, _ = super().reset(seed=seed, options=options)
@@ -116,8 +121,9 @@ class BlendLunarLander(LunarLander):
         self.pad_x = pad_x_of_chunk(self.pad_chunk)
         self._build_terrain()
         self.steps = 0
-        obs = self._observation(state)
-        self._prev_shaping = self._shaping(obs)
+        obs = np.append(state, np.float32(self.pad_x))
+        self.last_shaping = self._shaping(obs)
+        self.dispersion = DispersionStream(self.np_random)
         return obs, {"pad_x": self.pad_x}
 
     def _terrain_heights(self) -> np.ndarray:
@@ -176,34 +182,13 @@ class BlendLunarLander(LunarLander):
             return super().step(action)
         if not is_action(action):
             raise BlendbenchError(f"action {action!r} is not allowed: actions are integers 0..{N_ACTIONS - 1}")
-        state, _, gym_terminated, _, _ = super().step(self._commands[action])
-        self.steps += 1
-        obs = self._observation(state)
-        shaping = self._shaping(obs)
-        reward = shaping - self._prev_shaping - self._fuel_cost[action]
-        self._prev_shaping = shaping
-        info = {}
-        crashed = self.game_over or abs(obs[0]) >= 1.0
-        if crashed or gym_terminated:
-            landed = not crashed
-            reward = 100.0 if landed else -100.0
-            info = {"outcome": "success" if landed else "crash", "on_pad": landed and self._over_pad()}
-            return obs, float(reward), True, False, info
-        if self.steps >= self.max_steps:
-            info = {"outcome": "timeout", "on_pad": False}
-            return obs, float(reward), False, True, info
-        return obs, float(reward), False, False, info
+        obs, rewards, terminated, truncated, infos = step_landers([self], [int(action)])
+        return obs[0], rewards[0], terminated[0], truncated[0], infos[0]
 
-    def _over_pad(self) -> bool:
+    def over_pad(self) -> bool:
+        """True when the lander's centre is between the flags."""
         return bool(self.helipad_x1 <= self.lander.position.x <= self.helipad_x2)
-
-    def _observation(self, state: np.ndarray) -> np.ndarray:
-        obs = np.empty(9, dtype=np.float32)
-        obs[:8] = state
-        obs[8] = self.pad_x
-        return obs
 
     def _shaping(self, obs: np.ndarray) -> float:
         x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = obs.tolist()
-        distance = abs(y) if self.flat else math.hypot(x - pad_x, y)
-        return -100 * distance - 100 * math.hypot(vx, vy) - 100 * abs(angle) + 10 * leg_l + 10 * leg_r
+        return shaping(self.flat, x, y, vx, vy, angle, leg_l, leg_r, pad_x)
