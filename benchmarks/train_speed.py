@@ -84,7 +84,7 @@ def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
             self.observation_space = copilot_view_space("paper", env.observation_space)
 
         def observation(self, obs):
-            return copilot_view("paper", obs, 0)
+            return copilot_views("paper", obs[None], [0])[0]
 
     class Episodes(BaseCallback):
         """Counts finished episodes (for ε), records their returns, stops at the criterion."""

@@ -38,8 +38,17 @@ class Registered:
         self.rng = np.random.default_rng()
 
     def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
-        """Start an episode; `seed` fixes every random choice made until the next reset."""
+        """Start an episode; `seed` fixes every random choice made until the next reset.
+
+        A hook that subclasses may extend; the runs call `start_episode`, which seeds
+        `self.rng` itself first, so an override that skips `super().reset` still flies seeded.
+        """
         self.rng = np.random.default_rng(seed)
+
+    def start_episode(self, seed: int | np.random.SeedSequence | None) -> None:
+        """Seed `self.rng` with `seed`, then call the `reset(seed)` hook."""
+        self.rng = np.random.default_rng(seed)
+        self.reset(seed)
 
 
 class Registry(Generic[T]):

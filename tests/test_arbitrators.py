@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from scipy.stats import binomtest
 
-from blendbench.arbitrators import BLEND, COPILOT, PILOT, arbitrator_registry, make_arbitrator
+from blendbench.arbitrators import BLEND, COPILOT, PILOT, Arbitrator, Decision, arbitrator_registry, make_arbitrator
+from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
 
 BUILT_IN = ["abeta", "ai", "bl", "hoai", "qblend"]
@@ -114,8 +115,74 @@ def test_qblend_labels_its_sources():
 
 
 def test_qblend_without_q_values_is_an_error():
-    with pytest.raises(BlendbenchError, match="qblend needs the copilot's 6 Q-values"):
+    with pytest.raises(BlendbenchError, match="'qblend' needs the copilot's 6 Q-values"):
         make_arbitrator("qblend").decide(0, 1, None)
+
+
+def test_the_env_refuses_to_step_an_arbitrator_that_needs_q_values_without_them():
+    env = SharedLunarLander("qblend")
+    env.reset(seed=0)
+    with pytest.raises(BlendbenchError, match="'qblend' needs the copilot's 6 Q-values every step"):
+        env.step({"pilot": 0, "copilot": 1})
+    with pytest.raises(BlendbenchError, match=r"q_values of shape \(1, 5\) are not allowed"):
+        env.step({"pilot": 0, "copilot": 1}, q_values=np.zeros(5))
+
+
+class CoinFlip(Arbitrator):
+    """A third-party arbitrator that writes only the one-step `decide` (and a `reset` that forgets `super()`)."""
+
+    def reset(self, seed=None):
+        self.resets = getattr(self, "resets", 0) + 1
+
+    def decide(self, pilot_action, copilot_action, q_values=None):
+        return Decision(int(copilot_action), COPILOT) if self.rng.random() < 0.5 else Decision(int(pilot_action), PILOT)
+
+
+def test_a_one_step_decide_gives_the_batched_form_and_is_seeded_even_if_reset_skips_super():
+    rng = np.random.default_rng(2)
+    a_h, a_r = rng.integers(0, 6, 50), rng.integers(0, 6, 50)
+    many, one = [CoinFlip() for _ in range(50)], [CoinFlip() for _ in range(50)]
+    for i, (x, y) in enumerate(zip(many, one)):
+        x.start_episode(i), y.start_episode(i)
+    actions, sources = CoinFlip.decide_batch(many, a_h, a_r)
+    expected = [y.decide(int(h), int(r)) for y, h, r in zip(one, a_h, a_r)]
+    assert actions.tolist() == [d.action for d in expected] and sources == [d.source for d in expected]
+    assert {a.resets for a in many} == {1}  # the hook ran
+    env_a, env_b = SharedLunarLander(CoinFlip()), SharedLunarLander(CoinFlip())
+    sources = []
+    for env in (env_a, env_b):
+        env.reset(seed=11)
+        sources.append([env.step({"pilot": 0, "copilot": 3})[4]["pilot"]["source"] for _ in range(30)])
+    assert sources[0] == sources[1] and len(set(sources[0])) == 2  # seeded by the core, not by the overridden reset
+
+
+class BadSource(Arbitrator):
+    def decide(self, pilot_action, copilot_action, q_values=None):
+        return Decision(int(pilot_action), "human")
+
+
+class BareInt(Arbitrator):
+    def decide(self, pilot_action, copilot_action, q_values=None):
+        return int(pilot_action)
+
+
+class Neither(Arbitrator):
+    pass
+
+
+@pytest.mark.parametrize(
+    "cls,message",
+    [
+        (BadSource, r"BadSource.decide returned source 'human': allowed are pilot, copilot, blend"),
+        (BareInt, r"BareInt.decide returned 0: it must return Decision\(action, source\)"),
+        (Neither, r"Neither writes neither decide nor decide_batch"),
+    ],
+)
+def test_a_bad_third_party_decide_is_one_clear_error(cls, message):
+    env = SharedLunarLander(cls())
+    env.reset(seed=0)
+    with pytest.raises(BlendbenchError, match=message):
+        env.step({"pilot": 0, "copilot": 1})
 
 
 def test_hydra_target_config_builds_any_arbitrator_class():

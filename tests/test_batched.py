@@ -26,12 +26,13 @@ CONDITIONS = [
 ]
 
 
+@pytest.mark.parametrize("lanes", [5, 16])
 @pytest.mark.parametrize("arbitrator,pilot", CONDITIONS, ids=[f"{a['name']}-{p['name']}" for a, p in CONDITIONS])
-def test_batched_equals_one_at_a_time(arbitrator, pilot):
-    seeds = episode_seeds(3, 12)
+def test_batched_equals_one_at_a_time(arbitrator, pilot, lanes):
+    seeds = episode_seeds(3, 20)
     env, one_pilot = SharedLunarLander(make_arbitrator(arbitrator)), make_pilot(pilot)
     single = [run_episode(env, one_pilot, COPILOT, s) for s in seeds]
-    batch = run_episodes_batched(lambda: SharedLunarLander(make_arbitrator(arbitrator)), lambda: make_pilot(pilot), COPILOT, seeds, lanes=5)
+    batch = run_episodes_batched(lambda: SharedLunarLander(make_arbitrator(arbitrator)), lambda: make_pilot(pilot), COPILOT, seeds, lanes=lanes)
     for a, b in zip(single, batch):
         assert a.seed == b.seed and a.outcome == b.outcome and a.on_pad == b.on_pad
         for field in ["pilot_actions", "copilot_actions", "executed_actions", "sources", "rewards", "states"]:
@@ -50,7 +51,7 @@ def test_optimal_pilot_is_gymnasiums_heuristic_one_by_one_and_batched():
         x[0] -= s[8]
         assert heuristic_command(*x.tolist()) == tuple(heuristic(continuous, x))  # the same doubles
     pilots = [make_pilot("optimal") for _ in range(5000)]
-    assert np.array_equal(type(pilots[0]).act_many(pilots, states), [p.act(s) for p, s in zip(pilots, states)])
+    assert np.array_equal(type(pilots[0]).act_batch(pilots, states), [p.act(s) for p, s in zip(pilots, states)])
 
 
 @pytest.mark.parametrize("name", ["bl", "ai", "hoai", "abeta", "qblend"])
@@ -59,8 +60,8 @@ def test_vectorised_arbitration_equals_deciding_one_by_one(name):
     a_h, a_r, q = rng.integers(0, 6, 400), rng.integers(0, 6, 400), rng.normal(size=(400, 6))
     many, one = [make_arbitrator(name) for _ in range(400)], [make_arbitrator(name) for _ in range(400)]
     for i, (x, y) in enumerate(zip(many, one)):
-        x.reset(i), y.reset(i)
-    actions, sources = type(many[0]).decide_many(many, a_h, a_r, q)
+        x.start_episode(i), y.start_episode(i)
+    actions, sources = type(many[0]).decide_batch(many, a_h, a_r, q)
     expected = [y.decide(int(h), int(r), qq) for y, h, r, qq in zip(one, a_h, a_r, q)]
     assert actions.tolist() == [d.action for d in expected] and list(sources) == [d.source for d in expected]
 

@@ -21,7 +21,7 @@ from blendbench.copilots.ddqn import _make_update, epsilon, train_copilot
 from blendbench.copilots.network import make_network
 from blendbench.copilots.settings import TrainSettings
 from blendbench.envs import LANDER_ID
-from blendbench.envs.observations import copilot_view
+from blendbench.envs.observations import copilot_views
 from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli
 from training_helpers import csv_rows, tiny_settings
@@ -205,7 +205,7 @@ def test_the_shipped_copilot_lands_alone_in_the_flat_variant():
         obs, _ = env.reset(seed=seed)
         total, done = 0.0, False
         while not done:
-            obs, reward, terminated, truncated, _ = env.step(copilot.act(copilot_view("paper", obs, 0)))
+            obs, reward, terminated, truncated, _ = env.step(copilot.act(copilot_views("paper", obs[None], [0])[0]))
             total += reward
             done = terminated or truncated
         returns.append(total)

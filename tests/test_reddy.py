@@ -46,7 +46,7 @@ def collect(pilot, alpha, eps=0.0, steps=64):
     layers = numpy_layers(make_network(15, settings.hidden).state_dict())
     policy = LanePolicy(layers, alpha, np.random.default_rng(0))
     policy.epsilon = eps
-    collector = _make_collector(TrainingLanes("reddy", 2, seed=0, flat=False, pilot=pilot), policy, settings)
+    collector = _make_collector(TrainingLanes("reddy", 2, seed=0, flat=False, pilot=pilot, alpha=alpha), policy, settings)
     frames = _replay_frames(next(iter(collector)))
     collector.shutdown()
     return frames, layers

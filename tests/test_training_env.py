@@ -7,7 +7,7 @@ from torchrl.envs.utils import check_env_specs
 
 from blendbench.copilots.training_env import TrainingLanes
 from blendbench.envs.lunar_lander import BlendLunarLander
-from blendbench.envs.observations import copilot_view
+from blendbench.envs.observations import copilot_views
 
 LAGGY = {"name": "laggy", "base": "optimal", "lag_prob": 0.8}
 VIEWS = {"paper": None, "full": None, "reddy": LAGGY}
@@ -36,7 +36,7 @@ def test_lane_i_replays_a_lander_reset_with_seed_plus_i():
     state, _ = lander.reset(seed=5 + 2)
     for _ in range(20):
         state, *_ = lander.step(4)
-    expected = copilot_view("paper", state, 0).astype(np.float32)
+    expected = copilot_views("paper", state[None], [0])[0].astype(np.float32)
     assert np.array_equal(rollout["next", "observation"][2, -1].numpy(), expected)
 
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, Decision, check_unit_interval
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval
 from blendbench.arbitrators.registry import register_arbitrator
 
 
@@ -18,13 +18,8 @@ class ProbabilisticBlending(Arbitrator):
         super().__init__()
         self.beta = check_unit_interval("beta", beta)
 
-    def decide(self, pilot_action, copilot_action, q_values=None):
-        if self.rng.random() < self.beta:
-            return Decision(int(copilot_action), COPILOT)
-        return Decision(int(pilot_action), PILOT)
-
     @classmethod
-    def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
+    def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
         coins = [a.rng.random() < a.beta for a in arbitrators]  # each episode's own coin stream
         return np.where(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
 

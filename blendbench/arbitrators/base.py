@@ -1,13 +1,26 @@
-"""The arbitrator interface: given both proposals, decide the executed action."""
+"""The arbitrator interface: given both proposals, decide the executed action.
+
+An arbitrator writes its rule once, in either form:
+
+- `decide_batch(arbitrators, pilot_actions, copilot_actions, q_values)`, a class
+  method over N lanes, one arbitrator instance a lane (each with its own random
+  stream and state): the built-ins write this one, in numpy;
+- `decide(pilot_action, copilot_action, q_values)`, one step of one lane: the
+  short form for a third-party arbitrator (docs/adding-an-arbitrator.md).
+
+The base class derives the other. The shared-control core (`envs/core.py`) asks
+`decide_batch` every step, for every lane at once, and a derived `decide_batch`
+checks each `Decision` it gets, so a bad return value is one clear error.
+"""
 
 from __future__ import annotations
 
-from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
+from blendbench.actions import N_ACTIONS, is_action
 from blendbench.errors import BlendbenchError
 from blendbench.registry import Registered
 
@@ -29,34 +42,40 @@ class Decision:
     source: str
 
 
-class Arbitrator(Registered, ABC):
+class Arbitrator(Registered):
     """Decides, every step, which action the system executes.
 
-    Subclasses implement `decide`. An arbitrator that reads the copilot's Q-values
-    sets `needs_q_values = True`; the env then refuses to step without them.
-    Randomised arbitrators draw only from `self.rng`, which `reset(seed)` seeds
-    at the start of every episode.
+    An arbitrator that reads the copilot's Q-values sets `needs_q_values = True`;
+    the core then refuses to step without them. Randomised arbitrators draw only
+    from `self.rng`, which the core seeds at the start of every episode before it
+    calls the `reset(seed)` hook (so an override of `reset` cannot switch seeding off).
     """
 
     needs_q_values: ClassVar[bool] = False
 
-    @abstractmethod
     def decide(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None) -> Decision:
-        """Return the executed action for this step."""
+        """The executed action for this step (derived from `decide_batch` unless a subclass writes it)."""
+        if type(self).decide_batch.__func__ is Arbitrator.decide_batch.__func__:
+            raise BlendbenchError(f"arbitrator {type(self).__name__} writes neither decide nor decide_batch: write one of them")
+        q = check_q_values(type(self), None if q_values is None else np.asarray(q_values)[None], 1)
+        actions, sources = type(self).decide_batch([self], np.array([pilot_action]), np.array([copilot_action]), q)
+        return Decision(int(actions[0]), str(sources[0]))
 
     @classmethod
-    def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None) -> tuple[np.ndarray, list[str]]:
-        """Each arbitrator's decision for its row: `(actions (N,), sources)`.
+    def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None) -> tuple[np.ndarray, list[str]]:
+        """Each lane's decision, `(actions (N,), sources)`: lane i is `arbitrators[i]` with row i of the arrays.
 
-        For N envs stepped in lockstep, each with its own arbitrator of this class
-        (and its own random stream). Subclasses may vectorise it; the result must
-        equal calling `decide` on each, in order.
+        Derived from `decide` unless a subclass writes it; the result must equal
+        calling `decide` on each lane, in order.
         """
-        decisions = [
-            a.decide(int(h), int(r), None if q_values is None else q_values[i])
-            for i, (a, h, r) in enumerate(zip(arbitrators, pilot_actions, copilot_actions))
-        ]
-        return np.array([d.action for d in decisions]), [d.source for d in decisions]
+        if cls.decide is Arbitrator.decide:
+            raise BlendbenchError(f"arbitrator {cls.__name__} writes neither decide nor decide_batch: write one of them")
+        actions, sources = [], []
+        for i, (arbitrator, h, r) in enumerate(zip(arbitrators, pilot_actions.tolist(), copilot_actions.tolist())):
+            decision = arbitrator.decide(h, r, None if q_values is None else q_values[i])
+            actions.append(checked_action(arbitrator, decision))
+            sources.append(decision.source)
+        return np.array(actions, dtype=np.int64), sources
 
     def params(self) -> dict[str, float]:
         """The arbitrator's own parameters (beta, alpha), for infos, tables and recordings."""
@@ -65,6 +84,31 @@ class Arbitrator(Registered, ABC):
     def __repr__(self) -> str:
         args = ", ".join(f"{k}={v}" for k, v in self.params().items())
         return f"{type(self).__name__}({args})"
+
+
+def checked_action(arbitrator: Arbitrator, decision) -> int:
+    """The action of `decision` if it is a Decision with an action 0..5 and a known source, else a one-line error."""
+    name = type(arbitrator).__name__
+    if not isinstance(decision, Decision):
+        raise BlendbenchError(
+            f"arbitrator {name}.decide returned {decision!r}: it must return Decision(action, source) with source one of {', '.join(SOURCES)}"
+        )
+    if decision.source not in SOURCES:
+        raise BlendbenchError(f"arbitrator {name}.decide returned source {decision.source!r}: allowed are {', '.join(SOURCES)}")
+    if not is_action(decision.action):
+        raise BlendbenchError(f"arbitrator {name}.decide returned action {decision.action!r}: actions are integers 0..{N_ACTIONS - 1}")
+    return int(decision.action)
+
+
+def check_q_values(cls: type[Arbitrator], q_values, lanes: int):
+    """`q_values` if they are the copilot's 6 Q-values of each of `lanes` lanes (or None for a rule that does not read them), else a one-line error."""
+    if q_values is None:
+        if cls.needs_q_values:
+            raise BlendbenchError(f"arbitrator '{cls.name}' needs the copilot's {N_ACTIONS} Q-values every step: pass q_values")
+        return None
+    if np.shape(q_values) != (lanes, N_ACTIONS):
+        raise BlendbenchError(f"q_values of shape {np.shape(q_values)} are not allowed: the core needs ({lanes}, {N_ACTIONS}), a row of {N_ACTIONS} a lane")
+    return q_values
 
 
 def check_unit_interval(name: str, value: float) -> float:

@@ -12,10 +12,8 @@ each row is shifted by its own minimum.)
 
 import numpy as np
 
-from blendbench.arbitrators.base import BLEND, COPILOT, PILOT, Arbitrator, Decision, check_unit_interval
+from blendbench.arbitrators.base import BLEND, COPILOT, PILOT, Arbitrator, check_unit_interval
 from blendbench.arbitrators.registry import register_arbitrator
-from blendbench.envs.lunar_lander import N_ACTIONS
-from blendbench.errors import BlendbenchError
 
 
 def q_blend(q_values: np.ndarray, pilot_actions: np.ndarray, alpha: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -46,16 +44,9 @@ class QValueBlending(Arbitrator):
         super().__init__()
         self.alpha = check_unit_interval("alpha", alpha)
 
-    def decide(self, pilot_action, copilot_action, q_values=None):
-        if q_values is None or np.shape(q_values) != (N_ACTIONS,):
-            raise BlendbenchError(f"qblend needs the copilot's {N_ACTIONS} Q-values every step, got {q_values!r}")
-        actions, sources = q_blend(np.asarray(q_values)[None], np.array([pilot_action]), np.array([self.alpha]))
-        return Decision(int(actions[0]), str(sources[0]))
-
     @classmethod
-    def decide_many(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
-        if q_values is None:
-            raise BlendbenchError(f"qblend needs the copilot's {N_ACTIONS} Q-values every step, got None")
+    def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
+        """(The core has checked that `q_values` is there: `needs_q_values`.)"""
         actions, sources = q_blend(q_values, pilot_actions, np.array([a.alpha for a in arbitrators]))
         return actions, sources.tolist()
 

@@ -41,14 +41,13 @@ from torchrl.objectives import DQNLoss, HardUpdate
 from tqdm import tqdm
 
 import blendbench
-from blendbench.arbitrators.qblend import q_blend
 from blendbench.copilots.checkpoint import StateDict, save_checkpoint
 from blendbench.copilots.network import Layers, forward, layer_sizes, make_network, numpy_layers
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog
 from blendbench.copilots.training_state import load_state, restore, save_state
-from blendbench.envs.lunar_lander import N_ACTIONS
+from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
 
 
@@ -124,7 +123,7 @@ def train_copilot(
     learning_starts = max(settings.learning_starts, settings.batch_size)
     # acting reads views of the weights (they follow every optimizer step); its rng draws the ε-greedy coins
     policy = LanePolicy(numpy_layers(network.state_dict()), settings.alpha, np.random.default_rng([run_seed, 1]))
-    collector = _make_collector(TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot), policy, settings)
+    collector = _make_collector(TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot, settings.alpha), policy, settings)
 
     log, best = restore(state, loss, optimizer) if state else (TrainingLog(), None)
     best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
@@ -213,15 +212,16 @@ def _compiled(backward):
 
 
 class LanePolicy:
-    """The executed actions of all lanes, from the Q-values of the weights `acting` (numpy views, `network.py`).
+    """The agent's proposals for all lanes, from the Q-values of the weights `acting` (numpy views, `network.py`).
 
-    Q-value blending with the pilot's action when α > 0 (no ε), else ε-greedy;
-    `epsilon` is set before each batch. A policy as torchrl's Collector calls
-    it: it reads `in_keys` from a TensorDict and writes `out_keys` into it.
+    Greedy when α > 0 (the env's Q-value blending with the pilot explores), else
+    ε-greedy; `epsilon` is set before each batch. It also hands the env its
+    Q-values, which the env's arbitrator reads. A policy as torchrl's Collector
+    calls it: it reads `in_keys` from a TensorDict and writes `out_keys` into it.
     """
 
-    in_keys = ["observation", "pilot_action"]
-    out_keys = ["action"]
+    in_keys = ["observation"]
+    out_keys = ["action", "q_values"]
 
     def __init__(self, acting: Layers, alpha: float | None, rng: np.random.Generator):
         self.acting, self.alpha, self.rng = acting, alpha, rng
@@ -229,7 +229,8 @@ class LanePolicy:
 
     def __call__(self, tensordict: TensorDict) -> TensorDict:
         q = forward(self.acting, tensordict["observation"].numpy())
-        tensordict["action"] = torch.from_numpy(_choose(q, tensordict["pilot_action"].numpy(), self.epsilon, self.alpha, self.rng))
+        tensordict["action"] = torch.from_numpy(_choose(q, self.epsilon, self.alpha, self.rng))
+        tensordict["q_values"] = torch.from_numpy(q)
         return tensordict
 
 
@@ -247,12 +248,17 @@ def _make_collector(lanes: TrainingLanes, policy: LanePolicy, settings: TrainSet
     )
 
 
-REPLAY_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
+REPLAY_KEYS = ("observation", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
 
 
 def _replay_frames(batch: TensorDict) -> TensorDict:
-    """The frames DQNLoss reads, flattened time-major (all lanes' first step, then their second, ...)."""
-    return batch.select(*REPLAY_KEYS).transpose(0, 1).reshape(-1)
+    """The frames DQNLoss reads, flattened time-major (all lanes' first step, then their second, ...).
+
+    Their `action` is the executed one (the env's arbitrator's), not the agent's proposal.
+    """
+    frames = batch.select(*REPLAY_KEYS)
+    frames["action"] = batch["next", "executed_action"]
+    return frames.transpose(0, 1).reshape(-1)
 
 
 def _record_episodes(batch: TensorDict, log: TrainingLog, eps: float) -> int:
@@ -262,10 +268,10 @@ def _record_episodes(batch: TensorDict, log: TrainingLog, eps: float) -> int:
     return sum(log.add(done_t, returns_t[done_t].tolist(), eps) for done_t, returns_t in zip(done, returns))
 
 
-def _choose(q: np.ndarray, pilot_actions: np.ndarray, eps: float, alpha: float | None, rng: np.random.Generator) -> np.ndarray:
-    """The executed actions: Q-value blending with the pilot's when α > 0 (no ε), else ε-greedy on the Q-values."""
+def _choose(q: np.ndarray, eps: float, alpha: float | None, rng: np.random.Generator) -> np.ndarray:
+    """The agent's proposals: greedy when α > 0 (no ε: the env blends with the pilot), else ε-greedy on the Q-values."""
     if alpha:
-        return q_blend(q, pilot_actions, np.full(len(q), alpha))[0]
+        return q.argmax(axis=1)
     explore = rng.random(len(q)) < eps
     return np.where(explore, rng.integers(0, N_ACTIONS, len(q)), q.argmax(axis=1))
 

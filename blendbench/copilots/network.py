@@ -14,7 +14,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from blendbench.envs.lunar_lander import N_ACTIONS
+from blendbench.actions import N_ACTIONS
 
 HIDDEN = (32, 64, 32, 16)  # Singh & Heard 2023, Sec. III-B-1
 

@@ -1,4 +1,4 @@
-"""The landers an agent trains on: a batched torchrl env, stepped in lockstep in this process, seen through the agent's view.
+"""What an agent trains on: a shared-control core of `num_envs` lanes as a batched torchrl env, seen through the agent's view.
 
 | view | size | agent |
 |---|---|---|
@@ -6,22 +6,28 @@
 | `reddy` | 15 | Reddy et al.'s copilot: the pad's x masked, a one-hot of the pilot's action (a pilot in the loop) |
 | `full` | 9 | the trained pilot: everything, pad included |
 
-`TrainingLanes` is a torchrl `EnvBase` of batch size `num_envs`, so torchrl's
-`Collector` runs it (`ddqn.py`). Its keys:
+`TrainingLanes` is a torchrl `EnvBase` of batch size `num_envs` over a
+`SharedControlCore`, so torchrl's `Collector` runs it (`ddqn.py`) and the
+arbitration happens in the env, as in evaluation: the agent (the copilot)
+proposes, the core's arbitrator decides. Alone (views `paper`, `full`) the
+arbitrator is `ai`, the agent's action; with a pilot in the loop and α > 0 it
+is `qblend` with that α on the agent's Q-values. Its keys:
 
 | key | shape | what |
 |---|---|---|
 | `observation` | (N, size) float32 | what the agent sees |
 | `pilot_action` | (N,) int64 | the pilot's action at this state (`NO_INPUT` with no pilot) |
 | `episode_return` | (N, 1) float64 | the episode's return so far: at a done step, the finished episode's |
-| `action` | (N,) int64 | the executed action, one of the lander's 6 |
+| `action` | (N,) int64 | the agent's proposal, one of the lander's 6 |
+| `q_values` | (N, 6) float64 | the agent's Q-values of this state (read by `qblend`) |
+| `executed_action` | (N,) int64, in `next` | the arbitrator's executed action: what replay learns from |
 | `reward`, `done`, `terminated` | (N, 1) | as torchrl has them; `done` is terminated or timed out |
 
 With a pilot in the loop every lane has its own copy, asked exactly once per
-state, batched (`Pilot.act_many`), on the full state (the pilot is never blind);
-its action is the one-hot of that state's observation and the one the copilot
+state, batched (`Pilot.act_batch`), on the full state (the pilot is never blind);
+its action is the one-hot of that state's observation and the one the arbitrator
 blends with. The landers are stepped here rather than in subprocesses: a Box2D
-step (~40 µs) is far cheaper than passing data between processes
+step (~20 µs) is far cheaper than passing data between processes
 (reference/perf-baselines.md, section 1).
 """
 
@@ -35,8 +41,10 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from blendbench.envs.lunar_lander import N_ACTIONS, NO_INPUT, BlendLunarLander
-from blendbench.envs.observations import VIEW_SIZES, check_view, copilot_view_batch
+from blendbench.actions import N_ACTIONS, NO_INPUT
+from blendbench.arbitrators import make_arbitrator
+from blendbench.envs.core import SharedControlCore
+from blendbench.envs.observations import VIEW_SIZES, check_view, copilot_views
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import make_pilot
 
@@ -58,66 +66,81 @@ def check_pilot_in_the_loop(view: str, pilot: Mapping | None, alpha: float | Non
         raise BlendbenchError(f"alpha={alpha} is not allowed without a pilot in the loop: Q-value blending needs the pilot's action")
 
 
-class TrainingLanes(EnvBase):
-    """`num_envs` landers; the first reset seeds lander i with `seed + i`, later ones continue its own RNG."""
+def training_arbitrator(alpha: float | None) -> dict:
+    """The arbitrator training flies under: Q-value blending with α > 0, else the agent alone (`ai`)."""
+    return {"name": "qblend", "alpha": alpha} if alpha else {"name": "ai"}
 
-    def __init__(self, view: str, num_envs: int, seed: int, flat: bool, pilot: Mapping | None = None):
+
+class TrainingLanes(EnvBase):
+    """`num_envs` lanes; the first reset seeds lander i with `seed + i`, later ones continue its own RNG."""
+
+    def __init__(self, view: str, num_envs: int, seed: int, flat: bool, pilot: Mapping | None = None, alpha: float | None = None):
         super().__init__(batch_size=torch.Size([num_envs]))
         n, size = num_envs, observation_size(view)
         self.view, self.seed = view, seed
-        self.envs = [BlendLunarLander(flat=flat) for _ in range(n)]
+        core_view = "paper" if view == FULL else view  # the core's own copilot view is not read here
+        self.core = SharedControlCore([make_arbitrator(training_arbitrator(alpha)) for _ in range(n)], core_view, flat=flat)
         self.pilots = [make_pilot(pilot) for _ in range(n)] if pilot is not None else None
         self.rng = np.random.default_rng(seed)  # the pilots' episode seeds
-        self.states: np.ndarray | None = None  # (N, 9): the landers' full states, once reset
+        self.started = False
         self.pilot_actions = np.full(n, NO_INPUT, dtype=np.int64)
         self.returns = np.zeros(n)
         self.observation_spec = Composite(
             observation=Unbounded(shape=(n, size)),
             pilot_action=Categorical(N_ACTIONS, shape=(n,)),
             episode_return=Unbounded(shape=(n, 1), dtype=torch.float64),
+            executed_action=Categorical(N_ACTIONS, shape=(n,)),
             shape=(n,),
         )
         self.action_spec = Categorical(N_ACTIONS, shape=(n,))
         self.reward_spec = Unbounded(shape=(n, 1))
 
+    @property
+    def states(self) -> np.ndarray:
+        """(N, 9): the landers' full states."""
+        return self.core.states
+
     def _reset(self, tensordict: TensorDictBase | None, **kwargs) -> TensorDict:
         """Reset the lanes flagged by `_reset` (all without it: seeded the first time); the others report their current state."""
-        everyone = np.arange(len(self.envs))
-        if self.states is None:
-            self.states, lanes = np.stack([env.reset(seed=self.seed + i)[0] for i, env in enumerate(self.envs)]), everyone
+        everyone = np.arange(self.core.lanes)
+        if not self.started:
+            self.started, lanes = True, everyone
+            for i in lanes:
+                self.core.reset(int(i), self.seed + int(i))
         else:
             flagged = tensordict is not None and "_reset" in tensordict.keys()
             lanes = np.flatnonzero(tensordict["_reset"].reshape(-1).numpy()) if flagged else everyone
-            for i in lanes:
-                self.states[i] = self.envs[i].reset()[0]
+            for i in lanes.tolist():
+                self.core.reset(i)
         self.returns[lanes] = 0.0
         self.pilot_actions[lanes] = self._new_pilot_episodes(lanes)
-        not_done = torch.zeros(len(self.envs), 1, dtype=torch.bool)
-        return self._output(self.states, not_done, not_done)
+        not_done = torch.zeros(self.core.lanes, 1, dtype=torch.bool)
+        return self._output(self.states, not_done, not_done, np.full(self.core.lanes, NO_INPUT))
 
     def _step(self, tensordict: TensorDictBase) -> TensorDict:
-        """Step lane i with `action[i]`; the next state's pilot action is asked here, once."""
-        n = len(self.envs)
-        states, rewards = np.empty_like(self.states), np.empty(n)
-        terminated, truncated = np.zeros(n, dtype=bool), np.zeros(n, dtype=bool)
-        for i, (env, action) in enumerate(zip(self.envs, tensordict["action"].tolist())):
-            states[i], rewards[i], terminated[i], truncated[i], _ = env.step(action)
+        """The core arbitrates and steps every lane; the next state's pilot action is asked here, once."""
+        q = tensordict.get("q_values", None) if self.core.rule.needs_q_values else None
+        out = self.core.step(self.pilot_actions, tensordict["action"].numpy(), None if q is None else q.numpy())
+        rewards, terminated = np.array(out.rewards), np.array(out.terminated)
+        done = terminated | np.array(out.truncated)
+        executed = np.array(out.executed, dtype=np.int64)
         # in place: EnvBase is a torch Module, whose attribute assignment is slow
-        self.states[:], self.pilot_actions[:] = states, self._ask_pilots(np.arange(n), states)
+        self.pilot_actions[:] = self._ask_pilots(np.arange(self.core.lanes), out.observations)
         self.returns += rewards
-        out = self._output(states, torch.from_numpy(terminated | truncated).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1))
-        out["reward"] = torch.from_numpy(rewards).float().unsqueeze(-1)
-        return out
+        result = self._output(out.observations, torch.from_numpy(done).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1), executed)
+        result["reward"] = torch.from_numpy(rewards).float().unsqueeze(-1)
+        return result
 
     def _set_seed(self, seed: int | None) -> None:
         """The lanes are seeded at construction (`seed`); torchrl's seed is not used."""
 
-    def _output(self, states: np.ndarray, done: torch.Tensor, terminated: torch.Tensor) -> TensorDict:
+    def _output(self, states: np.ndarray, done: torch.Tensor, terminated: torch.Tensor, executed: np.ndarray) -> TensorDict:
         return TensorDict(
             {
                 "observation": torch.from_numpy(self._view(states, self.pilot_actions)),
                 "pilot_action": torch.from_numpy(self.pilot_actions.copy()),
                 "episode_return": torch.from_numpy(self.returns.copy()).unsqueeze(-1),
+                "executed_action": torch.from_numpy(np.array(executed, dtype=np.int64)),
                 "done": done,
                 "terminated": terminated,
             },
@@ -125,19 +148,19 @@ class TrainingLanes(EnvBase):
         )
 
     def _new_pilot_episodes(self, lanes: np.ndarray) -> np.ndarray:
-        """Reset the pilots of `lanes` for a new episode and ask them about its first state."""
+        """Start the pilots' episodes of `lanes` and ask them about its first state."""
         if self.pilots is not None:
             for i in lanes:
-                self.pilots[i].reset(int(self.rng.integers(2**63)))
+                self.pilots[i].start_episode(int(self.rng.integers(2**63)))
         return self._ask_pilots(lanes, self.states[lanes])
 
     def _ask_pilots(self, lanes: np.ndarray, states: np.ndarray) -> np.ndarray:
         if self.pilots is None or len(lanes) == 0:
             return np.full(len(lanes), NO_INPUT, dtype=np.int64)
         pilots = [self.pilots[i] for i in lanes]
-        return np.asarray(type(pilots[0]).act_many(pilots, states), dtype=np.int64)
+        return np.asarray(type(pilots[0]).act_batch(pilots, states), dtype=np.int64)
 
     def _view(self, states: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
         """What the agent sees of `states`: a new array, never a view of them (the states change in place)."""
-        view = states if self.view == FULL else copilot_view_batch(self.view, states, pilot_actions)
+        view = states if self.view == FULL else copilot_views(self.view, states, pilot_actions)
         return np.array(view, dtype=np.float32)

@@ -45,27 +45,16 @@ from gymnasium import spaces
 from gymnasium.envs.box2d.lunar_lander import LEG_DOWN, SCALE, VIEWPORT_H, VIEWPORT_W, LunarLander
 from Box2D.b2 import edgeShape
 
+from blendbench.actions import N_ACTIONS, NO_INPUT, is_action, split_action  # noqa: F401  (re-exported)
 from blendbench.envs.lander_step import DispersionStream, shaping, step_landers
 from blendbench.errors import BlendbenchError
 
-N_ACTIONS = 6
-NO_INPUT = 0
 CHUNKS = 11
 PAD_CHUNKS = tuple(range(1, CHUNKS - 1))  # the 9 inner chunks
 OUTCOMES = ("crash", "success", "timeout")
 
 _W = VIEWPORT_W / SCALE
 _H = VIEWPORT_H / SCALE
-
-
-def split_action(action: int) -> tuple[int, int]:
-    """(main, steer) of a 6-way action: main in {0, 1}, steer in {0 none, 1 left, 2 right}."""
-    return divmod(int(action), 3)
-
-
-def is_action(action) -> bool:
-    """True for an integer 0..5 (a cheap stand-in for `Discrete(6).contains` on the hot path)."""
-    return isinstance(action, (int, np.integer)) and not isinstance(action, bool) and 0 <= action < N_ACTIONS
 
 
 def pad_x_of_chunk(chunk: int) -> float:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
-from blendbench.envs.lunar_lander import N_ACTIONS
+from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
 
 VIEW_SIZES = {"paper": 7, "reddy": 9 + N_ACTIONS}
@@ -23,18 +23,8 @@ def check_view(view: str) -> str:
     return view
 
 
-def copilot_view(view: str, observation: np.ndarray, pilot_action: int) -> np.ndarray:
-    """The copilot's observation, made from the pilot's 9-value one and the pilot's action."""
-    if view == "paper":
-        return observation[1:8]
-    out = np.zeros(VIEW_SIZES["reddy"], dtype=np.float32)
-    out[:8] = observation[:8]
-    out[9 + int(pilot_action)] = 1.0
-    return out
-
-
-def copilot_view_batch(view: str, observations: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
-    """`copilot_view` for a batch: observations (N, 9) and pilot actions (N,) give (N, view size)."""
+def copilot_views(view: str, observations: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
+    """The copilots' observations, (N, view size), from the pilots' (N, 9) and the pilots' actions (N,)."""
     if view == "paper":
         return observations[:, 1:8]
     out = np.zeros((len(observations), VIEW_SIZES["reddy"]), dtype=np.float32)

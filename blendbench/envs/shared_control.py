@@ -14,9 +14,14 @@ takes one step; both agents get the team reward.
 | Rewards | the lander's reward, to both agents |
 | infos | `executed_action`, `source` (`pilot`, `copilot` or `blend`), `pilot_action`, `copilot_action`, the arbitrator's parameters (`beta`, `alpha`), `q_values` when given; at the end `outcome` and `on_pad` |
 
-**Q-values.** An arbitrator that reads the copilot's Q-values (`qblend`) needs
-them every step: `step(actions, q_values=q)`. This keyword is blendbench's one
-addition to the parallel API; without it, `step(actions)` is plain PettingZoo.
+**One lane of the core.** The env is a `SharedControlCore` (`core.py`) with
+one lane: `step` is the core's step plus PettingZoo's per-agent dicts, and the
+batched evaluation joins the cores of many such envs into one.
+
+**Q-values.** An arbitrator that reads the copilot's Q-values (`qblend`,
+`needs_q_values`) needs them every step: `step(actions, q_values=q)`; the core
+refuses to step without them. This keyword is blendbench's one addition to the
+parallel API; without it, `step(actions)` is plain PettingZoo.
 
 **Reddy's view and the pilot's action.** Reddy's copilot sees a one-hot of the
 pilot's action of the *same* step. In a parallel env every observation is made
@@ -30,6 +35,7 @@ the pilot exactly once per step (Reddy's code queried it twice).
 from __future__ import annotations
 
 import functools
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -37,12 +43,13 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from blendbench.arbitrators import Arbitrator, make_arbitrator
-from blendbench.envs.lunar_lander import NO_INPUT, BlendLunarLander, is_action
-from blendbench.envs.observations import check_view, copilot_view, copilot_view_space
+from blendbench.envs.core import SharedControlCore
+from blendbench.envs.lunar_lander import BlendLunarLander
+from blendbench.envs.observations import copilot_view_space
 from blendbench.errors import BlendbenchError
-from blendbench.seeding import ARBITRATOR_STREAM, child_seed
 
 PILOT, COPILOT = "pilot", "copilot"
+ENV_KEYS = ("flat", "throttle", "max_steps")  # the lander's settings in an env config (conf/env/*.yaml)
 
 
 class SharedLunarLander(ParallelEnv):
@@ -61,17 +68,36 @@ class SharedLunarLander(ParallelEnv):
         if isinstance(arbitrator, Arbitrator):
             if arbitrator_params:
                 raise BlendbenchError("give arbitrator parameters either to the Arbitrator or to the env, not both")
-            self.arbitrator = arbitrator
         else:
             config = {"name": arbitrator} if isinstance(arbitrator, str) else dict(arbitrator)
-            self.arbitrator = make_arbitrator({**config, **arbitrator_params})
-        self.copilot_obs = check_view(copilot_obs)
-        self.lander = BlendLunarLander(render_mode=render_mode, flat=flat, throttle=throttle, max_steps=max_steps)
+            arbitrator = make_arbitrator({**config, **arbitrator_params})
+        self.core = SharedControlCore([arbitrator], copilot_obs, flat=flat, throttle=throttle, max_steps=max_steps, render_mode=render_mode)
         self.render_mode = render_mode
         self.possible_agents = [PILOT, COPILOT]
         self.agents: list[str] = []
-        self._pilot_obs = np.zeros(9, dtype=np.float32)
-        self._last_pilot_action = NO_INPUT
+
+    @classmethod
+    def from_config(cls, env_config: Mapping[str, Any], arbitrator, copilot_obs: str = "paper", render_mode: str | None = None):
+        """The env an env config (`conf/env/*.yaml`: name, flat, throttle, max_steps) describes, with `arbitrator`.
+
+        `arbitrator` is an Arbitrator or its config (a name, or `{name | _target_, **params}`).
+        """
+        if not isinstance(arbitrator, Arbitrator):
+            arbitrator = make_arbitrator(arbitrator)
+        settings = {k: env_config[k] for k in ENV_KEYS if k in env_config}
+        return cls(arbitrator, copilot_obs=copilot_obs, render_mode=render_mode, **settings)
+
+    @property
+    def arbitrator(self) -> Arbitrator:
+        return self.core.arbitrators[0]
+
+    @property
+    def lander(self) -> BlendLunarLander:
+        return self.core.landers[0]
+
+    @property
+    def copilot_obs(self) -> str:
+        return self.core.copilot_obs
 
     @functools.cache
     def observation_space(self, agent: str) -> spaces.Box:
@@ -85,16 +111,13 @@ class SharedLunarLander(ParallelEnv):
 
     def copilot_observation(self, pilot_action: int | None = None) -> np.ndarray:
         """The copilot's view of the current state; Reddy's view shows `pilot_action` (default: the last one)."""
-        action = self._last_pilot_action if pilot_action is None else pilot_action
-        return copilot_view(self.copilot_obs, self._pilot_obs, action)
+        return self.core.copilot_observations(None if pilot_action is None else [pilot_action])[0].copy()
 
     def _observations(self) -> dict[str, np.ndarray]:
-        return {PILOT: self._pilot_obs, COPILOT: self.copilot_observation()}
+        return {PILOT: self.state(), COPILOT: self.copilot_observation()}
 
     def reset(self, seed: int | None = None, options: dict | None = None):
-        self._pilot_obs, info = self.lander.reset(seed=seed, options=options)
-        self.arbitrator.reset(None if seed is None else child_seed(seed, ARBITRATOR_STREAM))
-        self._last_pilot_action = NO_INPUT
+        _, info = self.core.reset(0, seed, options)
         self.agents = self.possible_agents[:]
         return self._observations(), {agent: dict(info) for agent in self.agents}
 
@@ -104,18 +127,19 @@ class SharedLunarLander(ParallelEnv):
         missing = set(self.possible_agents) - set(actions)
         if missing:
             raise BlendbenchError(f"step() needs an action for {sorted(missing)}; agents are {self.possible_agents}")
-        decision, reward, terminated, truncated, lander_info = self.arbitrate_and_step(actions[PILOT], actions[COPILOT], q_values)
+        q = None if q_values is None else np.asarray(q_values)[None]
+        out = self.core.step([actions[PILOT]], [actions[COPILOT]], q)
         info = {
-            "executed_action": decision.action,
-            "source": decision.source,
+            "executed_action": out.executed[0],
+            "source": out.sources[0],
             "pilot_action": int(actions[PILOT]),
             "copilot_action": int(actions[COPILOT]),
             **self.arbitrator.params(),
-            **lander_info,
+            **out.infos[0],
         }
         if q_values is not None:
             info["q_values"] = np.asarray(q_values)
-        agents = self.agents
+        agents, reward, terminated, truncated = self.agents, out.rewards[0], out.terminated[0], out.truncated[0]
         if terminated or truncated:
             self.agents = []
         return (
@@ -126,32 +150,12 @@ class SharedLunarLander(ParallelEnv):
             {a: info for a in agents},
         )
 
-    def arbitrate_and_step(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None):
-        """One step without PettingZoo's per-agent dicts: `(decision, reward, terminated, truncated, lander_info)`.
-
-        `step` is this plus the dicts. The new state is `self.state()`.
-        """
-        for agent, action in ((PILOT, pilot_action), (COPILOT, copilot_action)):
-            if not is_action(action):
-                raise BlendbenchError(f"{agent} action {action!r} is not allowed: actions are integers 0..5")
-        decision = self.arbitrator.decide(int(pilot_action), int(copilot_action), q_values)
-        return (decision, *self.execute(int(pilot_action), decision.action))
-
-    def execute(self, pilot_action: int, executed_action: int):
-        """Step the lander with an action the arbitrator already chose: `(reward, terminated, truncated, lander_info)`.
-
-        For loops that ask many envs' arbitrators at once (`Arbitrator.decide_many`).
-        """
-        self._pilot_obs, reward, terminated, truncated, lander_info = self.lander.step(executed_action)
-        self._last_pilot_action = pilot_action
-        return reward, terminated, truncated, lander_info
-
     def render(self):
-        return self.lander.render()
+        return self.core.render()
 
     def close(self):
-        self.lander.close()
+        self.core.close()
 
     def state(self) -> np.ndarray:
-        """The full 9-value state (what the pilot sees)."""
-        return self._pilot_obs
+        """The full 9-value state (what the pilot sees); a copy."""
+        return self.core.states[0].copy()

@@ -1,52 +1,28 @@
-"""Many episodes in lockstep: one batched copilot forward pass per step for all lanes.
+"""Many episodes in lockstep: one shared-control core, one batched copilot forward pass per step for all lanes.
 
-A lane is one env with its own pilot and arbitrator. Every step the lanes' pilot
-actions are asked together (`Pilot.act_many`), the copilot's Q-values come from
-one `q_values_batch` call, and the arbitration is asked together
-(`Arbitrator.decide_many`). When a lane's episode ends it starts the next seed.
+A lane is one env's lander and arbitrator, with its own pilot. Every step the
+lanes' pilots are asked together (`Pilot.act_batch`), the copilot's Q-values
+come from one `q_values_batch` call, and the core arbitrates and steps every
+lane (`SharedControlCore.step`). When a lane's episode ends it starts the next seed.
 
 Each episode is reset exactly as `run_episode` resets it and its pilot and
 arbitrator draw from the same per-episode streams, so the batched path gives the
-same episodes, step for step, as flying them one at a time (`tests/test_batched.py`).
-The envs are stepped in this process: on this machine a lander step (~43 µs, 18
-of them Box2D's world step) is far cheaper than passing data to a subprocess
-(perf-baselines.md, section 1). The lander is about three quarters of a batched
-step; the rest is the copilot's forward pass, the pilots, resets and recording
-(benchmarks/README.md, "Evaluation speed").
+same episodes, step for step, as flying them one at a time, for any number of
+lanes (`tests/test_batched.py`). The landers are stepped in this process: a
+lander step (~20 µs, most of it Box2D's world step) is far cheaper than passing
+data to a subprocess (perf-baselines.md, section 1). Where the rest of a step's
+time goes: benchmarks/README.md, "Evaluation speed".
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
-import numpy as np
-
-from blendbench.arbitrators import Arbitrator
-from blendbench.envs.observations import copilot_view_batch
+from blendbench.envs.core import SharedControlCore
 from blendbench.envs.shared_control import SharedLunarLander
-from blendbench.evaluation.episode import Episode, EpisodeRecorder, start_episode
+from blendbench.evaluation.episode import Episode, EpisodeRecorder
 from blendbench.pilots import Pilot
-
-
-class _Lane:
-    """One env with its own pilot and arbitrator, flying the episodes it is given one after another."""
-
-    def __init__(self, env: SharedLunarLander, pilot: Pilot):
-        self.env, self.pilot, self.arbitrator = env, pilot, env.arbitrator
-        self.index = -1  # the running episode's position in `seeds`
-        self.recorder: EpisodeRecorder | None = None
-
-    def start(self, index: int, seed: int) -> None:
-        self.index = index
-        self.recorder = start_episode(self.env, self.pilot, seed)
-
-    def step(self, a_h: int, a_r: int, a_x: int, source: str, q: np.ndarray) -> Episode | None:
-        """Step the env with the decided action `a_x` and record the step; the Episode when that step ended it."""
-        reward, terminated, truncated, info = self.env.execute(a_h, a_x)
-        self.recorder.record(a_h, a_r, a_x, source, reward, q, self.env.state())
-        if terminated or truncated:
-            return self.recorder.finish(self.env, info)
-        return None
+from blendbench.seeding import PILOT_STREAM, child_seed
 
 
 def run_episodes_batched(
@@ -57,20 +33,44 @@ def run_episodes_batched(
     lanes: int = 16,
     on_episode: Callable[[Episode], None] | None = None,
 ) -> list[Episode]:
-    """The episodes of `seeds`, in order, flown `lanes` at a time."""
+    """The episodes of `seeds`, in order, flown `lanes` at a time; `on_episode` gets them in seed order."""
+    n = min(lanes, len(seeds))
+    envs = [make_env() for _ in range(n)]
+    core = SharedControlCore.join([env.core for env in envs])
+    pilots = [make_pilot() for _ in range(n)]
+    rule = type(pilots[0])
     pending = list(enumerate(seeds))[::-1]
-    active = []
-    for _ in range(min(lanes, len(seeds))):
-        lane = _Lane(make_env(), make_pilot())
-        lane.start(*pending.pop())
-        active.append(lane)
+    index, recorders = [-1] * n, [None] * n
+
+    def start(lane: int) -> None:
+        index[lane], seed = pending.pop()
+        obs, _ = core.reset(lane, seed)
+        pilots[lane].start_episode(child_seed(seed, PILOT_STREAM))
+        recorders[lane] = EpisodeRecorder(seed, obs)
+
+    for lane in range(n):
+        start(lane)
+    active = list(range(n))
     episodes: list[Episode | None] = [None] * len(seeds)
     emitted = 0  # episodes reach `on_episode` in seed order, as they do one at a time
     while active:
-        for lane, episode in _step_lanes(active, copilot):
-            episodes[lane.index] = episode
+        everyone = len(active) == n
+        stepped = None if everyone else active
+        states = core.states if everyone else core.states[active]
+        a_h = rule.act_batch(pilots if everyone else [pilots[i] for i in active], states)
+        q = copilot.q_values_batch(core.copilot_observations(a_h, stepped))
+        a_r = q.argmax(axis=1)
+        out = core.step(a_h, a_r, q, stepped)
+        ended = []
+        rows = zip(active, a_h.tolist(), a_r.tolist(), out.executed, out.sources, out.rewards, q, out.observations, out.terminated, out.truncated, out.infos)
+        for lane, h, r, x, source, reward, q_row, obs, terminated, truncated, info in rows:
+            recorders[lane].record(h, r, x, source, reward, q_row, obs)
+            if terminated or truncated:
+                ended.append(lane)
+                episodes[index[lane]] = recorders[lane].finish(envs[lane], info)
+        for lane in ended:
             if pending:
-                lane.start(*pending.pop())
+                start(lane)
             else:
                 active.remove(lane)
         while emitted < len(episodes) and episodes[emitted] is not None:
@@ -78,16 +78,3 @@ def run_episodes_batched(
                 on_episode(episodes[emitted])
             emitted += 1
     return episodes
-
-
-def _step_lanes(lanes: list[_Lane], copilot) -> list[tuple[_Lane, Episode]]:
-    """One step of every lane: pilots, copilot and arbitrators asked once for all; the lanes whose episode ended, with it."""
-    states = np.array([lane.env.state() for lane in lanes])  # (N, 9); np.array is ~4x faster than np.stack here
-    pilot_actions = type(lanes[0].pilot).act_many([lane.pilot for lane in lanes], states)
-    q = copilot.q_values_batch(copilot_view_batch(lanes[0].env.copilot_obs, states, pilot_actions))
-    copilot_actions = q.argmax(axis=1)
-    arbitrators: list[Arbitrator] = [lane.arbitrator for lane in lanes]
-    executed, sources = type(arbitrators[0]).decide_many(arbitrators, pilot_actions, copilot_actions, q)
-    a_h, a_r, a_x = np.asarray(pilot_actions).tolist(), copilot_actions.tolist(), np.asarray(executed).tolist()  # Python ints
-    decided = zip(lanes, a_h, a_r, a_x, sources, q)
-    return [(lane, episode) for lane, *step in decided if (episode := lane.step(*step)) is not None]

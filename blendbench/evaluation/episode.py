@@ -91,7 +91,7 @@ class EpisodeRecorder:
 def start_episode(env: SharedLunarLander, pilot: Pilot, seed: int) -> EpisodeRecorder:
     """Reset the env and the pilot for episode `seed` (the arbitrator is reset by the env)."""
     obs, _ = env.reset(seed=seed)
-    pilot.reset(child_seed(seed, PILOT_STREAM))
+    pilot.start_episode(child_seed(seed, PILOT_STREAM))
     return EpisodeRecorder(seed, obs[PILOT])
 
 

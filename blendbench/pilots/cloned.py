@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.envs.lunar_lander import N_ACTIONS, NO_INPUT
+from blendbench.actions import N_ACTIONS, NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
 

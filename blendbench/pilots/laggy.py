@@ -23,20 +23,15 @@ class LaggyPilot(Pilot):
 
     def reset(self, seed=None):
         super().reset(seed)
-        self.base.reset(self.rng.integers(2**63))
+        self.base.start_episode(self.rng.integers(2**63))
         self._last = None
 
-    def act(self, observation):
-        if self._last is None or self.rng.random() >= self.lag_prob:
-            self._last = self.base.act(observation)
-        return self._last
-
     @classmethod
-    def act_many(cls, pilots, observations):
-        """`act` for each pilot; the base pilots are asked together, only the rows that do not lag."""
+    def act_batch(cls, pilots, observations):
+        """A lag coin a lane; the base pilots of the lanes that do not lag are asked together."""
         asked = [i for i, p in enumerate(pilots) if p._last is None or p.rng.random() >= p.lag_prob]
         if asked:
             bases = [pilots[i].base for i in asked]
-            for i, action in zip(asked, type(bases[0]).act_many(bases, observations[asked]).tolist()):
+            for i, action in zip(asked, type(bases[0]).act_batch(bases, observations[asked]).tolist()):
                 pilots[i]._last = action
         return np.array([p._last for p in pilots], dtype=np.int64)

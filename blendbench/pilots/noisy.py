@@ -22,14 +22,11 @@ class NoisyPilot(Pilot):
 
     def reset(self, seed=None):
         super().reset(seed)
-        self.base.reset(self.rng.integers(2**63))
-
-    def act(self, observation):
-        return self._corrupt(self.base.act(observation))
+        self.base.start_episode(self.rng.integers(2**63))
 
     @classmethod
-    def act_many(cls, pilots, observations):
-        actions = type(pilots[0].base).act_many([p.base for p in pilots], observations)
+    def act_batch(cls, pilots, observations):
+        actions = type(pilots[0].base).act_batch([p.base for p in pilots], observations)
         return np.array([p._corrupt(int(a)) for p, a in zip(pilots, actions)], dtype=np.int64)
 
     def _corrupt(self, action: int) -> int:

@@ -1,6 +1,6 @@
 """The `noop` pilot of Reddy et al.: never gives any input."""
 
-from blendbench.envs.lunar_lander import NO_INPUT
+from blendbench.actions import NO_INPUT
 from blendbench.pilots.base import Pilot, register_pilot
 
 

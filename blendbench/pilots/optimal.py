@@ -41,12 +41,9 @@ class OptimalPilot(Pilot):
         self.main_threshold = main_threshold
         self.steer_deadband = steer_deadband
 
-    def act(self, observation):
-        return self._act(np.asarray(observation).tolist())
-
     @classmethod
-    def act_many(cls, pilots, observations):
-        """`act` row by row on Python floats: up to a few dozen rows, faster than numpy on whole columns."""
+    def act_batch(cls, pilots, observations):
+        """Row by row on Python floats: up to a few dozen rows, faster than numpy on whole columns."""
         return np.array([p._act(row) for p, row in zip(pilots, np.asarray(observations).tolist())], dtype=np.int64)
 
     def _act(self, state: list[float]) -> int:

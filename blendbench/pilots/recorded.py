@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.envs.lunar_lander import NO_INPUT
+from blendbench.actions import NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
 

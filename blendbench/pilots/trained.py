@@ -4,7 +4,7 @@ Trained by `blendbench-train agent=trained_pilot` (the real env, all 9 values,
 docs/reddy.md); the shipped one is `blendbench/assets/trained_pilot.pt`. Like
 Reddy et al.'s optimal pilot it can be the base that the `noisy` and `laggy`
 pilots corrupt (`pilot.base=trained`). Its Q-values are computed in numpy
-(float64, so a row's action does not depend on its batch), and `act_many`
+(float64, so a row's action does not depend on its batch), and `act_batch`
 is one batched forward pass for all lanes.
 """
 
@@ -46,12 +46,9 @@ class TrainedPilot(Pilot):
         self.path = Path(checkpoint).resolve() if checkpoint else SHIPPED
         self._layers, self.metadata = _load(self.path)
 
-    def act(self, observation):
-        return int(np.argmax(_q_values(self._layers, observation)))
-
     @classmethod
-    def act_many(cls, pilots, observations):
+    def act_batch(cls, pilots, observations):
         """One forward pass for all rows when the pilots share a checkpoint (they do in a condition)."""
         if any(p._layers is not pilots[0]._layers for p in pilots):
-            return super().act_many(pilots, observations)
+            return np.array([_q_values(p._layers, o[None]).argmax(axis=1)[0] for p, o in zip(pilots, observations)], dtype=np.int64)
         return _q_values(pilots[0]._layers, observations).argmax(axis=1)

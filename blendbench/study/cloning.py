@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from blendbench import __version__
-from blendbench.envs.lunar_lander import NO_INPUT
+from blendbench.actions import NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.cloned import HIDDEN, KIND, clone_features, make_clone_network
 from blendbench.study.recording import RecordedEpisode, read_dataset

@@ -1,0 +1,125 @@
+"""The shared-control core: the one place where arbitration and stepping happen.
+
+N lanes, each a lander (`BlendLunarLander`) with its own arbitrator instance,
+stepped together. Each step takes the pilots' and the copilots' proposals (and
+the copilots' Q-values for a rule that reads them), asks the arbitrator class
+for every lane's executed action at once (`Arbitrator.decide_batch`), steps the
+landers at once (`lander_step.step_landers`) and returns the new observations,
+the team rewards, the terminations and the lander's infos.
+
+Everything that flies steps a core: the PettingZoo env `SharedLunarLander` is a
+core with one lane; batched evaluation joins the one-lane cores of its envs
+into one (`join`); copilot training wraps one in a torchrl `EnvBase`
+(`copilots/training_env.py`). A lane's episode is seeded by its own seed
+(`reset`): the lander from it, the arbitrator from its child stream
+(`seeding.py`), so a lane's episode is the same whatever the other lanes fly.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from blendbench.actions import NO_INPUT, check_actions
+from blendbench.arbitrators import Arbitrator
+from blendbench.arbitrators.base import check_q_values
+from blendbench.envs.lander_step import step_landers
+from blendbench.envs.lunar_lander import BlendLunarLander
+from blendbench.envs.observations import check_view, copilot_views
+from blendbench.errors import BlendbenchError
+from blendbench.seeding import ARBITRATOR_STREAM, child_seed
+
+
+@dataclass
+class CoreStep:
+    """What one step of the stepped lanes gave, row j for the j-th lane stepped."""
+
+    observations: np.ndarray  # (k, 9) float32, the pilots' (the full state); a new array every step
+    rewards: list[float]  # the team reward
+    terminated: list[bool]
+    truncated: list[bool]
+    executed: list[int]  # the arbitrators' executed actions
+    sources: list[str]  # pilot, copilot or blend
+    infos: list[dict]  # the lander's: `outcome` and `on_pad` when the lane's episode ended, else empty
+
+
+class SharedControlCore:
+    """`len(arbitrators)` lanes; lane i is arbitrated by `arbitrators[i]` (one class for all lanes)."""
+
+    def __init__(
+        self,
+        arbitrators: Sequence[Arbitrator],
+        copilot_obs: str = "paper",
+        *,
+        flat: bool = False,
+        throttle: float = 0.75,
+        max_steps: int = 1000,
+        render_mode: str | None = None,
+    ):
+        landers = [BlendLunarLander(render_mode=render_mode, flat=flat, throttle=throttle, max_steps=max_steps) for _ in arbitrators]
+        self._setup(list(arbitrators), landers, check_view(copilot_obs))
+
+    def _setup(self, arbitrators: list[Arbitrator], landers: list[BlendLunarLander], copilot_obs: str) -> None:
+        rules = {type(a) for a in arbitrators}
+        if len(rules) != 1:
+            raise BlendbenchError(f"a core's lanes share one arbitrator class, got {sorted(r.__name__ for r in rules)}")
+        self.arbitrators, self.landers, self.copilot_obs = arbitrators, landers, copilot_obs
+        self.rule: type[Arbitrator] = rules.pop()
+        self.lanes = len(landers)
+        self.states = np.zeros((self.lanes, 9), dtype=np.float32)  # each lane's current observation (the pilot's)
+        self.last_pilot_actions = np.full(self.lanes, NO_INPUT, dtype=np.int64)
+
+    @classmethod
+    def join(cls, cores: Sequence[SharedControlCore]) -> SharedControlCore:
+        """One core whose lanes are the lanes of `cores`, in order (their landers and arbitrators, not copies)."""
+        views = {c.copilot_obs for c in cores}
+        if len(views) != 1:
+            raise BlendbenchError(f"joined cores must share the copilot's view, got {sorted(views)}")
+        joined = cls.__new__(cls)
+        joined._setup([a for c in cores for a in c.arbitrators], [lander for c in cores for lander in c.landers], views.pop())
+        return joined
+
+    def reset(self, lane: int, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
+        """Start lane `lane`'s next episode: the lander from `seed`, the arbitrator from its child stream."""
+        obs, info = self.landers[lane].reset(seed=seed, options=options)
+        self.arbitrators[lane].start_episode(None if seed is None else child_seed(seed, ARBITRATOR_STREAM))
+        self.states[lane] = obs
+        self.last_pilot_actions[lane] = NO_INPUT
+        return obs, info
+
+    def copilot_observations(self, pilot_actions=None, lanes: Sequence[int] | None = None) -> np.ndarray:
+        """The copilots' view of the current states; Reddy's view shows `pilot_actions` (default: each lane's last one)."""
+        states = self.states if lanes is None else self.states[lanes]
+        if pilot_actions is None:
+            pilot_actions = self.last_pilot_actions if lanes is None else self.last_pilot_actions[lanes]
+        return copilot_views(self.copilot_obs, states, pilot_actions)
+
+    def step(self, pilot_actions, copilot_actions, q_values=None, lanes: Sequence[int] | None = None) -> CoreStep:
+        """Arbitrate and step the lanes `lanes` (all when None); row j of each argument is lane `lanes[j]`."""
+        a_h = check_actions("pilot", pilot_actions)
+        a_r = check_actions("copilot", copilot_actions)
+        stepped = range(self.lanes) if lanes is None else lanes
+        if len(a_h) != len(stepped) or len(a_r) != len(stepped):
+            raise BlendbenchError(f"step() got {len(a_h)} pilot and {len(a_r)} copilot actions for {len(stepped)} lanes: give one a lane")
+        q = check_q_values(self.rule, q_values, len(stepped))
+        arbitrators = self.arbitrators if lanes is None else [self.arbitrators[i] for i in lanes]
+        executed, sources = self.rule.decide_batch(arbitrators, a_h, a_r, q)
+        executed = np.asarray(executed).tolist()
+        landers = self.landers if lanes is None else [self.landers[i] for i in lanes]
+        obs, rewards, terminated, truncated, infos = step_landers(landers, executed)
+        if lanes is None:
+            self.states[:] = obs
+            self.last_pilot_actions[:] = a_h
+        else:
+            self.states[lanes] = obs
+            self.last_pilot_actions[lanes] = a_h
+        return CoreStep(obs, rewards, terminated, truncated, executed, list(sources), infos)
+
+    def render(self, lane: int = 0):
+        return self.landers[lane].render()
+
+    def close(self) -> None:
+        for lander in self.landers:
+            lander.close()
