@@ -13,7 +13,7 @@ Measures, in one process pinned to one core, interleaved repetition by repetitio
   (e) for reference, gymnasium's own `LunarLander.step` replaying (c)'s engine commands on the same
       terrain: (d) without blendbench's wrapper, the ceiling of any lander built on gymnasium's step.
 Reports env steps/s (resets included), medians over the repetitions, and the ratios
-to (a); the goal is (c) >= 0.7 (a). Writes benchmarks/results/eval_speed.json
+to (a); the goal is (c) >= 1.0 (a) (the issue is resolved at 0.85). Writes benchmarks/results/eval_speed.json
 and prints the ratios on its last line.
 """
 
@@ -130,7 +130,7 @@ def main() -> None:
         "steps_per_s": rates,
         "median_steps_per_s": medians,
         "ratios": ratios,
-        "goal": "c_over_a >= 0.7",
+        "goal": "c_over_a >= 1.0 (resolved at 0.85)",
         "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(), "cores": os.cpu_count()},
         "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }

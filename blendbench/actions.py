@@ -27,7 +27,9 @@ def is_action(action) -> bool:
 def check_actions(who: str, actions) -> np.ndarray:
     """`actions` as an int64 array if every one is an integer 0..5, else a one-line error naming the first bad one."""
     array = np.asarray(actions)
+    if array.dtype == np.int64 and (array.size == 0 or array.view(np.uint64).max() < N_ACTIONS):  # negatives wrap to huge
+        return array
     if array.dtype.kind in "iu" and (array.size == 0 or (array.min() >= 0 and array.max() < N_ACTIONS)):
-        return array.astype(np.int64, copy=False)
+        return array.astype(np.int64)
     bad = next((a for a in np.ravel(array).tolist() if not is_action(a)), actions)
     raise BlendbenchError(f"{who} action {bad!r} is not allowed: actions are integers 0..{N_ACTIONS - 1}")

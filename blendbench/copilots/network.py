@@ -52,6 +52,10 @@ def numpy_layers(state_dict: Mapping[str, torch.Tensor], dtype=None) -> Layers:
 def forward(layers: Layers, x: np.ndarray) -> np.ndarray:
     """The Q-values of observations `x`, shape (N, d) -> (N, 6) (or (d,) -> (6,))."""
     for weight, bias in layers[:-1]:
-        x = np.maximum(x @ weight + bias, 0.0)
+        x = x @ weight
+        x += bias
+        np.maximum(x, 0.0, out=x)  # in place: the same values as max(x @ W + b, 0), two arrays fewer a layer
     weight, bias = layers[-1]
-    return x @ weight + bias
+    x = x @ weight
+    x += bias
+    return x

@@ -13,9 +13,9 @@ bit-identical on seeded random flights over both terrains):
    lander at that point, scaled by the engine's power (main: (throttle + 1)/2,
    side: throttle; the fixed throttle of Reddy's code).
 2. **Box2D's world step** at 50 FPS, 180 velocity and 60 position iterations.
-3. **Observation** (numpy, all lanes at once): position relative to the pad's
-   height, velocity and spin in the viewport's units, angle, leg contacts, the
-   pad's x; float32.
+3. **Observation**: position relative to the pad's height, velocity and spin
+   in the viewport's units, angle, leg contacts, the pad's x; rounded to float32
+   for all lanes in one numpy call.
 4. **Reward and outcome** (the paper's Eq. 2, see `lunar_lander.py`): shaping
    difference minus the engine costs; -100 on a crash or leaving the screen,
    +100 on coming to rest (Box2D put the lander to sleep).
@@ -109,7 +109,8 @@ def fire_engines(env: BlendLunarLander, action: int) -> None:
     body = env.lander
     sin, cos = math.sin(body.angle), math.cos(body.angle)
     d0, d1 = u0 / SCALE, u1 / SCALE
-    x, y = body.position
+    position = body.position
+    x, y = position.x, position.y
     if main:
         along = MAIN_OFFSET + 2 * d0
         ox = sin * along - cos * d1
@@ -135,38 +136,39 @@ def _push(env, body, ox: float, oy: float, point, engine: float, power: float, p
 
 
 def step_landers(envs: list[BlendLunarLander], actions: list[int]):
-    """Step each env of `envs` by its action: `(observations (N, 9) float32, rewards (N,), terminated (N,), truncated (N,), infos)`.
+    """Step each env of `envs` by its action: `(observations (N, 9) float32, rewards, terminated, truncated, infos)`.
 
     `infos[i]` is `{}` unless lane i's episode ended: then `outcome` and `on_pad`.
     """
-    raw = []
+    rows = []
     for env, action in zip(envs, actions):
         fire_engines(env, action)
         env.world.Step(TIME_STEP, VELOCITY_ITERATIONS, POSITION_ITERATIONS)
-        body = env.lander
-        raw.append((*body.position, *body.linearVelocity, body.angle, body.angularVelocity, env.legs[0].ground_contact, env.legs[1].ground_contact, env.pad_x))
-    obs = observations(np.array(raw, dtype=np.float64), envs[0].helipad_y)
-    rewards, terminated, truncated, infos = [], [], [], []
-    for env, action, row in zip(envs, actions, obs.tolist()):
-        reward, done, timeout, info = _reward_and_outcome(env, action, row)
-        rewards.append(reward)
-        terminated.append(done)
-        truncated.append(timeout)
-        infos.append(info)
-    return obs, rewards, terminated, truncated, infos
+        rows.append(_state(env))
+    obs = np.array(rows, dtype=np.float32)  # the float32 rounding of all lanes at once
+    rewards, terminated, truncated, infos = zip(*map(_reward_and_outcome, envs, actions, obs.tolist()))
+    return obs, list(rewards), list(terminated), list(truncated), list(infos)
 
 
-def observations(raw: np.ndarray, helipad_y: float) -> np.ndarray:
-    """The 9-value observations from Box2D's raw values (N, 9): x, y, vx, vy, angle, spin, leg contacts, pad x."""
-    out = np.empty(raw.shape, dtype=np.float32)
-    out[:, 0] = (raw[:, 0] - HALF_W) / HALF_W
-    out[:, 1] = (raw[:, 1] - (helipad_y + LEG_DOWN / SCALE)) / HALF_H
-    out[:, 2] = raw[:, 2] * HALF_W / FPS
-    out[:, 3] = raw[:, 3] * HALF_H / FPS
-    out[:, 4] = raw[:, 4]
-    out[:, 5] = 20.0 * raw[:, 5] / FPS
-    out[:, 6:] = raw[:, 6:]
-    return out
+def _state(env: BlendLunarLander) -> tuple[float, ...]:
+    """The 9 observation values, in doubles: position relative to the pad's height and velocity in the
+    viewport's half-sizes (velocity per frame), angle, spin (x20 per frame), leg contacts, the pad's x.
+
+    (Python floats: at up to a few dozen lanes, faster than numpy on the columns; the same doubles.)
+    """
+    body = env.lander
+    position, velocity = body.position, body.linearVelocity
+    return (
+        (position.x - HALF_W) / HALF_W,
+        (position.y - (env.helipad_y + LEG_DOWN / SCALE)) / HALF_H,
+        velocity.x * HALF_W / FPS,
+        velocity.y * HALF_H / FPS,
+        body.angle,
+        20.0 * body.angularVelocity / FPS,
+        1.0 if env.legs[0].ground_contact else 0.0,
+        1.0 if env.legs[1].ground_contact else 0.0,
+        env.pad_x,
+    )
 
 
 def shaping(flat: bool, x: float, y: float, vx: float, vy: float, angle: float, leg_l: float, leg_r: float, pad_x: float) -> float:
