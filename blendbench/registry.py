@@ -10,6 +10,7 @@ the other package's `pyproject.toml`:
 
 from __future__ import annotations
 
+import importlib
 from importlib.metadata import entry_points
 from typing import Callable, ClassVar, Generic, TypeVar
 
@@ -54,10 +55,12 @@ class Registered:
 class Registry(Generic[T]):
     """Classes of one kind (`arbitrator`, `pilot`), by name."""
 
-    def __init__(self, kind: str, entry_point_group: str):
+    def __init__(self, kind: str, entry_point_group: str, above: dict[str, str] | None = None):
+        """`above`: built-ins by name whose modules sit above the registry's package ("module:Class"), imported when first named."""
         self.kind = kind
         self.entry_point_group = entry_point_group
         self._classes: dict[str, type[T]] = {}
+        self._above = dict(above or {})
         self._entry_points_loaded = False
 
     def register(self, name: str) -> Callable[[type[T]], type[T]]:
@@ -84,9 +87,12 @@ class Registry(Generic[T]):
 
     def names(self) -> list[str]:
         self._load_entry_points()
-        return sorted(self._classes)
+        return sorted({*self._classes, *self._above})
 
     def get(self, name: str) -> type[T]:
+        if name not in self._classes and name in self._above:
+            module, attr = self._above[name].split(":")
+            getattr(importlib.import_module(module), attr)  # registers itself on import
         if name not in self._classes:
             self._load_entry_points()
         if name not in self._classes:

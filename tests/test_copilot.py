@@ -15,10 +15,10 @@ from torchrl.data import Categorical
 from torchrl.modules import QValueActor
 from torchrl.objectives import DQNLoss, HardUpdate
 
-from blendbench.copilots.checkpoint import load_checkpoint, metadata_path, save_checkpoint
+from blendbench.networks.checkpoint import load_checkpoint, metadata_path, save_checkpoint
 from blendbench.copilots.copilot import SHIPPED, Copilot
 from blendbench.copilots.ddqn import _make_update, epsilon, train_copilot
-from blendbench.copilots.network import make_network
+from blendbench.networks.network import make_network
 from blendbench.copilots.settings import TrainSettings
 from blendbench.envs import LANDER_ID
 from blendbench.envs.observations import copilot_views

@@ -7,7 +7,7 @@ import pytest
 
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.errors import BlendbenchError
-from blendbench.pilots import make_pilot, pilot_registry
+from blendbench.pilots import Pilot, make_pilot, pilot_registry
 
 
 def fly(pilot, seeds):
@@ -42,12 +42,10 @@ def test_laggy_and_noisy_pilots_are_worse_than_optimal_but_seeded():
 
 
 def test_laggy_repeats_its_previous_action_at_the_lag_rate():
-    class Counting:
+    class Counting(Pilot):
         def __init__(self):
+            super().__init__()
             self.calls = 0
-
-        def reset(self, seed=None):
-            pass
 
         def act(self, obs):
             self.calls += 1
@@ -56,7 +54,7 @@ def test_laggy_repeats_its_previous_action_at_the_lag_rate():
     base = Counting()
     laggy = make_pilot({"name": "laggy", "base": "optimal", "lag_prob": 0.8})
     laggy.base = base
-    laggy.reset(0)
+    laggy.start_episode(0)
     for _ in range(10_000):
         laggy.act(np.zeros(9))
     assert base.calls / 10_000 == pytest.approx(0.2, abs=0.015)

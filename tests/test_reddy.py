@@ -10,7 +10,7 @@ from omegaconf import OmegaConf
 from blendbench.arbitrators.qblend import q_blend
 from blendbench.copilots.copilot import Copilot, shipped_checkpoint
 from blendbench.copilots.ddqn import LanePolicy, _make_collector, _replay_frames, train_copilot
-from blendbench.copilots.network import forward, make_network, numpy_layers
+from blendbench.networks.network import forward, make_network, numpy_layers
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes
 from blendbench.errors import BlendbenchError

@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 import torch
 
-from blendbench.copilots.checkpoint import save_checkpoint
-from blendbench.copilots.network import make_network
+from blendbench.networks.checkpoint import save_checkpoint
+from blendbench.networks.network import make_network
 from blendbench.study.recording import read_dataset
 from test_study_support import FAST
 

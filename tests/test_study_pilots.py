@@ -92,8 +92,9 @@ def test_the_cloned_pilot_fails_clearly_on_a_missing_or_foreign_model(clone, tmp
     foreign = tmp_path / "foreign.pt"
     torch.save({"0.weight": torch.zeros(3, 3)}, foreign)
     foreign.with_suffix(".json").write_text(out.with_suffix(".json").read_text())
-    with pytest.raises(BlendbenchError, match="does not hold the clone network"):
+    with pytest.raises(BlendbenchError, match="takes 3 inputs: expected 15"):
         make_pilot({"name": "cloned", "model": str(foreign)})
+    foreign.write_bytes(out.read_bytes())
     foreign.with_suffix(".json").write_text("{}")
     with pytest.raises(BlendbenchError, match="not a clone's metadata"):
         make_pilot({"name": "cloned", "model": str(foreign)})

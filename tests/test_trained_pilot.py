@@ -5,9 +5,9 @@ import json
 import numpy as np
 import pytest
 
-from blendbench.copilots.checkpoint import save_checkpoint
+from blendbench.networks.checkpoint import save_checkpoint
 from blendbench.copilots.ddqn import train_copilot
-from blendbench.copilots.network import make_network
+from blendbench.networks.network import make_network
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.copilot import Copilot
 from blendbench.envs.lunar_lander import BlendLunarLander
@@ -44,8 +44,8 @@ def test_a_trained_pilot_is_the_greedy_action_of_its_checkpoint(tiny_pilot):
     pilot = TrainedPilot(str(tiny_pilot))
     assert pilot.metadata["observation"] == "full" and pilot.metadata["layers"][0] == 9
     obs = states(40)
-    assert TrainedPilot.act_many([pilot, TrainedPilot(str(tiny_pilot))], obs[:2]).tolist() == [pilot.act(o) for o in obs[:2]]
-    many = TrainedPilot.act_many([TrainedPilot(str(tiny_pilot)) for _ in obs], obs)
+    assert TrainedPilot.act_batch([pilot, TrainedPilot(str(tiny_pilot))], obs[:2]).tolist() == [pilot.act(o) for o in obs[:2]]
+    many = TrainedPilot.act_batch([TrainedPilot(str(tiny_pilot)) for _ in obs], obs)
     assert many.tolist() == [pilot.act(o) for o in obs]
 
 
@@ -56,7 +56,7 @@ def test_pilot_base_trained_makes_it_the_pilot_that_laggy_and_noisy_corrupt(tiny
     obs = states(30, seed=3)
     for p in [one, *many]:
         p.reset(7)
-    lanes = [LaggyPilot.act_many(many, np.repeat(o[None], 5, axis=0)) for o in obs]
+    lanes = [LaggyPilot.act_batch(many, np.repeat(o[None], 5, axis=0)) for o in obs]
     assert [int(a[0]) for a in lanes] == [one.act(o) for o in obs]
     noisy = make_pilot({"name": "noisy", "base": {"name": "trained", "checkpoint": str(tiny_pilot)}})
     noisy.reset(0)

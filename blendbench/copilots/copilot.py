@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.copilots.checkpoint import StateDict, load_checkpoint
-from blendbench.copilots.network import forward, numpy_layers
+from blendbench.networks.checkpoint import StateDict, load_checkpoint
+from blendbench.networks.network import forward, numpy_layers
 from blendbench.envs.observations import VIEW_SIZES
 from blendbench.errors import BlendbenchError
 

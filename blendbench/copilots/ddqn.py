@@ -41,8 +41,8 @@ from torchrl.objectives import DQNLoss, HardUpdate
 from tqdm import tqdm
 
 import blendbench
-from blendbench.copilots.checkpoint import StateDict, save_checkpoint
-from blendbench.copilots.network import Layers, forward, layer_sizes, make_network, numpy_layers
+from blendbench.networks.checkpoint import StateDict, save_checkpoint
+from blendbench.networks.network import Layers, forward, layer_sizes, make_network, numpy_layers
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog

@@ -7,7 +7,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from blendbench.arbitrators import make_arbitrator
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.batched import run_episodes_batched
@@ -86,14 +85,7 @@ def evaluate_condition(
     pilot = make_pilot(pilot_config)
 
     def make_env() -> SharedLunarLander:
-        return SharedLunarLander(
-            make_arbitrator(arbitrator_config),
-            copilot_obs=copilot.view,
-            render_mode="rgb_array" if pilot.needs_window else None,
-            flat=env_config.get("flat", False),
-            throttle=env_config.get("throttle", 0.75),
-            max_steps=env_config.get("max_steps", 1000),
-        )
+        return SharedLunarLander.from_config(env_config, arbitrator_config, copilot.view, "rgb_array" if pilot.needs_window else None)
 
     seeds = episode_seeds(seed, episodes)
     env = make_env()

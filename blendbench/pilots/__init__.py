@@ -9,11 +9,10 @@ from blendbench.pilots.noop import NoopPilot
 from blendbench.pilots.sensor import SensorPilot
 from blendbench.pilots.trained import TrainedPilot  # torch loads only when one is made
 from blendbench.pilots.keyboard import KeyboardPilot  # pygame, minari and torch load only when used
-from blendbench.pilots.recorded import RecordedPilot
 from blendbench.pilots.cloned import ClonedPilot
 
 __all__ = [
     "Pilot", "pilot_registry", "register_pilot", "make_pilot",
     "OptimalPilot", "NoisyPilot", "LaggyPilot", "NoopPilot", "SensorPilot", "TrainedPilot",
-    "KeyboardPilot", "RecordedPilot", "ClonedPilot",
+    "KeyboardPilot", "ClonedPilot",
 ]

@@ -44,5 +44,7 @@ class Pilot(Registered):
         return np.array([p.act(o) for p, o in zip(pilots, observations)], dtype=np.int64)
 
 
-pilot_registry: Registry[Pilot] = Registry("pilot", "blendbench.pilots")
+# built-in pilots that live above this package, imported when first named
+ABOVE = {"recorded": "blendbench.study.recorded_pilot:RecordedPilot"}
+pilot_registry: Registry[Pilot] = Registry("pilot", "blendbench.pilots", ABOVE)
 register_pilot = pilot_registry.register

@@ -19,7 +19,6 @@ the pilot always samples.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +31,7 @@ KIND = "blendbench-clone"
 OBSERVATION_SIZE = 9
 IN_FEATURES = OBSERVATION_SIZE + N_ACTIONS
 HIDDEN = (64, 64)
+WRITER = "blendbench-study clone"
 
 
 def clone_features(observations: np.ndarray, previous_actions: np.ndarray) -> np.ndarray:
@@ -41,14 +41,10 @@ def clone_features(observations: np.ndarray, previous_actions: np.ndarray) -> np
 
 
 def make_clone_network():
-    """The torch classifier (logits of the 6 actions)."""
-    from torch import nn
+    """The torch classifier (logits of the 6 actions): blendbench's ReLU network, 15 -> 64 -> 64 -> 6."""
+    from blendbench.networks.network import make_network
 
-    sizes = [IN_FEATURES, *HIDDEN]
-    layers = []
-    for width_in, width_out in zip(sizes[:-1], sizes[1:]):
-        layers += [nn.Linear(width_in, width_out), nn.ReLU()]
-    return nn.Sequential(*layers, nn.Linear(sizes[-1], N_ACTIONS))
+    return make_network(IN_FEATURES, HIDDEN)
 
 
 @register_pilot("cloned")
@@ -60,8 +56,7 @@ class ClonedPilot(Pilot):
         if model is None:
             raise BlendbenchError("pilot=cloned needs pilot.model=PATH: a .pt file written by blendbench-study clone")
         self.path = Path(model)
-        self.metadata = _load_metadata(self.path)
-        self.layers = _load_layers(self.path)
+        self.layers, self.metadata = _load(self.path)
         self.previous = NO_INPUT
 
     def reset(self, seed=None):
@@ -70,11 +65,9 @@ class ClonedPilot(Pilot):
 
     def probabilities(self, observation: np.ndarray) -> np.ndarray:
         """The clone's probability of each action, given the observation and its previous action."""
-        x = clone_features(observation, [self.previous])[0]
-        for weight, bias in self.layers[:-1]:
-            x = np.maximum(x @ weight + bias, 0.0)
-        weight, bias = self.layers[-1]
-        logits = (x @ weight + bias).astype(np.float64)
+        from blendbench.networks.network import forward
+
+        logits = forward(self.layers, clone_features(observation, [self.previous])[0]).astype(np.float64)
         p = np.exp(logits - logits.max())
         return p / p.sum()
 
@@ -83,31 +76,12 @@ class ClonedPilot(Pilot):
         return self.previous
 
 
-def _load_metadata(path: Path) -> dict:
-    if not path.is_file():
-        raise BlendbenchError(f"cloned pilot model {path} not found: expected a .pt file written by blendbench-study clone")
-    meta_path = path.with_suffix(".json")
-    try:
-        metadata = json.loads(meta_path.read_text())
-    except (OSError, json.JSONDecodeError):
-        metadata = None
-    if not isinstance(metadata, dict) or metadata.get("kind") != KIND:
-        raise BlendbenchError(
-            f"cloned pilot model {path}: {meta_path} is missing or not a clone's metadata; expected the .pt and .json written by blendbench-study clone"
-        )
-    return metadata
+def _load(path: Path):
+    """The clone's layers (numpy, float32) and metadata, checked (torch loads only here)."""
+    from blendbench.networks.checkpoint import load_network
+    from blendbench.networks.network import numpy_layers
 
-
-def _load_layers(path: Path) -> list[tuple[np.ndarray, np.ndarray]]:
-    """(W transposed, b) per layer, checked against the clone network's shapes."""
-    import torch
-
-    try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # any failure to unpickle means the file is not a model
-        raise BlendbenchError(f"cloned pilot model {path} is unreadable ({type(err).__name__}): expected a .pt file written by blendbench-study clone") from None
-    expected = {k: tuple(v.shape) for k, v in make_clone_network().state_dict().items()}
-    if not isinstance(state, dict) or {k: tuple(getattr(v, "shape", ())) for k, v in state.items()} != expected:
-        raise BlendbenchError(f"cloned pilot model {path} does not hold the clone network ({IN_FEATURES} -> {HIDDEN} -> {N_ACTIONS})")
-    indices = sorted({int(k.split(".")[0]) for k in state})
-    return [(state[f"{i}.weight"].numpy().T.copy(), state[f"{i}.bias"].numpy().copy()) for i in indices]
+    state_dict, metadata = load_network(path, IN_FEATURES, "the clone's observation and previous action", "cloned pilot", WRITER, HIDDEN)
+    if metadata.get("kind") != KIND:
+        raise BlendbenchError(f"cloned pilot model {path}: its .json is not a clone's metadata; expected the .pt and .json written by {WRITER}")
+    return [(w.copy(), b.copy()) for w, b in numpy_layers(state_dict)], metadata

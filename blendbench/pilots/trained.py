@@ -24,15 +24,15 @@ OBSERVATION_SIZE = 9
 @functools.cache
 def _load(path: Path):
     """The checkpoint's layers (float64) and metadata, read once per process (torch loads only here)."""
-    from blendbench.copilots.checkpoint import load_network
-    from blendbench.copilots.network import numpy_layers
+    from blendbench.networks.checkpoint import load_network
+    from blendbench.networks.network import numpy_layers
 
     state_dict, metadata = load_network(path, OBSERVATION_SIZE, "the pilot's 9-value observation", kind="pilot")
     return numpy_layers(state_dict, np.float64), metadata
 
 
 def _q_values(layers, observations: np.ndarray) -> np.ndarray:
-    from blendbench.copilots.network import forward
+    from blendbench.networks.network import forward
 
     return forward(layers, np.asarray(observations, dtype=np.float64))
 

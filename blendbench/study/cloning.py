@@ -36,7 +36,7 @@ def train_clone(trials: Sequence[Path], out: Path, epochs: int = 30, seed: int =
     """Train on the trials' episodes, write `out` (.pt) and its .json metadata, and return the metadata."""
     import torch
 
-    from blendbench.copilots.checkpoint import save_checkpoint
+    from blendbench.networks.checkpoint import save_checkpoint
 
     if epochs < 1:
         raise BlendbenchError(f"--epochs {epochs} is not allowed: it must be >= 1")

@@ -29,7 +29,6 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from blendbench import __version__
-from blendbench.arbitrators import make_arbitrator
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.episode import QCopilot, run_episode
@@ -106,12 +105,7 @@ class Session:
         self.state.save()
 
     def _env(self, trial: Trial, windowed: bool) -> SharedLunarLander:
-        return SharedLunarLander(
-            make_arbitrator(trial.arbitrator),
-            copilot_obs=self.copilot.view,
-            render_mode="rgb_array" if windowed else None,
-            **{k: self.env_config[k] for k in ("flat", "throttle", "max_steps") if k in self.env_config},
-        )
+        return SharedLunarLander.from_config(self.env_config, trial.arbitrator, self.copilot.view, "rgb_array" if windowed else None)
 
     def _fly(self, trial: Trial, pilot: Pilot, physio: PhysioRecorder | None) -> None:
         """Fly the trial's episodes (the keyboard pilot in its window) and write the recording."""

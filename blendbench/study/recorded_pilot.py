@@ -1,4 +1,8 @@
-"""The `recorded` pilot: replays the pilot's actions of a recorded trial, episode by episode, on the same seeds."""
+"""The `recorded` pilot: replays the pilot's actions of a recorded trial, episode by episode, on the same seeds.
+
+It lives with the study's recordings that it reads; the pilot registry imports it
+when it is first named (`pilots/base.py`), so `pilots/` imports nothing of the study's.
+"""
 
 from __future__ import annotations
 
@@ -10,6 +14,7 @@ import numpy as np
 from blendbench.actions import NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.study.recording import read_dataset
 
 
 @register_pilot("recorded")
@@ -52,7 +57,5 @@ class RecordedPilot(Pilot):
 @functools.lru_cache(maxsize=8)
 def _pilot_actions(path: Path) -> tuple[int, dict[int, np.ndarray]]:
     """The trial's seed and each episode's pilot actions by episode seed (read once: a recording never changes)."""
-    from blendbench.study.recording import read_dataset
-
     metadata, episodes = read_dataset(path)
     return metadata["blendbench"]["trial"]["seed"], {rec.episode.seed: rec.episode.pilot_actions for rec in episodes}

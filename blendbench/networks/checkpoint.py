@@ -15,7 +15,7 @@ from pathlib import Path
 import torch
 
 from blendbench.atomic import atomic_write
-from blendbench.copilots.network import HIDDEN, make_network
+from blendbench.networks.network import HIDDEN, make_network
 from blendbench.envs.observations import VIEW_SIZES, check_view
 from blendbench.errors import BlendbenchError
 
@@ -38,27 +38,35 @@ def load_checkpoint(path: str | os.PathLike, view: str) -> tuple[StateDict, dict
     return load_network(path, VIEW_SIZES[check_view(view)], f"the '{view}' observation view")
 
 
-def load_network(path: str | os.PathLike, in_features: int, inputs: str, kind: str = "copilot") -> tuple[StateDict, dict]:
+def load_network(
+    path: str | os.PathLike,
+    in_features: int,
+    inputs: str,
+    kind: str = "copilot",
+    writer: str = "blendbench-train",
+    hidden: tuple[int, ...] | None = None,
+) -> tuple[StateDict, dict]:
     """The weights and metadata at `path`, checked to be a network of `in_features` inputs (`inputs` says which).
 
-    The hidden layers are the ones its metadata names (`layers`), else the paper's
-    32-64-32-16. `kind` (copilot, pilot) names the file in errors.
+    The hidden layers are `hidden`, else the ones its metadata names (`layers`),
+    else the paper's 32-64-32-16. `kind` (copilot, pilot, cloned pilot) names the
+    file in errors, `writer` the command that writes such files.
     """
     path = Path(path)
-    state_dict = _load_weights(path, kind)
-    metadata = _load_metadata(metadata_path(path), kind)
-    _check_shapes(path, state_dict, in_features, _hidden(metadata), inputs, kind)
+    state_dict = _load_weights(path, kind, writer)
+    metadata = _load_metadata(metadata_path(path), kind, writer)
+    _check_shapes(path, state_dict, in_features, hidden or _hidden(metadata), inputs, kind)
     return state_dict, metadata
 
 
-def _load_weights(path: Path, kind: str) -> StateDict:
+def _load_weights(path: Path, kind: str, writer: str) -> StateDict:
     if not path.is_file():
-        raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by blendbench-train")
+        raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by {writer}")
     try:
         state_dict = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as err:  # any failure to unpickle means the file is not a checkpoint
         raise BlendbenchError(
-            f"{kind} checkpoint {path} is unreadable ({type(err).__name__}): expected a torch state_dict written by blendbench-train"
+            f"{kind} checkpoint {path} is unreadable ({type(err).__name__}): expected a torch state_dict written by {writer}"
         ) from None
     if not isinstance(state_dict, dict) or not all(isinstance(v, torch.Tensor) for v in state_dict.values()):
         raise BlendbenchError(f"{kind} checkpoint {path} holds a {type(state_dict).__name__}: expected a state_dict of tensors")
@@ -85,13 +93,13 @@ def _check_shapes(path: Path, state_dict: StateDict, in_features: int, hidden: t
     raise BlendbenchError(f"{kind} checkpoint {path} is not a {widths} network: expected layer shapes {expected}")
 
 
-def _load_metadata(path: Path, kind: str) -> dict:
+def _load_metadata(path: Path, kind: str, writer: str) -> dict:
     try:
         metadata = json.loads(path.read_text())
     except FileNotFoundError:
         raise BlendbenchError(f"{kind} metadata {path} not found: every checkpoint needs its .json beside it") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
-        raise BlendbenchError(f"{kind} metadata {path} is unreadable ({type(err).__name__}): expected JSON written by blendbench-train") from None
+        raise BlendbenchError(f"{kind} metadata {path} is unreadable ({type(err).__name__}): expected JSON written by {writer}") from None
     if not isinstance(metadata, dict):
         raise BlendbenchError(f"{kind} metadata {path} holds a {type(metadata).__name__}: expected a JSON object")
     return metadata
