@@ -7,11 +7,11 @@ Measures, in one process pinned to one core, interleaved repetition by repetitio
   (b) blendbench evaluating abeta beta=0.5 with the laggy pilot and the shipped DDQN
       copilot, one episode at a time (`run_episode`, through the PettingZoo API),
   (c) the same episodes batched (`run_episodes_batched`),
-  (d) for reference, blendbench's lander alone (`BlendLunarLander`) replaying (c)'s executed
-      actions on the same seeds: the ceiling of (c), the env's own cost on those very trajectories
-      (gymnasium's continuous-mode step plus the paper's reward), with no pilot, copilot or arbitrator;
+  (d) for reference, blendbench's lander alone (`BlendLunarLander.step`, blendbench's own step, one
+      lander at a time) replaying (c)'s executed actions on the same seeds: the env's own cost on those
+      very trajectories, with no pilot, copilot or arbitrator;
   (e) for reference, gymnasium's own `LunarLander.step` replaying (c)'s engine commands on the same
-      terrain: (d) without blendbench's wrapper, the ceiling of any lander built on gymnasium's step.
+      terrain: what (d) cost when blendbench's lander was built on gymnasium's step.
 Reports env steps/s (resets included), medians over the repetitions, and the ratios
 to (a); the goal is (c) >= 1.0 (a) (the issue is resolved at 0.85). Writes benchmarks/results/eval_speed.json
 and prints the ratios on its last line.
