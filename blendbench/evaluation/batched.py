@@ -62,8 +62,8 @@ def run_episodes_batched(
         a_r = q.argmax(axis=1)
         out = core.step(a_h, a_r, q, stepped)
         ended = []
-        # lists, not numpy rows: cheaper to make, and the Episode's arrays hold the same values
-        rows = zip(active, a_h.tolist(), a_r.tolist(), out.executed, out.sources, out.rewards, q.tolist(), out.observations.tolist(), out.terminated, out.truncated, out.infos)
+        # numpy rows, not lists: kept until the episode ends, lists would be containers for Python's GC to walk
+        rows = zip(active, a_h.tolist(), a_r.tolist(), out.executed, out.sources, out.rewards, q, out.observations, out.terminated, out.truncated, out.infos)
         for lane, h, r, x, source, reward, q_row, obs, terminated, truncated, info in rows:
             recorders[lane].record(h, r, x, source, reward, q_row, obs)
             if terminated or truncated:
