@@ -72,7 +72,7 @@ def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
 
     from blendbench.copilots.settings import TrainSettings
     from blendbench.envs.lunar_lander import BlendLunarLander
-    from blendbench.envs.observations import copilot_view, copilot_view_space
+    from blendbench.envs.observations import copilot_view_space, copilot_views
 
     torch.set_num_threads(1)
     s = TrainSettings.defaults()
