@@ -80,7 +80,7 @@ class StampedPilot(Pilot):
     def reset(self, seed=None):
         if isinstance(seed, np.random.SeedSequence):
             seed = np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, self.participant))
-        self.pilot.reset(seed)
+        self.pilot.start_episode(seed)
         self.stamps = [stamp()]
 
     def act(self, observation):
