@@ -1,0 +1,86 @@
+"""SHA-256 fingerprints of evaluated episodes and of short training runs: proof that a change moved no number.
+
+    python benchmarks/fingerprint.py eval        # 8 conditions x lanes 1 and 16, 24 episodes each
+    python benchmarks/fingerprint.py train       # 3,008-step runs: paper, reddy (alpha 0.5), reddy (epsilon), full
+    python benchmarks/fingerprint.py trainspeed  # the training loop's env steps/s, with and without updates
+
+Run it on two checkouts (the other one with `PYTHONPATH=<its folder>`) and diff the outputs: each line hashes
+every episode's states, actions, sources, rewards, Q-values and outcome (eval), or the final weights and the
+episode returns (train).
+"""
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import hashlib  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+import numpy as np  # noqa: E402
+
+import blendbench  # noqa: E402
+
+from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn import train_copilot  # noqa: E402
+from blendbench.copilots.settings import TrainSettings  # noqa: E402
+from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
+
+LAGGY = {"name": "laggy", "base": {"name": "optimal"}, "lag_prob": 0.8}
+NOISY = {"name": "noisy", "base": {"name": "optimal"}, "noise_prob": 0.15}
+CONDITIONS = [  # (copilot, pilot, arbitrator)
+    ("paper", LAGGY, {"name": "abeta", "beta": 0.5}),
+    ("paper", NOISY, {"name": "qblend", "alpha": 0.5}),
+    ("paper", {"name": "noop"}, {"name": "hoai"}),
+    ("paper", {"name": "sensor"}, {"name": "bl"}),
+    ("paper", {"name": "optimal"}, {"name": "ai"}),
+    ("paper", {"name": "trained"}, {"name": "abeta", "beta": 0.3}),
+    ("reddy_laggy", LAGGY, {"name": "qblend", "alpha": 0.3}),
+    ("paper", {"name": "noisy", "base": {"name": "trained"}}, {"name": "hoai"}),
+]
+TRAININGS = [  # (view, pilot, alpha, flat)
+    ("paper", None, None, True),
+    ("reddy", LAGGY, 0.5, True),
+    ("reddy", NOISY, None, True),
+    ("full", None, None, False),
+]
+TINY = dict(num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)
+
+
+def evaluations() -> None:
+    for name, pilot, arbitrator in CONDITIONS:
+        copilot = Copilot.load(None) if name == "paper" else Copilot.from_config({"name": name, "observation": "reddy", "checkpoint": None})
+        for lanes in (1, 16):
+            result = evaluate_condition({"name": "lunarlander"}, pilot, copilot, arbitrator, seed=3, episodes=24, resamples=10, lanes=lanes)
+            digest = hashlib.sha256()
+            for e in result.episode_log:
+                for array in (e.states, e.pilot_actions, e.copilot_actions, e.executed_actions, e.sources, e.rewards, e.q_values):
+                    digest.update(np.ascontiguousarray(array).tobytes())
+                digest.update(f"{e.outcome}{e.on_pad}{e.params}".encode())
+            print(name, pilot["name"], arbitrator, lanes, digest.hexdigest()[:16], flush=True)
+
+
+def trainings() -> None:
+    for view, pilot, alpha, flat in TRAININGS:
+        settings = TrainSettings.defaults().replace(**TINY, max_env_steps=3000, alpha=alpha, flat=flat)
+        result = train_copilot(settings, view=view, pilot=pilot)
+        digest = hashlib.sha256()
+        for key in sorted(result.state_dict):
+            digest.update(result.state_dict[key].numpy().tobytes())
+        digest.update(str(result.returns).encode())
+        print(view, alpha, result.env_steps, result.episodes, digest.hexdigest()[:16], flush=True)
+
+
+def training_speed() -> None:
+    for updates in (0, None):  # collection alone, then conf/train.yaml's updates
+        changes = {"updates_per_batch": 0} if updates == 0 else {}
+        settings = TrainSettings.defaults().replace(max_env_steps=12800, progress=False, target_mean=None, **changes)
+        start = time.perf_counter()
+        result = train_copilot(settings)
+        label = "no updates" if updates == 0 else "updates"
+        print(label, result.env_steps, f"{result.env_steps / (time.perf_counter() - start):.0f} env steps/s", flush=True)
+
+
+if __name__ == "__main__":
+    what = sys.argv[1] if len(sys.argv) > 1 else "eval"
+    {"eval": evaluations, "train": trainings, "trainspeed": training_speed}[what]()
+    print(f"# blendbench from {os.path.dirname(blendbench.__file__)}", flush=True)
