@@ -101,12 +101,13 @@ def test_a_batch_of_landers_steps_as_each_alone():
             assert out[0].tobytes() == obs[i].tobytes() and out[1] == rewards[i]
 
 
-def test_an_unseeded_reset_draws_on_as_gymnasiums_would():
+@pytest.mark.parametrize("steps", [7, 128, 300])  # within the first block of dispersion values, at its end, past it
+def test_an_unseeded_reset_draws_on_as_gymnasiums_would(steps):
     """Dispersion comes in blocks; the next unseeded reset still sees the generator where per-step draws leave it."""
     owned, reference = BlendLunarLander(), BlendLunarLander()
     owned.reset(seed=3)
     reference.reset(seed=3)
-    for _ in range(7):
+    for _ in range(steps):
         owned.step(4)
         reference_step(reference, 4)
     assert owned.reset()[0].tobytes() == reference.reset()[0].tobytes()

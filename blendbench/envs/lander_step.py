@@ -82,9 +82,7 @@ class DispersionStream:
 
     def take2(self) -> tuple[float, float]:
         i = self._next
-        if i + 2 > len(self._values):
-            if self._saved is not None:
-                self.sync()
+        if i + 2 > len(self._values):  # the block is used up: the generator stands where per-step draws would leave it
             self._saved = self.rng.bit_generator.state
             self._values = self.rng.uniform(-1.0, 1.0, BLOCK).tolist()
             i = 0
