@@ -72,7 +72,7 @@ def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
 
     from blendbench.copilots.settings import TrainSettings
     from blendbench.envs.lunar_lander import BlendLunarLander
-    from blendbench.envs.observations import copilot_view, copilot_view_space
+    from blendbench.envs.observations import copilot_view_space, copilot_views
 
     torch.set_num_threads(1)
     s = TrainSettings.defaults()
@@ -84,7 +84,7 @@ def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
             self.observation_space = copilot_view_space("paper", env.observation_space)
 
         def observation(self, obs):
-            return copilot_view("paper", obs, 0)
+            return copilot_views("paper", obs[None], [0])[0]
 
     class Episodes(BaseCallback):
         """Counts finished episodes (for ε), records their returns, stops at the criterion."""

@@ -10,6 +10,7 @@ the other package's `pyproject.toml`:
 
 from __future__ import annotations
 
+import importlib
 from importlib.metadata import entry_points
 from typing import Callable, ClassVar, Generic, TypeVar
 
@@ -38,17 +39,28 @@ class Registered:
         self.rng = np.random.default_rng()
 
     def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
-        """Start an episode; `seed` fixes every random choice made until the next reset."""
+        """Start an episode; `seed` fixes every random choice made until the next reset.
+
+        A hook that subclasses may extend; the runs call `start_episode`, which seeds
+        `self.rng` itself first, so an override that skips `super().reset` still flies seeded.
+        """
         self.rng = np.random.default_rng(seed)
+
+    def start_episode(self, seed: int | np.random.SeedSequence | None) -> None:
+        """Seed `self.rng` with `seed`, then call the `reset(seed)` hook."""
+        self.rng = np.random.default_rng(seed)
+        self.reset(seed)
 
 
 class Registry(Generic[T]):
     """Classes of one kind (`arbitrator`, `pilot`), by name."""
 
-    def __init__(self, kind: str, entry_point_group: str):
+    def __init__(self, kind: str, entry_point_group: str, above: dict[str, str] | None = None):
+        """`above`: built-ins by name whose modules sit above the registry's package ("module:Class"), imported when first named."""
         self.kind = kind
         self.entry_point_group = entry_point_group
         self._classes: dict[str, type[T]] = {}
+        self._above = dict(above or {})
         self._entry_points_loaded = False
 
     def register(self, name: str) -> Callable[[type[T]], type[T]]:
@@ -89,9 +101,12 @@ class Registry(Generic[T]):
 
     def names(self) -> list[str]:
         self._load_entry_points()
-        return sorted(self._classes)
+        return sorted({*self._classes, *self._above})
 
     def get(self, name: str) -> type[T]:
+        if name not in self._classes and name in self._above:
+            module, attr = self._above[name].split(":")
+            getattr(importlib.import_module(module), attr)  # registers itself on import
         if name not in self._classes:
             self._load_entry_points()
         if name not in self._classes:

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from blendbench import __version__
-from blendbench.envs.lunar_lander import NO_INPUT
+from blendbench.actions import NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.cloned import HIDDEN, KIND, clone_features, make_clone_network
 from blendbench.study.recording import RecordedEpisode, read_dataset
@@ -36,7 +36,7 @@ def train_clone(trials: Sequence[Path], out: Path, epochs: int = 30, seed: int =
     """Train on the trials' episodes, write `out` (.pt) and its .json metadata, and return the metadata."""
     import torch
 
-    from blendbench.copilots.checkpoint import save_checkpoint
+    from blendbench.networks.checkpoint import save_checkpoint
 
     if epochs < 1:
         raise BlendbenchError(f"--epochs {epochs} is not allowed: it must be >= 1")

@@ -48,7 +48,7 @@ from blendbench.arbitrators import SOURCES
 from blendbench.envs import LANDER_ID
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.episode import Episode
-from blendbench.evaluation.leaderboard import git_commit
+from blendbench.provenance import git_commit
 from blendbench.pilots import Pilot
 
 RESET = -1  # the action entries of the reset
@@ -80,7 +80,7 @@ class StampedPilot(Pilot):
     def reset(self, seed=None):
         if isinstance(seed, np.random.SeedSequence):
             seed = np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, self.participant))
-        self.pilot.reset(seed)
+        self.pilot.start_episode(seed)
         self.stamps = [stamp()]
 
     def act(self, observation):
