@@ -1,5 +1,6 @@
 # blendbench-train: train a DDQN agent with torchrl (blendbench/copilots/ddqn.py, docs/copilot.md, docs/reddy.md).
 #   blendbench-train                             retrain the shipped paper copilot: writes blendbench/assets/paper_copilot.{pt,json,csv,state.pt}
+#   blendbench-train seed=1                      another training seed: blendbench/assets/paper_seed1_copilot.* (copilot=paper copilot.seed=1)
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
 #   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
@@ -16,7 +17,7 @@ defaults:
 seed: 0                                  # fixes torch (init, replay sampling), numpy (ε-greedy, pilots) and the env resets
 name: ${copilot.name}                    # the agent's name (in its metadata)
 observation: ${copilot.observation}      # what it sees: paper (7 values), reddy (15, needs a pilot), full (9, the pilot's view)
-out: blendbench/assets/${name}_copilot.pt  # the checkpoint; its .json metadata, .csv log and .state.pt go beside it; relative to where the command runs
+out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt  # the checkpoint (seed k > 0: <name>_seed<k>_copilot.pt); its .json metadata, .csv log and .state.pt go beside it; relative to where the command runs
 resume: null                             # a checkpoint written by blendbench-train: continue that run (docs/copilot.md, "Resuming")
 progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
 keep: best                               # the weights a run that misses the criterion keeps: best (the best 100-episode mean's) or last

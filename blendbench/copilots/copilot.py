@@ -21,11 +21,17 @@ from blendbench.errors import BlendbenchError
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 SHIPPED = ASSETS / "paper_copilot.pt"
 CONFIG_KEYS = ("name", "observation", "checkpoint")
+OPTIONAL_KEYS = ("seed",)  # the training seed of a shipped copilot (0: the one shipped first)
 
 
-def shipped_checkpoint(name: str) -> Path:
-    """The shipped checkpoint of copilot `name`: `blendbench/assets/<name>_copilot.pt`."""
-    return ASSETS / f"{name}_copilot.pt"
+def seed_suffix(seed: int | str) -> str:
+    """How a training seed shows in a shipped file's name: '' for seed 0 (the original file), else `_seed<k>`."""
+    return "" if int(seed) == 0 else f"_seed{int(seed)}"
+
+
+def shipped_checkpoint(name: str, seed: int = 0) -> Path:
+    """The shipped checkpoint of copilot `name` trained with `seed`: `blendbench/assets/<name>[_seed<k>]_copilot.pt`."""
+    return ASSETS / f"{name}{seed_suffix(seed)}_copilot.pt"
 
 
 class Copilot:
@@ -47,18 +53,26 @@ class Copilot:
 
     @classmethod
     def from_config(cls, cfg: Mapping) -> Copilot:
-        """The copilot a `conf/copilot/*.yaml` group describes: `{name, observation, checkpoint}`.
+        """The copilot a `conf/copilot/*.yaml` group describes: `{name, observation, checkpoint}` and an optional `seed`.
 
-        A null checkpoint is the shipped one of that name, `blendbench/assets/<name>_copilot.pt`.
+        A null checkpoint is the shipped one of that name and training seed,
+        `blendbench/assets/<name>[_seed<k>]_copilot.pt` (seed 0, the default: `<name>_copilot.pt`).
         """
-        unknown = set(cfg) - set(CONFIG_KEYS)
+        unknown = set(cfg) - set(CONFIG_KEYS) - set(OPTIONAL_KEYS)
         missing = set(CONFIG_KEYS) - set(cfg)
         if unknown or missing:
             raise BlendbenchError(
                 f"copilot config keys {sorted(unknown or missing)} are {'not allowed' if unknown else 'missing'}: "
-                f"a copilot config has exactly {', '.join(CONFIG_KEYS)}"
+                f"a copilot config has exactly {', '.join(CONFIG_KEYS)} (and optionally {', '.join(OPTIONAL_KEYS)})"
             )
-        return cls.load(cfg["checkpoint"] or shipped_checkpoint(cfg["name"]), view=cfg["observation"], name=cfg["name"])
+        seed = cfg.get("seed", 0)
+        if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+            raise BlendbenchError(f"copilot.seed={seed!r} is not allowed: it must be a whole number >= 0 (a shipped training seed)")
+        path = cfg["checkpoint"] or shipped_checkpoint(cfg["name"], seed)
+        if not cfg["checkpoint"] and seed and not Path(path).is_file():
+            shipped = sorted(p.name for p in ASSETS.glob(f"{cfg['name']}*_copilot.pt"))
+            raise BlendbenchError(f"copilot.seed={seed}: no shipped checkpoint {Path(path).name}; shipped are {', '.join(shipped)}")
+        return cls.load(path, view=cfg["observation"], name=cfg["name"])
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """The 6 Q-values for one observation of the copilot's view."""

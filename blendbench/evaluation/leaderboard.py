@@ -9,9 +9,7 @@ lock file (`<csv>.lock`) serialises parallel writers (Hydra multirun jobs).
 from __future__ import annotations
 
 import csv
-import functools
 import os
-import subprocess
 from pathlib import Path
 
 from filelock import FileLock
@@ -21,6 +19,7 @@ from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS
+from blendbench.provenance import git_commit
 
 KEY_COLUMNS = ("env", "pilot", "copilot", "arbitrator", "beta", "alpha", "params", "seed", "episodes", "last_n")
 _REWARD = ("reward_mean", "reward_std", "reward_ci_low", "reward_ci_high")
@@ -32,27 +31,6 @@ COLUMNS = (
     + tuple(f"{m}_{s}" for m in _OTHERS for s in ("std", "ci_low", "ci_high"))
     + ("wall_s", "version", "commit")
 )
-
-
-@functools.cache
-def git_commit(package: Path | None = None) -> str:
-    """The commit of the blendbench checkout that produced a result ('unknown' outside git).
-
-    '-dirty' when the code or configs differ from that commit: uncommitted changes
-    under the package (`package`, default blendbench's own folder, assets included)
-    or the top-level `conf/`. Results files (leaderboards/, written while a sweep
-    runs) do not count.
-    """
-    here = package or Path(blendbench.__file__).resolve().parent
-    try:
-        out = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5)
-        if out.returncode != 0:
-            return "unknown"
-        code = [".", str(here.parent / "conf")]
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", *code], cwd=here, capture_output=True, text=True, timeout=5)
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return out.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
 
 
 def _fmt(value) -> str:

@@ -25,7 +25,8 @@ from pathlib import Path
 
 from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError, one_line_errors
-from blendbench.evaluation.leaderboard import git_commit, read_leaderboard
+from blendbench.evaluation.leaderboard import read_leaderboard
+from blendbench.provenance import git_commit
 from blendbench.evaluation.plots import plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool
 

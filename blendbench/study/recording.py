@@ -48,7 +48,7 @@ from blendbench.arbitrators import SOURCES
 from blendbench.envs import LANDER_ID
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.episode import Episode
-from blendbench.evaluation.leaderboard import git_commit
+from blendbench.provenance import git_commit
 from blendbench.pilots import Pilot
 
 RESET = -1  # the action entries of the reset
