@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import hydra
+import hydra.core.hydra_config
 from omegaconf import DictConfig, OmegaConf
 
 from blendbench.errors import BlendbenchError, one_line_errors
@@ -74,6 +75,12 @@ def _in_launch_dir(path: str) -> Path:
     return Path(hydra.utils.get_original_cwd()) / path  # an absolute `path` stays as it is
 
 
+def _recording_path(cfg: DictConfig) -> Path | None:
+    """The Rerun file the run will write (None: no file)."""
+    logger = cfg.logger
+    return _in_launch_dir(logger.path) if logger.name != "none" and logger.get("sink") == "file" else None
+
+
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")
 @one_line_errors("blendbench")
 def _evaluate(cfg: DictConfig) -> None:
@@ -82,7 +89,9 @@ def _evaluate(cfg: DictConfig) -> None:
     from blendbench.arbitrators import make_arbitrator
     from blendbench.copilots.copilot import Copilot
     from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
+    from blendbench.evaluation.episode_store import store_path, write_run
     from blendbench.evaluation.leaderboard import upsert
+    from blendbench.evaluation.preflight import check_run_outputs
     from blendbench.evaluation.table import format_table
     from blendbench.viewer import recording
 
@@ -94,6 +103,9 @@ def _evaluate(cfg: DictConfig) -> None:
     copilot = Copilot.from_config(cfg.copilot)
     pilot = OmegaConf.to_container(cfg.pilot, resolve=True)
     env = OmegaConf.to_container(cfg.env, resolve=True)
+    board = _in_launch_dir(cfg.leaderboard.path) if cfg.leaderboard.write else None
+    store = store_path(board) if board and cfg.leaderboard.episodes else None
+    check_run_outputs(board, store, _recording_path(cfg), Path(hydra.core.hydra_config.HydraConfig.get().runtime.output_dir))
     results = []
     with (
         recording(cfg, conditions, hydra.utils.get_original_cwd()) as recorder,
@@ -113,8 +125,10 @@ def _evaluate(cfg: DictConfig) -> None:
     print(format_table(results))
     if recorder:
         print(f"recording: {len(conditions) * cfg.episodes} episode(s) written to {recorder.target}")
-    if cfg.leaderboard.write:
-        path = upsert(_in_launch_dir(cfg.leaderboard.path), results)
+    if store:
+        print(f"episodes: {sum(len(r.episode_log) for r in results)} record(s) written to {write_run(store, results)}")
+    if board:
+        path = upsert(board, results)
         print(f"leaderboard: {len(results)} row(s) written to {path}")
 
 

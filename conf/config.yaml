@@ -22,3 +22,4 @@ lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, wh
 leaderboard:
   path: leaderboards/lunarlander.csv   # relative to where the command runs
   write: true
+  episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)

@@ -38,6 +38,7 @@ class Copilot:
     """A DDQN copilot: `view` names what it observes, `metadata` how it was trained."""
 
     def __init__(self, state_dict: StateDict, view: str, metadata: dict, name: str):
+        self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
         self.view = view
         self.metadata = metadata
         self.name = name
@@ -49,7 +50,9 @@ class Copilot:
         """The copilot at `path` (None: the shipped paper copilot); `name` defaults to the metadata's."""
         path = SHIPPED if path is None else Path(path)
         state_dict, metadata = load_checkpoint(path, view)
-        return cls(state_dict, view, metadata, name or metadata.get("name", path.stem))
+        copilot = cls(state_dict, view, metadata, name or metadata.get("name", path.stem))
+        copilot.checkpoint = path  # its content hash is part of every condition's identity (evaluation/identity.py)
+        return copilot
 
     @classmethod
     def from_config(cls, cfg: Mapping) -> Copilot:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -12,8 +13,10 @@ from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.batched import run_episodes_batched
 from blendbench.evaluation.episode import Episode, QCopilot, run_episode
-from blendbench.evaluation.metrics import Summary, summarize_episodes
+from blendbench.evaluation.identity import ConditionIdentity, condition_identity
+from blendbench.evaluation.metrics import METRICS, Summary, episode_metrics, summarize_metrics
 from blendbench.pilots import make_pilot
+from blendbench.provenance import file_sha256
 from blendbench.seeding import episode_seeds
 
 
@@ -32,11 +35,30 @@ class ConditionResult:
     summaries: dict[str, Summary]
     wall_s: float
     episode_log: list[Episode] = field(repr=False, default_factory=list)
+    identity: ConditionIdentity | None = None  # None: made from the fields above (a result built by hand)
+    bootstrap: int = 10_000  # the resamples of its bootstrap intervals
+
+    def __post_init__(self) -> None:
+        if self.identity is None:
+            arbitrator = {"name": self.arbitrator, **self.params}
+            self.identity = condition_identity({"name": self.env}, {"name": self.pilot}, self.copilot, None, "", None, arbitrator,
+                                               self.seed, self.episodes, self.last_n, self.bootstrap)
 
     @property
     def label(self) -> str:
         params = " ".join(f"{k}={v:g}" if isinstance(v, (int, float)) else f"{k}={v}" for k, v in self.params.items())
         return f"{self.arbitrator} {params}".strip()
+
+
+def copilot_provenance(copilot) -> tuple[int | None, str, str | None]:
+    """The copilot's training seed (its metadata's), checkpoint content hash, and its path unless it is a shipped one."""
+    from blendbench.copilots.copilot import ASSETS
+
+    path = getattr(copilot, "checkpoint", None)
+    seed = getattr(copilot, "metadata", {}).get("seed")
+    if path is None:
+        return seed, "", None
+    return seed, file_sha256(path), None if Path(path).resolve().parent == ASSETS else str(path)
 
 
 def check_episode_counts(episodes: int, last_n: int | None) -> None:
@@ -103,17 +125,23 @@ def evaluate_condition(
     else:
         log = _one_at_a_time(env, pilot, copilot, seeds, on_episode)
     arbitrator = env.arbitrator
-    scored = log[-last_n:] if last_n else log
+    scored = [episode_metrics(ep) for ep in (log[-last_n:] if last_n else log)]
+    copilot_seed, copilot_sha, checkpoint = copilot_provenance(copilot)
+    name = getattr(copilot, "name", "copilot")
+    identity = condition_identity(env_config, pilot_config, name, copilot_seed, copilot_sha, checkpoint, arbitrator_config,
+                                  seed, episodes, last_n, resamples)
     return ConditionResult(
         env=env_config.get("name", "lunarlander"),
         pilot=pilot_config["name"],
-        copilot=getattr(copilot, "name", "copilot"),
+        copilot=name,
         arbitrator=arbitrator.name,
         params=arbitrator.params(),
         seed=seed,
         episodes=episodes,
         last_n=last_n,
-        summaries=summarize_episodes(scored, seed, resamples),
+        summaries=summarize_metrics({m: [e[m] for e in scored] for m in METRICS}, seed, resamples),
         wall_s=time.perf_counter() - start,
         episode_log=log,
+        identity=identity,
+        bootstrap=resamples,
     )

@@ -1,31 +1,41 @@
-"""The leaderboard CSV: one row per condition, upserted atomically under a file lock.
+"""The leaderboard CSV: one row per condition, keyed on its `condition_id`, upserted atomically under a file lock.
 
-A condition is identified by `KEY_COLUMNS`; writing a result whose key is
-already there replaces that row. The file is rewritten whole into a temporary
-file beside it and moved into place, so a reader never sees half a file, and a
-lock file (`<csv>.lock`) serialises parallel writers (Hydra multirun jobs).
+Writing a result whose `condition_id` is already there replaces that row; any
+other result is a new row (`identity.py`: two runs that differ in any setting
+never replace each other). The file is rewritten whole into a temporary file
+beside it and moved into place, so a reader never sees half a file, and a lock
+file (`<csv>.lock`) serialises parallel writers (Hydra multirun jobs). A
+symlinked leaderboard is written through to its target, locked there.
+
+The file is read strictly: a line that is not one CSV record of the header's
+columns is refused with its line number, and the file is left as it was.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
-from filelock import FileLock
+from filelock import FileLock, Timeout
 
 import blendbench
 from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
-from blendbench.evaluation.metrics import METRICS
+from blendbench.evaluation.metrics import METRICS, Summary
+from blendbench.evaluation.records import IDENTITY_COLUMNS, identity_columns
 from blendbench.provenance import git_commit
 
-KEY_COLUMNS = ("env", "pilot", "copilot", "arbitrator", "beta", "alpha", "params", "seed", "episodes", "last_n")
+KEY = "condition_id"
+KEY_COLUMNS = IDENTITY_COLUMNS  # kept for filtering; the key is `condition_id` alone
+LOCK_TIMEOUT_S = 120
 _REWARD = ("reward_mean", "reward_std", "reward_ci_low", "reward_ci_high")
 _OTHERS = [m for m in METRICS if m != "reward"]
 COLUMNS = (
-    KEY_COLUMNS
+    IDENTITY_COLUMNS
     + _REWARD
     + tuple(_OTHERS)
     + tuple(f"{m}_{s}" for m in _OTHERS for s in ("std", "ci_low", "ci_high"))
@@ -34,66 +44,95 @@ COLUMNS = (
 
 
 def _fmt(value) -> str:
-    return f"{value:.6g}" if isinstance(value, (int, float)) else str(value)
+    if value is None:
+        return ""
+    return f"{value:.6g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+
+
+def summary_row(identity: Mapping, summaries: Mapping[str, Summary], wall_s: float, commit: str, version: str) -> dict[str, str]:
+    """A leaderboard row from a condition's identity columns and summaries."""
+    row = {k: _fmt(identity[k]) for k in IDENTITY_COLUMNS}
+    s = summaries
+    row |= {"reward_mean": _fmt(s["reward"].mean), "reward_std": _fmt(s["reward"].std),
+            "reward_ci_low": _fmt(s["reward"].ci_low), "reward_ci_high": _fmt(s["reward"].ci_high)}
+    for m in _OTHERS:
+        row |= {m: _fmt(s[m].mean), f"{m}_std": _fmt(s[m].std), f"{m}_ci_low": _fmt(s[m].ci_low), f"{m}_ci_high": _fmt(s[m].ci_high)}
+    return row | {"wall_s": f"{wall_s:.2f}", "version": version, "commit": commit}
 
 
 def result_row(result: ConditionResult) -> dict[str, str]:
-    s = result.summaries
-    row = {
-        "env": result.env,
-        "pilot": result.pilot,
-        "copilot": result.copilot,
-        "arbitrator": result.arbitrator,
-        "beta": _fmt(result.params["beta"]) if "beta" in result.params else "",
-        "alpha": _fmt(result.params["alpha"]) if "alpha" in result.params else "",
-        "params": " ".join(f"{k}={_fmt(v)}" for k, v in sorted(result.params.items()) if k not in ("beta", "alpha")),
-        "seed": str(result.seed),
-        "episodes": str(result.episodes),
-        "last_n": "" if result.last_n is None else str(result.last_n),
-        "reward_mean": _fmt(s["reward"].mean),
-        "reward_std": _fmt(s["reward"].std),
-        "reward_ci_low": _fmt(s["reward"].ci_low),
-        "reward_ci_high": _fmt(s["reward"].ci_high),
-        "wall_s": f"{result.wall_s:.2f}",
-        "version": blendbench.__version__,
-        "commit": git_commit(),
-    }
-    for m in _OTHERS:
-        row[m] = _fmt(s[m].mean)
-        row[f"{m}_std"] = _fmt(s[m].std)
-        row[f"{m}_ci_low"] = _fmt(s[m].ci_low)
-        row[f"{m}_ci_high"] = _fmt(s[m].ci_high)
-    return row
+    return summary_row(identity_columns(result), result.summaries, result.wall_s, git_commit(), blendbench.__version__)
 
 
-def read_leaderboard(path: Path) -> list[dict[str, str]]:
-    """The rows of a leaderboard CSV (none if it does not exist); a malformed file is an error."""
+def _parse(path: Path, text: str) -> list[dict[str, str]]:
+    """The rows of a leaderboard's text, each physical line parsed alone: any line that is not one record is refused."""
+    lines = text.splitlines()
+    if not lines:
+        return []
+    header = next(csv.reader([lines[0]], strict=True))
+    missing = [c for c in (KEY, "pilot", "arbitrator", "seed") if c not in header]
+    if missing:
+        raise BlendbenchError(f"leaderboard {path} is not a blendbench leaderboard of this version: line 1 lacks the columns {missing}")
+    rows = []
+    for number, line in enumerate(lines[1:], start=2):
+        try:
+            cells = list(csv.reader([line], strict=True))
+        except csv.Error as err:
+            raise BlendbenchError(f"leaderboard {path} line {number} is malformed ({err}): fix or remove that line; the file is unchanged") from None
+        if len(cells) != 1 or len(cells[0]) != len(header):
+            found = len(cells[0]) if len(cells) == 1 else "no"
+            raise BlendbenchError(f"leaderboard {path} line {number} has {found} fields, expected {len(header)}: fix or remove that line; the file is unchanged")
+        rows.append(dict(zip(header, cells[0])))
+    return rows
+
+
+def read_leaderboard(path: str | os.PathLike) -> list[dict[str, str]]:
+    """The rows of a leaderboard CSV (none if it does not exist); a malformed line is an error naming it."""
+    path = Path(path)
     if not path.exists():
         return []
-    with path.open(newline="") as f:
-        reader = csv.DictReader(f)
-        missing = set(KEY_COLUMNS) - set(reader.fieldnames or ())
-        if missing:
-            raise BlendbenchError(f"leaderboard {path} is not a blendbench leaderboard: it lacks the columns {sorted(missing)}")
-        return list(reader)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise BlendbenchError(f"leaderboard {path} is unreadable ({type(err).__name__}: {err})") from None
+    return _parse(path, text)
+
+
+def target_of(path: str | os.PathLike) -> Path:
+    """Where writing `path` lands: a symlink's final target (so the link survives), else the path itself."""
+    return Path(os.path.realpath(path))
+
+
+def _render(rows: list[dict[str, str]]) -> str:
+    extra = sorted({c for r in rows for c in r} - set(COLUMNS))
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=list(COLUMNS) + extra, restval="", lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    return out.getvalue()
+
+
+def upsert_rows(path: str | os.PathLike, new_rows: list[dict[str, str]]) -> Path:
+    """Add or replace `new_rows` (by `condition_id`) in the CSV at `path`, through a symlink to its target; that target."""
+    target = target_of(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    lock = FileLock(f"{target}.lock", timeout=LOCK_TIMEOUT_S)
+    try:
+        with lock:
+            rows = read_leaderboard(target)
+            new_keys = {r[KEY] for r in new_rows}
+            rows = [r for r in rows if r.get(KEY) not in new_keys] + new_rows
+            rows.sort(key=lambda r: (r.get("condition", ""), r.get("seed", ""), r.get(KEY, "")))
+            text = _render(rows)
+            atomic_write(target, lambda f: f.write(text), mode="w")
+    except Timeout:
+        raise BlendbenchError(
+            f"leaderboard {target} is locked: {lock.lock_file} was held by another writer for over {LOCK_TIMEOUT_S} s; "
+            "wait for it, or remove the lock file if no blendbench is running"
+        ) from None
+    return target
 
 
 def upsert(path: str | os.PathLike, results: list[ConditionResult]) -> Path:
-    """Add or replace the rows of `results` in the CSV at `path` (its folders are made)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    new_rows = [result_row(r) for r in results]
-    with FileLock(f"{path}.lock", timeout=120):
-        rows = read_leaderboard(path)
-        new_keys = {tuple(r[k] for k in KEY_COLUMNS) for r in new_rows}
-        rows = [r for r in rows if tuple(r.get(k, "") for k in KEY_COLUMNS) not in new_keys] + new_rows
-        rows.sort(key=lambda r: tuple(r.get(k, "") for k in KEY_COLUMNS))
-        extra = sorted({c for r in rows for c in r} - set(COLUMNS))
-
-        def write(f) -> None:
-            writer = csv.DictWriter(f, fieldnames=list(COLUMNS) + extra, restval="")
-            writer.writeheader()
-            writer.writerows(rows)
-
-        atomic_write(path, write, mode="w")
-    return path
+    """Add or replace the rows of `results` in the CSV at `path` (its folders are made); the file written."""
+    return upsert_rows(path, [result_row(r) for r in results])

@@ -5,23 +5,29 @@
 | `reward` | the episode's return |
 | `time_per_episode_s` | steps / 50 (the env's FPS) |
 | `crash_rate`, `success_rate`, `pad_rate` | 1 if the episode crashed / came to rest / came to rest between the flags |
+| `timeout_rate` | 1 if the episode reached `max_steps` without crashing or coming to rest |
+| `hover_rate` | 1 if it timed out with the lander between the flags (over the pad, not resting) |
 | `delta_actions_per_min` | changes of the executed action, per minute of flight |
 | `copilot_share` | fraction of steps whose executed action is the copilot's proposal as chosen by the arbitrator (for Aβ the coin's choice, whether or not the two agreed) |
 | `agreement` | fraction of steps on which pilot and copilot proposed the same action |
 
 A condition's value of each metric is the mean over its episodes, with the
-standard deviation across episodes and a 95% percentile-bootstrap interval of the mean.
+standard deviation across episodes and a 95% interval of the mean: Wilson's
+score interval for the rates (`RATES`), the percentile bootstrap for the others
+(`intervals.py`). Summaries are computed from per-episode records (`records.py`),
+so the leaderboard, the pooled tables and `blendbench-publish --render-only` agree.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from blendbench.arbitrators import COPILOT, SOURCES
 from blendbench.evaluation.episode import Episode
+from blendbench.evaluation.intervals import bootstrap_mean, wilson
 
 METRICS = (
     "reward",
@@ -29,11 +35,20 @@ METRICS = (
     "crash_rate",
     "success_rate",
     "pad_rate",
+    "timeout_rate",
+    "hover_rate",
     "delta_actions_per_min",
     "copilot_share",
     "agreement",
 )
+RATES = ("crash_rate", "success_rate", "pad_rate", "timeout_rate", "hover_rate")  # 0/1 per episode: Wilson intervals
 _COPILOT = SOURCES.index(COPILOT)
+
+
+def hovering_over_pad(ep: Episode) -> bool:
+    """Whether `ep` timed out with the lander's x between the flags (normalised x: states[:, 0], as `pad_bounds`)."""
+    low, high = ep.pad_bounds
+    return ep.outcome == "timeout" and low <= float(ep.states[-1][0]) <= high
 
 
 def episode_metrics(ep: Episode) -> dict[str, float]:
@@ -44,6 +59,8 @@ def episode_metrics(ep: Episode) -> dict[str, float]:
         "crash_rate": float(ep.outcome == "crash"),
         "success_rate": float(ep.outcome == "success"),
         "pad_rate": float(ep.on_pad),
+        "timeout_rate": float(ep.outcome == "timeout"),
+        "hover_rate": float(hovering_over_pad(ep)),
         "delta_actions_per_min": changes / (ep.duration_s / 60.0),
         "copilot_share": float(np.mean(ep.sources == _COPILOT)),
         "agreement": float(np.mean(ep.pilot_actions == ep.copilot_actions)),
@@ -58,17 +75,21 @@ class Summary:
     ci_high: float
 
 
-def summarize(values: Sequence[float], rng: np.random.Generator, resamples: int = 10_000) -> Summary:
-    """Mean, sample standard deviation and 95% bootstrap interval of the mean."""
+def summarize(values: Sequence[float], rng: np.random.Generator, resamples: int = 10_000, rate: bool = False) -> Summary:
+    """Mean, sample standard deviation and 95% interval of the mean (Wilson's for a 0/1 `rate`, else the bootstrap's)."""
     x = np.asarray(values, dtype=np.float64)
     std = float(x.std(ddof=1)) if len(x) > 1 else 0.0
-    means = x[rng.integers(0, len(x), size=(resamples, len(x)))].mean(axis=1)
-    low, high = np.percentile(means, [2.5, 97.5])
-    return Summary(float(x.mean()), std, float(low), float(high))
+    low, high = wilson(int(round(x.sum())), len(x)) if rate else bootstrap_mean(x, rng, resamples)
+    return Summary(float(x.mean()), std, low, high)
+
+
+def summarize_metrics(per_episode: Mapping[str, Sequence[float]], seed: int, resamples: int = 10_000) -> dict[str, Summary]:
+    """Every metric's summary from its per-episode values (`{metric: values}`); `seed` fixes the bootstrap."""
+    rng = np.random.default_rng(seed)
+    return {m: summarize(per_episode[m], rng, resamples, rate=m in RATES) for m in METRICS}
 
 
 def summarize_episodes(episodes: Sequence[Episode], seed: int, resamples: int = 10_000) -> dict[str, Summary]:
-    """Every metric's summary; `seed` fixes the bootstrap."""
+    """Every metric's summary over `episodes`; `seed` fixes the bootstrap."""
     per_episode = [episode_metrics(ep) for ep in episodes]
-    rng = np.random.default_rng(seed)
-    return {m: summarize([e[m] for e in per_episode], rng, resamples) for m in METRICS}
+    return summarize_metrics({m: [e[m] for e in per_episode] for m in METRICS}, seed, resamples)

@@ -1,4 +1,4 @@
-"""The table `blendbench` prints: one line per condition."""
+"""The table `blendbench` prints: a header naming every setting of the run's condition, then one line per condition."""
 
 from __future__ import annotations
 
@@ -9,7 +9,9 @@ _COLUMNS = (
     ("time_per_episode_s", "time s", "{s.mean:6.2f}"),
     ("crash_rate", "crash", "{s.mean:5.2f}"),
     ("success_rate", "success", "{s.mean:7.2f}"),
-    ("pad_rate", "on pad", "{s.mean:6.2f}"),
+    ("pad_rate", "on pad (95% CI)", "{s.mean:4.2f} [{s.ci_low:4.2f}, {s.ci_high:4.2f}]"),
+    ("timeout_rate", "timeout", "{s.mean:7.2f}"),
+    ("hover_rate", "hover", "{s.mean:5.2f}"),
     ("delta_actions_per_min", "Δa/min", "{s.mean:7.1f}"),
     ("copilot_share", "copilot", "{s.mean:7.2f}"),
     ("agreement", "agree", "{s.mean:5.2f}"),
@@ -17,13 +19,20 @@ _COLUMNS = (
 
 
 def format_table(results: list[ConditionResult]) -> str:
-    """A plain-text table (reward as mean ± std [95% bootstrap CI]; the others as means)."""
+    """A plain-text table: reward as mean ± std [95% bootstrap CI], on pad with its Wilson interval, the others as means.
+
+    The title line gives the seed, the episodes, and every setting the conditions
+    share that is not at its default (`identity.py`); `hover` is the rate of
+    timeouts that end over the pad.
+    """
     first = results[0]
     scope = f"last {first.last_n} of {first.episodes}" if first.last_n else f"{first.episodes}"
-    title = f"env={first.env} pilot={first.pilot} copilot={first.copilot} seed={first.seed} episodes={scope}"
+    title = f"seed={first.seed} episodes={scope}  {first.identity.shared()}"
+    if first.identity.copilot_sha:
+        title += f"  (copilot sha256 {first.identity.copilot_sha})"
     header = ["condition"] + [name for _, name, _ in _COLUMNS]
     lines = [[r.label] + [fmt.format(s=r.summaries[key]) for key, _, fmt in _COLUMNS] for r in results]
     widths = [max(len(row[i]) for row in [header] + lines) for i in range(len(header))]
     render = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
-    rule = "-" * len(render(header))
+    rule = "-" * max(len(render(header)), len(title))
     return "\n".join([title, rule, render(header), rule] + [render(row) for row in lines] + [rule])

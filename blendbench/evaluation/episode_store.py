@@ -1,0 +1,82 @@
+"""The per-episode dataset: Apache Parquet files in `<leaderboard stem>-episodes/` beside the leaderboard.
+
+Each run (each Hydra multirun job) writes one file of its records, named by the
+hash of its conditions' ids: no lock is needed, and re-running the same
+conditions replaces the same file atomically. Read back (`read_store`), a
+condition's records come from the newest file that holds it, so a condition
+re-run inside a different set of conditions replaces its older records too.
+The files read with `pandas.read_parquet(folder)` and `pyarrow.dataset.dataset(folder)`.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import hashlib
+import io
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from blendbench.atomic import atomic_write
+from blendbench.errors import BlendbenchError
+from blendbench.evaluation.condition import ConditionResult
+from blendbench.evaluation.metrics import METRICS
+from blendbench.evaluation.records import episode_records
+
+SCHEMA = pa.schema(
+    [("condition_id", pa.string()), ("condition", pa.string()), ("env", pa.string()), ("pilot", pa.string()),
+     ("copilot", pa.string()), ("copilot_seed", pa.int64()), ("copilot_sha", pa.string()), ("arbitrator", pa.string()),
+     ("beta", pa.float64()), ("alpha", pa.float64()), ("params", pa.string()), ("seed", pa.int64()),
+     ("episodes", pa.int64()), ("last_n", pa.int64()), ("bootstrap", pa.int64()), ("commit", pa.string()),
+     ("version", pa.string()), ("episode", pa.int64()), ("episode_seed", pa.int64()), ("scored", pa.bool_()),
+     ("steps", pa.int64()), ("outcome", pa.string()), ("on_pad", pa.bool_()), ("timeout", pa.bool_()),
+     ("hover_over_pad", pa.bool_())]
+    + [(m, pa.float64()) for m in METRICS]
+    + [("written", pa.string())]
+)
+
+
+def store_path(leaderboard: str | Path) -> Path:
+    """The per-episode folder of a leaderboard: `leaderboards/lunarlander.csv` -> `leaderboards/lunarlander-episodes/`."""
+    leaderboard = Path(leaderboard)
+    return leaderboard.with_name(f"{leaderboard.stem}-episodes")
+
+
+def run_file(store: Path, results: Sequence[ConditionResult]) -> Path:
+    """The file of a run: named by the hash of its conditions' ids, so re-running them replaces it."""
+    ids = "\n".join(sorted(r.identity.condition_id for r in results))
+    return store / f"run-{hashlib.sha256(ids.encode()).hexdigest()[:16]}.parquet"
+
+
+def write_run(store: str | Path, results: Sequence[ConditionResult]) -> Path:
+    """Write every episode of `results` as one Parquet file in `store` (made if missing); the file's path."""
+    written = dt.datetime.now(dt.timezone.utc).isoformat(timespec="microseconds")
+    records = [rec | {"written": written} for r in results for rec in episode_records(r)]
+    table = pa.Table.from_pylist(records, schema=SCHEMA)
+    buffer = io.BytesIO()
+    pq.write_table(table, buffer)
+    path = run_file(Path(store), results)
+    atomic_write(path, lambda f: f.write(buffer.getvalue()))
+    return path
+
+
+def read_store(store: str | Path) -> list[dict[str, Any]]:
+    """Every condition's records (the newest file's where it is in several), sorted by condition_id and episode."""
+    store = Path(store)
+    files = sorted(store.glob("*.parquet")) if store.is_dir() else []
+    newest: dict[str, tuple[str, list[dict[str, Any]]]] = {}
+    for path in files:
+        try:
+            table = pq.read_table(path, schema=SCHEMA)
+        except (pa.ArrowException, OSError) as err:
+            raise BlendbenchError(f"per-episode file {path} is unreadable ({type(err).__name__}): expected Parquet written by blendbench") from None
+        by_condition: dict[str, list[dict[str, Any]]] = {}
+        for record in table.to_pylist():
+            by_condition.setdefault(record["condition_id"], []).append(record)
+        for cid, records in by_condition.items():
+            if cid not in newest or records[0]["written"] > newest[cid][0]:
+                newest[cid] = (records[0]["written"], records)
+    return [rec for cid in sorted(newest) for rec in sorted(newest[cid][1], key=lambda r: r["episode"])]
