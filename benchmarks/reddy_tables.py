@@ -10,7 +10,7 @@
   copilot, at the α it was trained with, with each pilot.
 
 Every condition is `episodes` seeded episodes of the real env (held out: Reddy's
-Table 1 read its training curves instead), evaluated and upserted exactly as
+Table 1 read its training curves instead), evaluated, upserted and stored per episode exactly as
 `blendbench` does; the pilots are the conf/pilot configs (their base: `optimal`).
 Plots the sweep (`leaderboards/lunarlander-qblend.png`), then re-renders
 `leaderboards/README.md` (`blendbench-publish --render-only`), which shows both
@@ -32,6 +32,7 @@ from tqdm import tqdm  # noqa: E402
 
 from blendbench.copilots.copilot import Copilot  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
+from blendbench.evaluation.episode_store import store_path, write_run  # noqa: E402
 from blendbench.evaluation.leaderboard import upsert  # noqa: E402
 from blendbench.evaluation.publish import render, reddy_sections  # noqa: E402
 
@@ -59,14 +60,20 @@ def main() -> None:
                                   on_episode=lambda _: bar.update())
 
     sweep = {(p, a): evaluate(p, copilots[p], a) for p in PILOTS for a in ALPHAS}
-    upsert(LEADERBOARDS / "lunarlander-qblend.csv", list(sweep.values()))
+    publish(LEADERBOARDS / "lunarlander-qblend.csv", list(sweep.values()))
     cross = {(c, p): evaluate(p, copilots[c], copilots[c].metadata["alpha"]) for c in PILOTS for p in PILOTS}
-    upsert(LEADERBOARDS / "lunarlander-cross.csv", list(cross.values()))
+    publish(LEADERBOARDS / "lunarlander-cross.csv", list(cross.values()))
     bar.close()
     plot_sweep(sweep, LEADERBOARDS / "lunarlander-qblend.png", f"{args.episodes} episodes per point, seed {args.seed}")
     readme = render(LEADERBOARDS / "lunarlander.csv", LEADERBOARDS)
     print("\n".join(line for lines in reddy_sections(LEADERBOARDS).values() for line in lines))
     print(f"wrote {readme}")
+
+
+def publish(board: Path, results: list) -> None:
+    """Upsert the rows into `board` and write their episodes beside it (`<stem>-episodes/`), as `blendbench` does."""
+    write_run(store_path(board), results)
+    upsert(board, results)
 
 
 def plot_sweep(sweep: dict, path: Path, subtitle: str) -> None:

@@ -72,7 +72,7 @@ def _parse(path: Path, text: str) -> list[dict[str, str]]:
     header = next(csv.reader([lines[0]], strict=True))
     missing = [c for c in (KEY, "pilot", "arbitrator", "seed") if c not in header]
     if missing:
-        raise BlendbenchError(f"leaderboard {path} is not a blendbench leaderboard of this version: line 1 lacks the columns {missing}")
+        raise BlendbenchError(f"leaderboard {path} is not a blendbench leaderboard of this version: line 1 lacks the columns {missing} (an older file: move it aside and re-run)")
     rows = []
     for number, line in enumerate(lines[1:], start=2):
         try:

@@ -1,18 +1,24 @@
-"""`blendbench-publish`: regenerate the published leaderboard, its tables and its plots.
+"""`blendbench-publish`: regenerate the published leaderboard, its per-episode dataset, tables, comparisons and plots.
 
-    blendbench-publish                   # the full sweep (about 12 M env steps), then README.md and the plots
-    blendbench-publish --render-only     # only README.md and the plots, from the CSV as it is
+    blendbench-publish                   # the full sweeps, then README.md, the paired CSV and the plots
+    blendbench-publish --render-only     # only the tables and plots, re-aggregated from the per-episode dataset
 
-The sweep is one Hydra multirun of `blendbench` on the joblib launcher:
-every arbitrator of `conf/comparison/published.yaml` (bl, ai, hoai, Aβ at β 0.1..0.9,
-qblend at α 0..1) × every simulated pilot × 3 seeds × 100 episodes, each job
-upserting its rows into `leaderboards/lunarlander.csv`. Then the rows are pooled
-over seeds (`pooling.py`) into `leaderboards/README.md` and one PNG per pilot.
+The sweeps are Hydra multiruns of `blendbench` on the joblib launcher, each job
+upserting its rows into `leaderboards/lunarlander.csv` and writing its episodes
+to `leaderboards/lunarlander-episodes/`:
 
+1. every arbitrator of `conf/comparison/published.yaml` (bl, ai, hoai, Aβ at β 0.1..0.9,
+   qblend at α 0..1) × every simulated pilot × the seeds, with the shipped copilot (training seed 0);
+2. the paper's conditions (`conf/comparison/paper.yaml`: bl, ai, hoai, Aβ 0.3 / 0.5 / 0.7,
+   qblend at the pilot's best α from sweep 1) with the copilot's other training seeds;
+3. the same with the laggy pilot at `pilot.lag_prob=0.85`, beside a published anchor (`anchor.py`).
+
+Every table, interval and comparison is then computed from the per-episode
+records (`episode_store.py`): pooled tables by pilot, `lunarlander-paired.csv`
+and the H1 table (`comparisons.py`), the copilot seeds (`copilot_spread.py`).
 The README also shows Reddy et al.'s tables when their CSVs are there (written by
-`benchmarks/reddy_tables.py`, docs/reddy.md, which re-renders the README itself):
-the α sweep (`lunarlander-qblend.csv`, with its plot `lunarlander-qblend.png`)
-and the cross-evaluation (`lunarlander-cross.csv`).
+`benchmarks/reddy_tables.py`, docs/reddy.md): the α sweep (`lunarlander-qblend.csv`,
+with its plot `lunarlander-qblend.png`) and the cross-evaluation (`lunarlander-cross.csv`).
 """
 
 from __future__ import annotations
@@ -21,38 +27,68 @@ import argparse
 import subprocess
 import sys
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 
 from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError, one_line_errors
+from blendbench.evaluation.anchor import anchor_section
+from blendbench.evaluation.comparisons import h1_section, paired_rows, write_paired
+from blendbench.evaluation.copilot_spread import copilot_section
+from blendbench.evaluation.episode_store import read_store, store_path
 from blendbench.evaluation.leaderboard import read_leaderboard
-from blendbench.provenance import git_commit
 from blendbench.evaluation.plots import plot_beta_sweep
-from blendbench.evaluation.pooling import Pooled, group_conditions, pool
+from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
+from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, paper_labels
+from blendbench.provenance import git_commit
 
-PILOTS = ("optimal", "noisy", "laggy", "noop", "sensor")
 COLUMNS = (
     ("reward", "reward", "{p.mean:.1f} [{p.ci_low:.1f}, {p.ci_high:.1f}]"),
     ("crash_rate", "crash", "{p.mean:.2f}"),
     ("success_rate", "success", "{p.mean:.2f}"),
-    ("pad_rate", "on pad", "{p.mean:.2f}"),
+    ("pad_rate", "on pad", "{p.mean:.2f} [{p.ci_low:.2f}, {p.ci_high:.2f}]"),
+    ("timeout_rate", "timeout", "{p.mean:.2f}"),
+    ("hover_rate", "hover over pad", "{p.mean:.2f}"),
     ("time_per_episode_s", "time s", "{p.mean:.2f}"),
     ("delta_actions_per_min", "Δa/min", "{p.mean:.0f}"),
     ("copilot_share", "copilot share", "{p.mean:.2f}"),
     ("agreement", "agreement", "{p.mean:.2f}"),
 )
 QBLEND_BOARD, QBLEND_PLOT, CROSS_BOARD = "lunarlander-qblend.csv", "lunarlander-qblend.png", "lunarlander-cross.csv"
+PAIRED_BOARD = "lunarlander-paired.csv"
 SWEEP_METRICS = (("reward", "reward"), ("success_rate", "success"), ("pad_rate", "on pad"), ("crash_rate", "crash"))
+ANCHOR_PILOT = ("laggy", ["pilot.lag_prob=0.85"])
+_UNBOOTSTRAPPED = 1  # table cells that show only a mean need no bootstrap
 
 
-def sweep_command(board: Path, episodes: int, seeds: str, pilots: str, jobs: int, sweep_dir: Path) -> list[str]:
-    """The Hydra multirun that fills the published leaderboard."""
+def sweep_command(board: Path, episodes: int, seeds: str, jobs: int, sweep_dir: Path, overrides: Sequence[str]) -> list[str]:
+    """A Hydra multirun of `blendbench` on the joblib launcher, writing to `board` (and its per-episode folder)."""
     blendbench = Path(sys.executable).with_name("blendbench")
     return [
         str(blendbench), "-m", "hydra/launcher=joblib", f"hydra.launcher.n_jobs={jobs}", f"hydra.sweep.dir={sweep_dir}",
-        "comparison=published", f"pilot={pilots}", f"seed={seeds}", f"episodes={episodes}",
-        f"leaderboard.path={board.resolve()}", "progress=false",
+        *overrides, f"seed={seeds}", f"episodes={episodes}", f"leaderboard.path={board.resolve()}", "progress=false",
     ]
+
+
+def _run_sweep(board: Path, episodes: int, seeds: str, jobs: int, overrides: Sequence[str]) -> None:
+    with tempfile.TemporaryDirectory(prefix="blendbench-publish-") as sweep_dir:
+        done = subprocess.run(sweep_command(board, episodes, seeds, jobs, Path(sweep_dir), overrides))
+    if done.returncode != 0:
+        raise BlendbenchError(f"the sweep {' '.join(overrides)} failed (exit status {done.returncode}); the leaderboard keeps every row written so far")
+
+
+def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jobs: int, copilot_seeds: Sequence[int]) -> None:
+    """The published sweeps (the module's docstring): the full comparison, the other copilot seeds, the laggy 0.85 anchor."""
+    _run_sweep(board, episodes, seeds, jobs, ["comparison=published", f"pilot={','.join(pilots)}"])
+    records = read_store(store_path(board))
+    others = ",".join(str(k) for k in copilot_seeds if k != 0)
+    for pilot in pilots:
+        alpha = best_alpha(conditions_of(records, pilot))
+        paper = ["comparison=paper", f"pilot={pilot}", f"alpha={alpha:g}"]
+        if others:
+            _run_sweep(board, episodes, seeds, jobs, [*paper, f"copilot.seed={others}"])
+        if pilot == ANCHOR_PILOT[0]:
+            _run_sweep(board, episodes, seeds, jobs, [*paper, *ANCHOR_PILOT[1]])
 
 
 def _label(row: dict[str, str]) -> str:
@@ -60,11 +96,11 @@ def _label(row: dict[str, str]) -> str:
     return f"{row['arbitrator']} {params}".strip()
 
 
-def _pooled_conditions(rows: list[dict[str, str]], pilot: str) -> list[tuple[dict[str, str], dict[str, Pooled]]]:
-    conditions = [g for g in group_conditions(rows).values() if g[0]["pilot"] == pilot]
-    order = {"bl": 0, "ai": 1, "hoai": 2, "abeta": 3, "qblend": 4}
-    conditions.sort(key=lambda g: (order.get(g[0]["arbitrator"], 9), g[0]["arbitrator"], float(g[0]["beta"] or 0), float(g[0]["alpha"] or 0)))
-    return [(g[0], {metric: pool(g, metric) for metric, _, _ in COLUMNS}) for g in conditions]
+def _pooled(conditions: dict[str, Records], metrics=tuple(m for m, _, _ in COLUMNS)) -> list[tuple[str, dict[str, Pooled]]]:
+    """Each condition (label -> records) with its metrics pooled over its seeds; only reward and rates get intervals."""
+    shown = {"reward"} | {m for m, _, fmt in COLUMNS if "ci_low" in fmt}
+    return [(label, {m: pool_records(g, m, resamples=g[0]["bootstrap"] if m in shown else _UNBOOTSTRAPPED) for m in metrics})
+            for label, g in conditions.items()]
 
 
 def _markdown(header: list[str], body: list[list[str]]) -> list[str]:
@@ -72,9 +108,9 @@ def _markdown(header: list[str], body: list[list[str]]) -> list[str]:
     return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(cells) + " |" for cells in body]
 
 
-def _table(conditions) -> list[str]:
+def _table(conditions: list[tuple[str, dict[str, Pooled]]]) -> list[str]:
     header = ["condition"] + [name for _, name, _ in COLUMNS]
-    return _markdown(header, [[_label(row)] + [fmt.format(p=pooled[m]) for m, _, fmt in COLUMNS] for row, pooled in conditions])
+    return _markdown(header, [[label] + [fmt.format(p=pooled[m]) for m, _, fmt in COLUMNS] for label, pooled in conditions])
 
 
 def _interval(p: Pooled, metric: str) -> str:
@@ -174,39 +210,61 @@ def reddy_sections(out_dir: Path) -> dict[str, list[str]]:
     return {name: lines for name, lines in sections.items() if lines}
 
 
-def render(board: Path, out_dir: Path) -> Path:
-    """Write `README.md` and one plot per pilot into `out_dir`; Reddy's tables too, where their CSVs are in `out_dir`."""
-    rows = [r for r in read_leaderboard(board) if r["copilot"] == "paper"]
-    if not rows:
-        raise BlendbenchError(f"leaderboard {board} has no rows for the paper copilot: run blendbench-publish without --render-only")
-    first = rows[0]
-    seeds = sorted({r["seed"] for r in rows}, key=int)
-    subtitle = f"copilot=paper, {first['episodes']} episodes × seeds {','.join(seeds)}"
-    reddy = reddy_sections(out_dir)
-    sources = [board.name, *reddy]
-    links = [f"[`{name}`]({name})" for name in sources]
-    links = ", ".join(links[:-1]) + " and " + links[-1] if len(links) > 1 else links[0]
-    text = [
+def _records_scope(records: Records) -> tuple[str, str]:
+    """(episodes per condition and seed, the seeds) of the records."""
+    episodes = sorted({str(r["last_n"] or r["episodes"]) for r in records}, key=int)
+    seeds = sorted({str(r["seed"]) for r in records}, key=int)
+    return " or ".join(episodes), ", ".join(seeds)
+
+
+def _intro(links: str, episodes: str, seeds: str, reddy: bool) -> list[str]:
+    return [
         "# Leaderboards",
         "",
         f"Generated by `blendbench-publish` from {links} (commit {git_commit()}): do not edit by hand.",
-        f"Every condition of the tables by pilot: the shipped paper copilot, {first['episodes']} episodes for each of the seeds"
-        f" {', '.join(seeds)}." + (" Reddy et al.'s copilots come at the end." if reddy else ""),
-        "Each value is the mean over all of a condition's episodes; reward shows the 95% interval of that mean",
-        "(normal approximation over the pooled episodes). The CSV has one row per seed, each with its own bootstrap",
-        "interval and every metric's standard deviation. Metrics are defined in [docs/concepts.md](../docs/concepts.md#metrics).",
+        f"Every condition of the tables by pilot: the shipped paper copilot (training seed 0), {episodes} episodes for each of the seeds"
+        f" {seeds}." + (" Reddy et al.'s copilots come at the end." if reddy else ""),
+        "Each value is the mean over all of a condition's episodes, computed from the per-episode records in",
+        "[`lunarlander-episodes/`](lunarlander-episodes) (Parquet). Intervals are 95%: Wilson score intervals for rates, the",
+        "percentile bootstrap of the pooled episodes for reward. The CSV has one row per condition and seed (key:",
+        "`condition_id`), each with its own intervals and every metric's standard deviation. `hover over pad`: timeouts",
+        "that end with the lander between the flags. Metrics are defined in [docs/concepts.md](../docs/concepts.md#metrics).",
     ]
-    for pilot in PILOTS:
-        conditions = _pooled_conditions(rows, pilot)
-        if not conditions:
-            continue
+
+
+def _pilot_tables(records: Records, pilots: Sequence[str], out_dir: Path, subtitle: str) -> list[str]:
+    text = []
+    for pilot in pilots:
+        pooled = _pooled(conditions_of(records, pilot))
         text += ["", f"## pilot = {pilot}", ""]
-        by_name = {_label(r): p for r, p in conditions}
-        abeta = [(float(r["beta"]), p) for r, p in conditions if r["arbitrator"] == "abeta"]
+        by_name = dict(pooled)
+        abeta = [(float(label.split("=")[1]), p) for label, p in pooled if label.startswith("abeta beta=")]
         if abeta and "bl" in by_name and "ai" in by_name:
             png = plot_beta_sweep(pilot, abeta, by_name["bl"], by_name["ai"], out_dir / f"lunarlander-{pilot}.png", subtitle)
             text += [f"![{pilot}: metrics against β]({png.name})", ""]
-        text += _table(conditions)
+        text += _table(pooled)
+    return text
+
+
+def render(board: Path, out_dir: Path) -> Path:
+    """Write README.md, the paired CSV and the plots into `out_dir`, all from the per-episode records of `board`."""
+    records = read_store(store_path(board))
+    pilots = [p for p in PILOTS if conditions_of(records, p)]
+    if not pilots:
+        raise BlendbenchError(f"{store_path(board)} has no per-episode records of the paper copilot: run blendbench-publish without --render-only")
+    main_records = [r for p in pilots for g in conditions_of(records, p).values() for r in g]
+    episodes, seeds = _records_scope(main_records)
+    reddy = reddy_sections(out_dir)
+    links = [f"[`{name}`]({name})" for name in (board.name, PAIRED_BOARD, *reddy)]
+    text = _intro(", ".join(links[:-1]) + " and " + links[-1], episodes, seeds, bool(reddy))
+    labels_of = {p: paper_labels(best_alpha(conditions_of(records, p))) for p in pilots}
+    rows = [row for p in pilots for row in paired_rows(p, conditions_of(records, p), labels_of[p])]
+    write_paired(out_dir / PAIRED_BOARD, rows)
+    text += h1_section(rows, pilots, PAIRED_BOARD)
+    text += _pilot_tables(records, pilots, out_dir, f"copilot=paper, {episodes} episodes × seeds {seeds}")
+    text += copilot_section(records, copilot_seeds(records), labels_of, out_dir)
+    if "laggy" in labels_of:
+        text += anchor_section(conditions_of(records, "laggy", extra=ANCHOR_PILOT[1]), labels_of["laggy"])
     text += [line for lines in reddy.values() for line in lines]
     readme = out_dir / "README.md"
     atomic_write(readme, lambda file: file.write("\n".join(text) + "\n"), mode="w")
@@ -220,13 +278,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default: 0,1,2)")
     parser.add_argument("--pilots", default=",".join(PILOTS), help=f"comma-separated pilots (default: {','.join(PILOTS)})")
+    parser.add_argument("--copilot-seeds", default="0,1,2,3,4", help="the paper copilot's training seeds (default: 0,1,2,3,4)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel joblib jobs (default: 2)")
-    parser.add_argument("--render-only", action="store_true", help="skip the sweep; render README.md and plots from the CSVs as they are")
+    parser.add_argument("--render-only", action="store_true", help="skip the sweeps; re-aggregate the tables and plots from the per-episode records")
     args = parser.parse_args(argv)
     board = args.out / "lunarlander.csv"
     if not args.render_only:
-        with tempfile.TemporaryDirectory(prefix="blendbench-publish-") as sweep_dir:
-            done = subprocess.run(sweep_command(board, args.episodes, args.seeds, args.pilots, args.jobs, Path(sweep_dir)))
-        if done.returncode != 0:
-            raise BlendbenchError(f"the sweep failed (exit status {done.returncode}); the leaderboard keeps every row written so far")
+        copilots = [int(k) for k in args.copilot_seeds.split(",")]
+        run_sweeps(board, args.episodes, args.seeds, args.pilots.split(","), args.jobs, copilots)
     print(f"wrote {render(board, args.out)}")
