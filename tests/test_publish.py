@@ -1,4 +1,4 @@
-"""The published leaderboard: pooling seeds, the generated README and plots, from a real (tiny) sweep."""
+"""The published leaderboard: pooling seeds, the generated README, paired CSV and plots, from a real (tiny) sweep."""
 
 import math
 import subprocess
@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from blendbench.evaluation.intervals import Z95, wilson
 from blendbench.evaluation.pooling import pool
 
 
@@ -19,36 +20,51 @@ def test_pooling_two_seeds_equals_the_statistics_of_all_their_episodes():
     both = np.concatenate([a, b])
     pooled = pool(rows, "reward")
     assert pooled.mean == pytest.approx(both.mean()) and pooled.std == pytest.approx(both.std(ddof=1))
-    assert pooled.ci_high - pooled.mean == pytest.approx(1.96 * both.std(ddof=1) / math.sqrt(160))
+    assert pooled.ci_high - pooled.mean == pytest.approx(Z95 * both.std(ddof=1) / math.sqrt(160))
     assert pooled.episodes == 160 and pooled.seeds == ("0", "1")
 
 
-def test_pooled_rate_intervals_stay_in_0_1():
+def test_pooled_rates_get_the_wilson_interval_of_their_pooled_count():
     rows = [{"seed": "0", "episodes": "5", "last_n": "", "crash_rate": "1", "crash_rate_std": "0"},
             {"seed": "1", "episodes": "5", "last_n": "", "crash_rate": "0.8", "crash_rate_std": "0.447"}]
     pooled = pool(rows, "crash_rate")
-    assert 0.0 <= pooled.ci_low <= pooled.mean <= pooled.ci_high <= 1.0
+    assert (pooled.ci_low, pooled.ci_high) == wilson(9, 10) and 0.0 < pooled.ci_low < pooled.mean < pooled.ci_high < 1.0
+    all_crashed = pool(rows[:1], "crash_rate")
+    assert all_crashed.mean == 1.0 and all_crashed.ci_low < 1.0 and all_crashed.ci_high == 1.0
 
 
-def test_publish_runs_the_sweep_and_renders_tables_and_plots(tmp_path):
+PUBLISH = str(Path(sys.executable).with_name("blendbench-publish"))
+
+
+def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_path):
+    import pandas as pd
+
     out = tmp_path / "boards"
-    done = subprocess.run([str(Path(sys.executable).with_name("blendbench-publish")), "--out", str(out), "--episodes", "1",
-                           "--seeds", "0,1", "--pilots", "laggy"], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+    done = subprocess.run([PUBLISH, "--out", str(out), "--episodes", "2", "--seeds", "0", "--pilots", "laggy", "--copilot-seeds", "0,1"],
+                          capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     readme = (out / "README.md").read_text()
     assert "## pilot = laggy" in readme and "![laggy: metrics against β](lunarlander-laggy.png)" in readme
     for label in ["| bl |", "| ai |", "| hoai |", "| abeta beta=0.1 |", "| abeta beta=0.9 |", "| qblend alpha=0 |", "| qblend alpha=1 |"]:
         assert label in readme, label
-    assert (out / "lunarlander-laggy.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    again = subprocess.run([str(Path(sys.executable).with_name("blendbench-publish")), "--out", str(out), "--render-only"],
-                           capture_output=True, text=True, timeout=120)
-    assert again.returncode == 0 and (out / "README.md").read_text() == readme
+    for section in ["## The paper's H1, tested paired", "## Across copilot training seeds", "## A published anchor: the laggy pilot at 0.85"]:
+        assert section in readme, section
+    for png in ["lunarlander-laggy.png", "lunarlander-copilots.png", "lunarlander-profiles.png"]:
+        assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    episodes = pd.read_parquet(out / "lunarlander-episodes")
+    # 23 published conditions, the 7 paper ones with copilot seed 1, and the 7 with the laggy pilot at 0.85: 2 episodes each
+    assert len(episodes) == (23 + 7 + 7) * 2 and episodes["condition_id"].nunique() == 37
+    paired = pd.read_csv(out / "lunarlander-paired.csv")
+    assert set(paired["metric"]) == {"reward", "success", "on_pad", "crash"} and set(paired["baseline"]) == {"bl", "ai"}
+    assert (paired["p_holm"] >= paired["p_value"]).all() and set(paired["verdict"]) <= {"better", "worse", "no difference"}
+    board = (out / "lunarlander.csv").read_text()
+    again = subprocess.run([PUBLISH, "--out", str(out), "--render-only"], capture_output=True, text=True, timeout=120)
+    assert again.returncode == 0 and (out / "README.md").read_text() == readme and (out / "lunarlander.csv").read_text() == board
 
 
-def test_render_only_without_a_leaderboard_is_one_line(tmp_path):
-    done = subprocess.run([str(Path(sys.executable).with_name("blendbench-publish")), "--out", str(tmp_path), "--render-only"],
-                          capture_output=True, text=True, timeout=120)
-    assert done.returncode == 2 and done.stderr.count("\n") == 1 and "no rows" in done.stderr
+def test_render_only_without_episodes_is_one_line(tmp_path):
+    done = subprocess.run([PUBLISH, "--out", str(tmp_path), "--render-only"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and "no per-episode records" in done.stderr
 
 
 # -- Reddy's tables in the README (rendered from small hand-made CSVs) ----------------
@@ -61,7 +77,8 @@ def board_row(pilot, copilot, arbitrator, seed=0, alpha="", reward=0.0, reward_s
     from blendbench.evaluation.leaderboard import COLUMNS
 
     row = dict.fromkeys(COLUMNS, "0")
-    row.update(env="lunarlander", pilot=pilot, copilot=copilot, arbitrator=arbitrator, beta="", alpha=alpha, params="",
+    condition = f"arbitrator={arbitrator} arbitrator.alpha={alpha} copilot={copilot} pilot={pilot}"
+    row.update(condition_id=f"{condition} {seed}", condition=condition, copilot_sha="", env="lunarlander", pilot=pilot, copilot=copilot, arbitrator=arbitrator, beta="", alpha=alpha, params="",
                seed=str(seed), episodes="100", last_n="", reward_mean=repr(reward), reward_std=str(reward_std))
     for metric, value in (("success_rate", success), ("pad_rate", pad), ("crash_rate", crash)):
         row[metric], row[f"{metric}_std"] = repr(value), RATE_STD if 0 < value < 1 else "0"
@@ -80,16 +97,16 @@ def write_board(path, rows):
 
 
 def render_boards(tmp_path, qblend=None, cross=None, plot=False) -> str:
-    from blendbench.evaluation.publish import render
+    """Reddy's sections of the README from hand-made CSVs (the main tables come from episodes: tested above)."""
+    from blendbench.evaluation.publish import reddy_sections
 
-    write_board(tmp_path / "lunarlander.csv", [board_row("optimal", "paper", "bl", reward=250.0, success=0.99)])
     if qblend is not None:
         write_board(tmp_path / "lunarlander-qblend.csv", qblend)
     if cross is not None:
         write_board(tmp_path / "lunarlander-cross.csv", cross)
     if plot:
         (tmp_path / "lunarlander-qblend.png").write_bytes(b"\x89PNG\r\n\x1a\n")
-    return render(tmp_path / "lunarlander.csv", tmp_path).read_text()
+    return "\n".join(line for lines in reddy_sections(tmp_path).values() for line in lines)
 
 
 def test_render_shows_the_alpha_sweep_per_pilot_with_the_best_alpha_marked(tmp_path):
@@ -103,24 +120,24 @@ def test_render_shows_the_alpha_sweep_per_pilot_with_the_best_alpha_marked(tmp_p
     ]
     readme = render_boards(tmp_path, qblend=qblend, plot=True)
     head, sweep = readme.split("## Reddy et al.'s copilots: the α sweep (qblend)\n")
-    assert "| bl | 250.0 [240.0, 260.0] |" in head and "[`lunarlander-qblend.csv`](lunarlander-qblend.csv)" in head.splitlines()[2]
+    assert "[`lunarlander-qblend.csv`](lunarlander-qblend.csv)" in sweep.splitlines()[1]
     assert "cross-evaluation" not in readme and "lunarlander-cross.csv" not in readme
     assert "100 episodes per condition, seeds 0, 1" in sweep
     assert "![reward, success, on-pad and crash rates against α](lunarlander-qblend.png)" in sweep
     # the summary (Reddy's Table 1): the best α's metrics and the pilot alone (α = 1)
-    assert ("| laggy | reddy_laggy | 0.5 | 150.0 [140.0, 160.0] | 0.70 [0.65, 0.75] | 0.50 [0.45, 0.55] | 0.20 [0.15, 0.25] "
+    assert ("| laggy | reddy_laggy | 0.5 | 150.0 [140.0, 160.0] | 0.70 [0.60, 0.78] | 0.50 [0.40, 0.60] | 0.20 [0.13, 0.29] "
             "| 40.0 [30.0, 50.0] |") in sweep
     [noisy_summary] = [line for line in sweep.splitlines() if line.startswith("| noisy | reddy_noisy |")]
-    assert noisy_summary.startswith("| noisy | reddy_noisy | 0.3 | 110.0 [108.6, 111.4] | 0.50 [") and noisy_summary.endswith("| — |")
+    assert noisy_summary.startswith("| noisy | reddy_noisy | 0.3 | 110.0 [108.6, 111.4] | 0.50 [0.43, 0.57] |") and noisy_summary.endswith("| — |")
     # per pilot, every α in order (the main table's pilot order: noisy before laggy), the best one marked
     noisy, laggy = sweep.split("### pilot = noisy, copilot = reddy_noisy\n")[1].split("### pilot = laggy, copilot = reddy_laggy\n")
     assert "| **0.3** (best) | 110.0 [108.6, 111.4] |" in noisy and noisy.count("\n| ") == 2  # the header, one α
     rows = [line for line in laggy.splitlines() if line.startswith("| ")]
     assert rows == [
         "| α | reward | success | on pad | crash |",
-        "| 0 | 10.0 [0.0, 20.0] | 0.20 [0.15, 0.25] | 0.10 [0.05, 0.15] | 0.60 [0.55, 0.65] |",
-        "| **0.5** (best) | 150.0 [140.0, 160.0] | 0.70 [0.65, 0.75] | 0.50 [0.45, 0.55] | 0.20 [0.15, 0.25] |",
-        "| 1 | 40.0 [30.0, 50.0] | 0.40 [0.35, 0.45] | 0.30 [0.25, 0.35] | 0.50 [0.45, 0.55] |",
+        "| 0 | 10.0 [0.0, 20.0] | 0.20 [0.13, 0.29] | 0.10 [0.06, 0.17] | 0.60 [0.50, 0.69] |",
+        "| **0.5** (best) | 150.0 [140.0, 160.0] | 0.70 [0.60, 0.78] | 0.50 [0.40, 0.60] | 0.20 [0.13, 0.29] |",
+        "| 1 | 40.0 [30.0, 50.0] | 0.40 [0.31, 0.50] | 0.30 [0.22, 0.40] | 0.50 [0.40, 0.60] |",
     ]
 
 
@@ -133,23 +150,22 @@ def test_render_shows_the_cross_evaluation_as_copilot_by_pilot_matrices(tmp_path
     ]
     readme = render_boards(tmp_path, cross=cross, plot=True)
     assert "α sweep" not in readme and "lunarlander-qblend" not in readme  # no sweep CSV: neither its table nor its plot
-    assert "[`lunarlander-cross.csv`](lunarlander-cross.csv)" in readme.splitlines()[2]
+    assert "[`lunarlander-cross.csv`](lunarlander-cross.csv)" in readme
     cross_text = readme.split("## Reddy et al.'s copilots: cross-evaluation (Reddy's Table 2)\n")[1]
     success, crash = cross_text.split("### success rate\n")[1].split("### crash rate\n")
     table = lambda text: [line for line in text.splitlines() if line.startswith("| ")]
     # rows: copilot at its α; columns: the pilot flying; bold: the copilot trained with that pilot
     assert table(success) == [
         "| copilot \\ pilot | laggy | noop |",
-        "| reddy_laggy (α 0.7) | **0.50 [0.45, 0.55]** | 0.00 [0.00, 0.00] |",
-        "| reddy_noop (α 0) | 0.54 [0.49, 0.59] | **0.59 [0.54, 0.64]** |",
+        "| reddy_laggy (α 0.7) | **0.50 [0.40, 0.60]** | 0.00 [0.00, 0.04] |",
+        "| reddy_noop (α 0) | 0.54 [0.44, 0.63] | **0.59 [0.49, 0.68]** |",
     ]
     assert table(crash)[1:] == [
-        "| reddy_laggy (α 0.7) | **0.47 [0.42, 0.52]** | 1.00 [1.00, 1.00] |",
-        "| reddy_noop (α 0) | 0.32 [0.27, 0.37] | **0.12 [0.07, 0.17]** |",
+        "| reddy_laggy (α 0.7) | **0.47 [0.38, 0.57]** | 1.00 [0.96, 1.00] |",
+        "| reddy_noop (α 0) | 0.32 [0.24, 0.42] | **0.12 [0.07, 0.20]** |",
     ]
 
 
 def test_render_without_reddy_csvs_has_no_reddy_sections(tmp_path):
     readme = render_boards(tmp_path, plot=True)
     assert "Reddy" not in readme and "qblend.png" not in readme
-    assert readme.splitlines()[2].startswith("Generated by `blendbench-publish` from [`lunarlander.csv`](lunarlander.csv) (commit ")

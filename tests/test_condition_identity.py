@@ -1,0 +1,63 @@
+"""Condition identity: every setting that changes a result is part of a row's key, and the table's header names it."""
+
+import csv
+
+from cli_helpers import run_cli
+
+from blendbench.evaluation.identity import condition_identity
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def identity(**changes):
+    args = dict(env={"name": "lunarlander", "throttle": 0.75, "flat": False, "max_steps": 1000}, pilot={"name": "laggy", "lag_prob": 0.8, "base": "optimal"},
+                copilot_name="paper", copilot_seed=0, copilot_sha="abc", copilot_checkpoint=None, arbitrator={"name": "abeta", "beta": 0.5},
+                seed=0, episodes=100, last_n=None, bootstrap=10_000)
+    return condition_identity(**(args | changes))
+
+
+def test_the_condition_text_names_only_non_default_settings_sorted():
+    assert identity().condition == "arbitrator=abeta arbitrator.beta=0.5 copilot=paper env=lunarlander pilot=laggy"
+    changed = identity(env={"name": "lunarlander", "throttle": 0.9}, pilot={"name": "laggy", "lag_prob": 0.85, "base": "noisy"},
+                       copilot_seed=2, episodes=20, last_n=5, bootstrap=100)
+    assert changed.condition == ("arbitrator=abeta arbitrator.beta=0.5 bootstrap=100 copilot=paper copilot.seed=2 env=lunarlander "
+                                 "env.throttle=0.9 episodes=20 last_n=5 pilot=laggy pilot.base=noisy pilot.lag_prob=0.85")
+    assert changed.shared().startswith("bootstrap=100 copilot=paper copilot.seed=2")
+
+
+def test_every_setting_changes_the_condition_id_and_the_same_condition_keeps_it():
+    base = identity().condition_id
+    assert identity().condition_id == base and len(base) == 12
+    variants = [dict(seed=1), dict(copilot_sha="abd"), dict(copilot_seed=1), dict(episodes=20), dict(last_n=30), dict(bootstrap=100),
+                dict(arbitrator={"name": "abeta", "beta": 0.7}), dict(pilot={"name": "laggy", "lag_prob": 0.85}),
+                dict(env={"name": "lunarlander", "throttle": 0.9}), dict(env={"name": "lunarlander", "max_steps": 500}),
+                dict(env={"name": "lunarlander", "flat": True}), dict(copilot_checkpoint="runs/mine.pt")]
+    ids = {identity(**v).condition_id for v in variants}
+    assert base not in ids and len(ids) == len(variants)
+
+
+def test_runs_differing_only_in_lag_prob_or_throttle_give_separate_rows_and_a_rerun_replaces_its_own(tmp_path):
+    args = ("+arbitrator=abeta", "beta=0.5", "pilot=laggy", "episodes=2")
+    outs = [run_cli(*args, "pilot.lag_prob=0.85", cwd=tmp_path), run_cli(*args, cwd=tmp_path),
+            run_cli(*args, "env.throttle=0.9", cwd=tmp_path), run_cli(*args, "pilot.lag_prob=0.85", cwd=tmp_path)]
+    assert all(o.returncode == 0 for o in outs), [o.stderr for o in outs]
+    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    assert len(board) == 3 and len({r["condition_id"] for r in board}) == 3
+    assert sorted(r["condition"].split("episodes=2 ")[1] for r in board) == ["pilot=laggy", "pilot=laggy", "pilot=laggy pilot.lag_prob=0.85"]
+    assert any("env.throttle=0.9" in r["condition"] for r in board)
+    title = outs[0].stdout.splitlines()[0]
+    assert "pilot.lag_prob=0.85" in title and "episodes=2" in title and "sha256" in title
+
+
+def test_copilot_seed_selects_a_shipped_training_seed_and_is_its_own_condition(tmp_path):
+    args = ("+arbitrator=ai", "episodes=1")
+    seeds = [run_cli(*args, "copilot=paper", f"copilot.seed={k}", cwd=tmp_path) for k in (0, 3)]
+    assert all(o.returncode == 0 for o in seeds), [o.stderr for o in seeds]
+    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    assert sorted(r["copilot_seed"] for r in board) == ["0", "3"] and len({r["copilot_sha"] for r in board}) == 2
+    assert "copilot.seed=3" in seeds[1].stdout.splitlines()[0]
+    missing = run_cli(*args, "copilot.seed=9", cwd=tmp_path)
+    assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "copilot.seed=9" in missing.stderr
