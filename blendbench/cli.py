@@ -19,14 +19,6 @@ CONFIG_PATH = "pkg://blendbench.conf"
 CHOICE_GROUPS = ("arbitrator", "pilot", "copilot", "env", "logger", "comparison")
 
 
-def _seed_suffix(seed) -> str:
-    from blendbench.copilots.copilot import seed_suffix
-
-    return seed_suffix(seed)
-
-
-OmegaConf.register_new_resolver("seed_suffix", _seed_suffix, replace=True)  # conf/train.yaml's `out`
-
 
 def _store_entry_point_arbitrators() -> None:
     """Give every entry-point arbitrator a config `{name: <it>}`, so `+arbitrator=<it>` works without a YAML."""

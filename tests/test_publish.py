@@ -40,7 +40,8 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
     import pandas as pd
 
     out = tmp_path / "boards"
-    done = subprocess.run([PUBLISH, "--out", str(out), "--episodes", "2", "--seeds", "0", "--pilots", "laggy", "--copilot-seeds", "0,1"],
+    done = subprocess.run([PUBLISH, "--out", str(out), "--episodes", "2", "--seeds", "0,1", "--pilots", "laggy", "--copilot-seeds", "0,1",
+                           "--copilot-eval-seeds", "0"],
                           capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     readme = (out / "README.md").read_text()
@@ -52,8 +53,9 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
     for png in ["lunarlander-laggy.png", "lunarlander-copilots.png", "lunarlander-profiles.png"]:
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     episodes = pd.read_parquet(out / "lunarlander-episodes")
-    # 23 published conditions, the 7 paper ones with copilot seed 1, and the 7 with the laggy pilot at 0.85: 2 episodes each
-    assert len(episodes) == (23 + 7 + 7) * 2 and episodes["condition_id"].nunique() == 37
+    # 23 published conditions and the 7 with the laggy pilot at 0.85 on seeds 0 and 1, the 7 paper ones with copilot seed 1 on seed 0
+    assert len(episodes) == ((23 + 7) * 2 + 7) * 2 and episodes["condition_id"].nunique() == (23 + 7) * 2 + 7
+    assert "the same 2 episodes (evaluation seed(s)\n0," in readme
     paired = pd.read_csv(out / "lunarlander-paired.csv")
     assert set(paired["metric"]) == {"reward", "success", "on_pad", "crash"} and set(paired["baseline"]) == {"bl", "ai"}
     assert (paired["p_holm"] >= paired["p_value"]).all() and set(paired["verdict"]) <= {"better", "worse", "no difference"}

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from blendbench.assets import seed_suffix
 from blendbench.copilots.checkpoint import StateDict, load_checkpoint
 from blendbench.copilots.network import forward, numpy_layers
 from blendbench.envs.observations import VIEW_SIZES
@@ -22,11 +23,6 @@ ASSETS = Path(__file__).resolve().parent.parent / "assets"
 SHIPPED = ASSETS / "paper_copilot.pt"
 CONFIG_KEYS = ("name", "observation", "checkpoint")
 OPTIONAL_KEYS = ("seed",)  # the training seed of a shipped copilot (0: the one shipped first)
-
-
-def seed_suffix(seed: int | str) -> str:
-    """How a training seed shows in a shipped file's name: '' for seed 0 (the original file), else `_seed<k>`."""
-    return "" if int(seed) == 0 else f"_seed{int(seed)}"
 
 
 def shipped_checkpoint(name: str, seed: int = 0) -> Path:

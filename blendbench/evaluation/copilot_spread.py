@@ -36,10 +36,18 @@ def _actual(label: str, pilot_labels: Sequence[str]) -> str:
     return next((l for l in pilot_labels if l.startswith("qblend")), label) if label == BEST_QBLEND else label
 
 
+def common_eval_seeds(records: Sequence[Mapping], seeds: Sequence[int]) -> set[int]:
+    """The evaluation seeds that every copilot training seed in `seeds` flew (so every run is scored on the same episodes)."""
+    flown = [{r["seed"] for r in records if r["copilot"] == "paper" and int(r["copilot_seed"] or 0) == k} for k in seeds]
+    return set.intersection(*flown) if flown else set()
+
+
 def collect(records: Sequence[Mapping], seeds: Sequence[int], labels_of: Mapping[str, Sequence[str]]) -> tuple[list[str], Scores, int]:
     """The pilots with every label (`labels_of`: pilot -> its paper labels) flown by every copilot seed, the scores, and the episodes per score."""
     pilots = list(labels_of)
     labels = [BEST_QBLEND if l.startswith("qblend") else l for l in next(iter(labels_of.values()))]
+    common = common_eval_seeds(records, seeds)
+    records = [r for r in records if r["seed"] in common]
     table: dict[tuple[str, int], dict[str, Records]] = {(p, s): conditions_of(records, p, extra=seed_extra(s)) for p in pilots for s in seeds}
     full = [p for p in pilots if all(_actual(l, labels_of[p]) in table[p, s] for s in seeds for l in labels)]
     scores: Scores = {l: {m: np.zeros((len(seeds), len(full))) for m, _ in SCORES} for l in labels}
@@ -171,7 +179,8 @@ def copilot_section(records: Sequence[Mapping], seeds: Sequence[int], labels_of:
         "## Across copilot training seeds",
         "",
         f"The paper's conditions with each of the paper copilot's {len(seeds)} training seeds ({', '.join(map(str, seeds))};",
-        f"`copilot=paper copilot.seed=k`), each score the mean over {episodes} episodes. `qblend best α` is each pilot's",
+        f"`copilot=paper copilot.seed=k`), each score the mean over the same {episodes} episodes (evaluation seed(s)",
+        f"{', '.join(map(str, sorted(common_eval_seeds(records, seeds))))}, flown by every copilot). `qblend best α` is each pilot's",
         "best α with the seed-0 copilot (chosen on the same episodes, so it flatters qblend a little). Every score is in",
         f"[`{CSV_NAME}`]({CSV_NAME}). Method: Agarwal et al. 2021 (rliable's estimators, written on scipy:",
         "`blendbench/evaluation/across_copilots.py` says why); runs = copilot seeds, tasks = pilots.",

@@ -91,7 +91,8 @@ def condition_identity(
 ) -> ConditionIdentity:
     """The identity of one condition from its configs (`copilot_checkpoint`: a path given instead of the shipped file)."""
     env_name = env.get("name", "lunarlander")
-    terms = {"env": env_name, "pilot": canonical(pilot["name"]), "copilot": copilot_name, "arbitrator": arbitrator["name"]}
+    arbitrator_name = arbitrator.get("name", arbitrator.get("_target_", "arbitrator"))  # a Hydra `_target_` one may have no name
+    terms = {"env": env_name, "pilot": canonical(pilot["name"]), "copilot": copilot_name, "arbitrator": arbitrator_name}
     terms |= _differing("env", env, _config_defaults("env", env_name))
     terms |= _differing("pilot", pilot, _config_defaults("pilot", str(pilot["name"])))
     terms |= {f"arbitrator.{k}": canonical(v) for k, v in arbitrator.items() if k != "name"}

@@ -77,8 +77,8 @@ def _run_sweep(board: Path, episodes: int, seeds: str, jobs: int, overrides: Seq
         raise BlendbenchError(f"the sweep {' '.join(overrides)} failed (exit status {done.returncode}); the leaderboard keeps every row written so far")
 
 
-def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jobs: int, copilot_seeds: Sequence[int]) -> None:
-    """The published sweeps (the module's docstring): the full comparison, the other copilot seeds, the laggy 0.85 anchor."""
+def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jobs: int, copilot_seeds: Sequence[int], copilot_eval_seeds: str) -> None:
+    """The published sweeps (the module's docstring): the full comparison, the other copilot seeds (on `copilot_eval_seeds`), the laggy 0.85 anchor."""
     _run_sweep(board, episodes, seeds, jobs, ["comparison=published", f"pilot={','.join(pilots)}"])
     records = read_store(store_path(board))
     others = ",".join(str(k) for k in copilot_seeds if k != 0)
@@ -86,7 +86,7 @@ def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jo
         alpha = best_alpha(conditions_of(records, pilot))
         paper = ["comparison=paper", f"pilot={pilot}", f"alpha={alpha:g}"]
         if others:
-            _run_sweep(board, episodes, seeds, jobs, [*paper, f"copilot.seed={others}"])
+            _run_sweep(board, episodes, copilot_eval_seeds, jobs, [*paper, f"copilot.seed={others}"])
         if pilot == ANCHOR_PILOT[0]:
             _run_sweep(board, episodes, seeds, jobs, [*paper, *ANCHOR_PILOT[1]])
 
@@ -279,11 +279,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default: 0,1,2)")
     parser.add_argument("--pilots", default=",".join(PILOTS), help=f"comma-separated pilots (default: {','.join(PILOTS)})")
     parser.add_argument("--copilot-seeds", default="0,1,2,3,4", help="the paper copilot's training seeds (default: 0,1,2,3,4)")
+    parser.add_argument("--copilot-eval-seeds", help="the seeds the other copilot training seeds fly (default: --seeds)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel joblib jobs (default: 2)")
     parser.add_argument("--render-only", action="store_true", help="skip the sweeps; re-aggregate the tables and plots from the per-episode records")
     args = parser.parse_args(argv)
     board = args.out / "lunarlander.csv"
     if not args.render_only:
         copilots = [int(k) for k in args.copilot_seeds.split(",")]
-        run_sweeps(board, args.episodes, args.seeds, args.pilots.split(","), args.jobs, copilots)
+        run_sweeps(board, args.episodes, args.seeds, args.pilots.split(","), args.jobs, copilots, args.copilot_eval_seeds or args.seeds)
     print(f"wrote {render(board, args.out)}")
