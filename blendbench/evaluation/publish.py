@@ -152,7 +152,7 @@ def _qblend_section(board: Path, out_dir: Path) -> list[str]:
         f"From [`{board.name}`]({board.name}), written by `benchmarks/reddy_tables.py` ([docs/reddy.md](../docs/reddy.md#tables)):",
         f"each pilot with its own Reddy copilot under `qblend` at each α (α = 1: the pilot alone), {_scope(rows)}.",
         "The best α of a pilot is the one with the best mean reward (Reddy's rule). Each value is the mean and its",
-        "95% interval (normal approximation over the pooled episodes).",
+        "95% interval over the pooled episodes (rates: Wilson's; reward: the normal approximation).",
         "",
     ]
     if (out_dir / QBLEND_PLOT).exists():
@@ -189,8 +189,8 @@ def _cross_section(board: Path) -> list[str]:
         "",
         f"From [`{board.name}`]({board.name}), written by `benchmarks/reddy_tables.py` ([docs/reddy.md](../docs/reddy.md#tables)):",
         f"each Reddy copilot (rows, at the α it was trained with) with each pilot flying (columns), {_scope(rows)}.",
-        "Bold: the copilot trained with that pilot. Each value is the mean and its 95% interval (normal approximation",
-        "over the pooled episodes).",
+        "Bold: the copilot trained with that pilot. Each value is the mean and its 95% interval over the pooled",
+        "episodes (Wilson's).",
     ]
     for metric, name in (("success_rate", "success rate"), ("crash_rate", "crash rate")):
         body = []
