@@ -1,8 +1,10 @@
-"""Provenance: which code produced a result (evaluation's leaderboards, training's checkpoints, the study's recordings)."""
+"""Where a result came from: the code's commit and the content hash of a checkpoint."""
 
 from __future__ import annotations
 
 import functools
+import hashlib
+import os
 import subprocess
 from pathlib import Path
 
@@ -28,3 +30,18 @@ def git_commit(package: Path | None = None) -> str:
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return out.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+
+
+@functools.cache
+def _sha256(path: str, size: int, mtime_ns: int) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def file_sha256(path: str | os.PathLike, digits: int = 12) -> str:
+    """The first `digits` hex digits of the SHA-256 of the file's bytes (a retrained checkpoint gets a new one)."""
+    stat = os.stat(path)
+    return _sha256(str(Path(path).resolve()), stat.st_size, stat.st_mtime_ns)[:digits]

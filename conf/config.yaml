@@ -26,6 +26,7 @@ lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, wh
 leaderboard:
   path: leaderboards/lunarlander.csv   # relative to where the command runs
   write: true
+  episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
 # (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/run_dirs.py and docs/quickstart.md.

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from blendbench.assets import seed_suffix
 from blendbench.networks.checkpoint import StateDict, load_checkpoint
 from blendbench.networks.network import forward, numpy_layers
 from blendbench.envs.observations import VIEW_SIZES
@@ -21,17 +22,19 @@ from blendbench.errors import BlendbenchError
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 SHIPPED = ASSETS / "paper_copilot.pt"
 CONFIG_KEYS = ("name", "observation", "checkpoint")
+OPTIONAL_KEYS = ("seed",)  # the training seed of a shipped copilot (0: the one shipped first)
 
 
-def shipped_checkpoint(name: str) -> Path:
-    """The shipped checkpoint of copilot `name`: `blendbench/assets/<name>_copilot.pt`."""
-    return ASSETS / f"{name}_copilot.pt"
+def shipped_checkpoint(name: str, seed: int = 0) -> Path:
+    """The shipped checkpoint of copilot `name` trained with `seed`: `blendbench/assets/<name>[_seed<k>]_copilot.pt`."""
+    return ASSETS / f"{name}{seed_suffix(seed)}_copilot.pt"
 
 
 class Copilot:
     """A DDQN copilot: `view` names what it observes, `metadata` how it was trained."""
 
     def __init__(self, state_dict: StateDict, view: str, metadata: dict, name: str):
+        self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
         self.view = view
         self.metadata = metadata
         self.name = name
@@ -43,22 +46,32 @@ class Copilot:
         """The copilot at `path` (None: the shipped paper copilot); `name` defaults to the metadata's."""
         path = SHIPPED if path is None else Path(path)
         state_dict, metadata = load_checkpoint(path, view)
-        return cls(state_dict, view, metadata, name or metadata.get("name", path.stem))
+        copilot = cls(state_dict, view, metadata, name or metadata.get("name", path.stem))
+        copilot.checkpoint = path  # its content hash is part of every condition's identity (evaluation/identity.py)
+        return copilot
 
     @classmethod
     def from_config(cls, cfg: Mapping) -> Copilot:
-        """The copilot a `conf/copilot/*.yaml` group describes: `{name, observation, checkpoint}`.
+        """The copilot a `conf/copilot/*.yaml` group describes: `{name, observation, checkpoint}` and an optional `seed`.
 
-        A null checkpoint is the shipped one of that name, `blendbench/assets/<name>_copilot.pt`.
+        A null checkpoint is the shipped one of that name and training seed,
+        `blendbench/assets/<name>[_seed<k>]_copilot.pt` (seed 0, the default: `<name>_copilot.pt`).
         """
-        unknown = set(cfg) - set(CONFIG_KEYS)
+        unknown = set(cfg) - set(CONFIG_KEYS) - set(OPTIONAL_KEYS)
         missing = set(CONFIG_KEYS) - set(cfg)
         if unknown or missing:
             raise BlendbenchError(
                 f"copilot config keys {sorted(unknown or missing)} are {'not allowed' if unknown else 'missing'}: "
-                f"a copilot config has exactly {', '.join(CONFIG_KEYS)}"
+                f"a copilot config has exactly {', '.join(CONFIG_KEYS)} (and optionally {', '.join(OPTIONAL_KEYS)})"
             )
-        return cls.load(cfg["checkpoint"] or shipped_checkpoint(cfg["name"]), view=cfg["observation"], name=cfg["name"])
+        seed = cfg.get("seed", 0)
+        if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+            raise BlendbenchError(f"copilot.seed={seed!r} is not allowed: it must be a whole number >= 0 (a shipped training seed)")
+        path = cfg["checkpoint"] or shipped_checkpoint(cfg["name"], seed)
+        if not cfg["checkpoint"] and seed and not Path(path).is_file():
+            shipped = sorted(p.name for p in ASSETS.glob(f"{cfg['name']}*_copilot.pt"))
+            raise BlendbenchError(f"copilot.seed={seed}: no shipped checkpoint {Path(path).name}; shipped are {', '.join(shipped)}")
+        return cls.load(path, view=cfg["observation"], name=cfg["name"])
 
     def q_values(self, obs: np.ndarray) -> np.ndarray:
         """The 6 Q-values for one observation of the copilot's view."""
