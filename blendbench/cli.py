@@ -108,8 +108,7 @@ def _evaluate(cfg: DictConfig) -> None:
     if board:
         path = upsert(board, results)
         report.append(f"leaderboard: {len(results)} row(s) written to {path}")
-    print_whole("
-".join(report))  # in one piece: a joblib sweep's jobs share this stdout
+    print_whole("\n".join(report))  # in one piece: a joblib sweep's jobs share this stdout
 
 
 def _clean_leftovers(cfg: DictConfig) -> None:
