@@ -46,19 +46,25 @@ class Arbitrator(Registered):
     """Decides, every step, which action the system executes.
 
     An arbitrator that reads the copilot's Q-values sets `needs_q_values = True`;
-    the core then refuses to step without them. Randomised arbitrators draw only
+    the core then refuses to step without them. One that reads the state sets
+    `needs_state = True` and gets `states=` from the core. One that adapts online
+    writes `observe_batch` (the team reward and infos after each step) and names
+    the live signals it reads in `signal_names`; the core refuses to step while one
+    is not bound (docs/adding-an-arbitrator.md). Randomised arbitrators draw only
     from `self.rng`, which the core seeds at the start of every episode before it
     calls the `reset(seed)` hook (so an override of `reset` cannot switch seeding off).
     """
 
     needs_q_values: ClassVar[bool] = False
+    needs_state: ClassVar[bool] = False  # True: `decide_batch` also gets `states=`, each lane's 9-value state (pad included: a goal-blind rule must not read obs[8])
 
-    def decide(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None) -> Decision:
+    def decide(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None, state: np.ndarray | None = None) -> Decision:
         """The executed action for this step (derived from `decide_batch` unless a subclass writes it)."""
         if type(self).decide_batch.__func__ is Arbitrator.decide_batch.__func__:
             raise BlendbenchError(f"arbitrator {type(self).__name__} writes neither decide nor decide_batch: write one of them")
         q = check_q_values(type(self), None if q_values is None else np.asarray(q_values)[None], 1)
-        actions, sources = type(self).decide_batch([self], np.array([pilot_action]), np.array([copilot_action]), q)
+        extra = {"states": check_states(type(self), None if state is None else np.asarray(state)[None], 1)} if self.needs_state else {}
+        actions, sources = type(self).decide_batch([self], np.array([pilot_action]), np.array([copilot_action]), q, **extra)
         return Decision(int(actions[0]), str(sources[0]))
 
     @classmethod
@@ -76,6 +82,16 @@ class Arbitrator(Registered):
             actions.append(checked_action(arbitrator, decision))
             sources.append(decision.source)
         return np.array(actions, dtype=np.int64), sources
+
+    def signal_names(self) -> tuple[str, ...]:
+        """The named live signals this arbitrator reads (an LSL stream's channel, bound to the core with `bind_signal`); none by default."""
+        return ()
+
+    @classmethod
+    def observe_batch(cls, arbitrators, pilot_actions: np.ndarray, rewards: list[float], infos: list[dict], signals: dict[str, float | None]) -> None:
+        """After each step: the lanes' pilot actions, team rewards and lander infos, and the latest value of every
+        bound signal the lanes read (None before its first sample). The default ignores them; an adaptive rule
+        updates its per-episode state here (the core calls it for every stepped lane, after the landers moved)."""
 
     def params(self) -> dict[str, float]:
         """The arbitrator's own parameters (beta, alpha), for infos, tables and recordings."""
@@ -109,6 +125,13 @@ def check_q_values(cls: type[Arbitrator], q_values, lanes: int):
     if np.shape(q_values) != (lanes, N_ACTIONS):
         raise BlendbenchError(f"q_values of shape {np.shape(q_values)} are not allowed: the core needs ({lanes}, {N_ACTIONS}), a row of {N_ACTIONS} a lane")
     return q_values
+
+
+def check_states(cls: type[Arbitrator], states, lanes: int):
+    """`states` if they are `lanes` rows of the 9-value state, else a one-line error (a `needs_state` rule cannot do without them)."""
+    if states is None or np.shape(states) != (lanes, 9):
+        raise BlendbenchError(f"arbitrator '{cls.name}' needs each lane's 9-value state every step: got {None if states is None else np.shape(states)}, needs ({lanes}, 9)")
+    return states
 
 
 def check_unit_interval(name: str, value: float) -> float:

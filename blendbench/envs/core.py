@@ -7,6 +7,11 @@ for every lane's executed action at once (`Arbitrator.decide_batch`), steps the
 landers at once (`lander_step.step_landers`) and returns the new observations,
 the team rewards, the terminations and the lander's infos.
 
+What an arbitrator may know, besides both proposals: the copilot's Q-values
+(`needs_q_values`), each lane's state (`needs_state`, passed as `states=`), and,
+after each step, the team rewards, the infos and the named live signals bound
+with `bind_signal` (`observe_batch`, `signal_names`). docs/adding-an-arbitrator.md.
+
 Everything that flies steps a core: the PettingZoo env `SharedLunarLander` is a
 core with one lane; batched evaluation joins the one-lane cores of its envs
 into one (`join`); copilot training wraps one in a torchrl `EnvBase`
@@ -17,7 +22,7 @@ into one (`join`); copilot training wraps one in a torchrl `EnvBase`
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,6 +75,22 @@ class SharedControlCore:
         self.lanes = len(landers)
         self.states = np.zeros((self.lanes, 9), dtype=np.float32)  # each lane's current observation (the pilot's)
         self.last_pilot_actions = np.full(self.lanes, NO_INPUT, dtype=np.int64)
+        self.signals: dict[str, Callable[[], float | None]] = {}  # name -> the reader of its latest value (`bind_signal`)
+        self.signal_names = sorted({name for a in arbitrators for name in a.signal_names()})
+
+    def bind_signal(self, name: str, read: Callable[[], float | None]) -> None:
+        """Let arbitrators read the live signal `name`: `read()` gives its latest value (None before the first sample)."""
+        self.signals[name] = read
+
+    def _read_signals(self) -> dict[str, float | None]:
+        """The latest value of every signal the lanes read, once a step; a signal nobody bound is a one-line error."""
+        missing = [n for n in self.signal_names if n not in self.signals]
+        if missing:
+            raise BlendbenchError(
+                f"arbitrator '{self.rule.name}' reads the live signal {missing[0]!r}, which nothing bound: "
+                "bind it (core.bind_signal, a study's LSL stream) or pick a workload the run has (workload=input_rate)"
+            )
+        return {n: self.signals[n]() for n in self.signal_names}
 
     @classmethod
     def join(cls, cores: Sequence[SharedControlCore]) -> SharedControlCore:
@@ -79,6 +100,8 @@ class SharedControlCore:
             raise BlendbenchError(f"joined cores must share the copilot's view, got {sorted(views)}")
         joined = cls.__new__(cls)
         joined._setup([a for c in cores for a in c.arbitrators], [lander for c in cores for lander in c.landers], views.pop())
+        for core in cores:
+            joined.signals.update(core.signals)
         return joined
 
     def reset(self, lane: int, seed: int | None = None, options: dict | None = None) -> tuple[np.ndarray, dict]:
@@ -105,10 +128,13 @@ class SharedControlCore:
             raise BlendbenchError(f"step() got {len(a_h)} pilot and {len(a_r)} copilot actions for {len(stepped)} lanes: give one a lane")
         q = check_q_values(self.rule, q_values, len(stepped))
         arbitrators = self.arbitrators if lanes is None else [self.arbitrators[i] for i in lanes]
-        executed, sources = self.rule.decide_batch(arbitrators, a_h, a_r, q)
+        extra = {"states": self.states if lanes is None else self.states[lanes]} if self.rule.needs_state else {}
+        executed, sources = self.rule.decide_batch(arbitrators, a_h, a_r, q, **extra)
         executed = np.asarray(executed).tolist()
         landers = self.landers if lanes is None else [self.landers[i] for i in lanes]
         obs, rewards, terminated, truncated, infos = step_landers(landers, executed)
+        if self.rule.observe_batch.__func__ is not Arbitrator.observe_batch.__func__:
+            self.rule.observe_batch(arbitrators, a_h, rewards, infos, self._read_signals())
         if lanes is None:
             self.states[:] = obs
             self.last_pilot_actions[:] = a_h

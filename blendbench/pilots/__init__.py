@@ -1,10 +1,11 @@
-"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; a trained one) and real ones."""
+"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; IDA's surrogate; a trained one) and real ones."""
 
 from blendbench.pilots.base import Pilot, pilot_registry, register_pilot
 from blendbench.pilots.factory import make_pilot
 from blendbench.pilots.optimal import OptimalPilot
 from blendbench.pilots.noisy import NoisyPilot
 from blendbench.pilots.laggy import LaggyPilot
+from blendbench.pilots.surrogate import SurrogatePilot
 from blendbench.pilots.noop import NoopPilot
 from blendbench.pilots.sensor import SensorPilot
 from blendbench.pilots.trained import TrainedPilot  # torch loads only when one is made
@@ -13,6 +14,6 @@ from blendbench.pilots.cloned import ClonedPilot
 
 __all__ = [
     "Pilot", "pilot_registry", "register_pilot", "make_pilot",
-    "OptimalPilot", "NoisyPilot", "LaggyPilot", "NoopPilot", "SensorPilot", "TrainedPilot",
+    "OptimalPilot", "NoisyPilot", "LaggyPilot", "SurrogatePilot", "NoopPilot", "SensorPilot", "TrainedPilot",
     "KeyboardPilot", "ClonedPilot",
 ]

@@ -1,0 +1,111 @@
+"""Adaptive Aβ: β moved online by the team's performance and the pilot's workload (the paper's future work).
+
+The paper ends (Sec. VI) with adapting β to the person's "past performance" and
+"current state (e.g., workload, stress, fatigue)". This rule does both, every
+step, within one episode (β starts again at `beta0` each episode, so an
+episode's numbers do not depend on the ones before):
+
+- performance: P_t, the sum of the team's rewards over the last `window` steps
+  (50 = one second at 50 frames/s; the lander's reward is the change in its
+  shaping minus fuel, so P_t is the team's recent progress). Then
+  b_{t+1} = clip(b_t - rate * tanh(P_t / progress_scale), beta_min, beta_max):
+  the copilot gets more say while the team loses ground and less while it gains.
+- workload: W_t in [0, 1]. `workload: input_rate` is the pilot's own input rate,
+  the share of the last `window` steps in which it proposed anything but "no
+  input" (the paper's workload went with its Δ actions / min). Any other name
+  reads that live signal (an LSL stream's channel bound to the core, e.g. a chest
+  strap's heart rate), mapped linearly from `workload_range` onto [0, 1].
+  The executed β_t = clip(b_t + workload_gain * (W_t - 0.5), beta_min, beta_max):
+  a busier pilot gets more help, as the paper's future work proposes.
+
+Then, as Aβ, one coin a step: the copilot's action with probability β_t. The
+defaults are one setting for every pilot, chosen before any pilot was run.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+
+from blendbench.actions import NO_INPUT
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval
+from blendbench.arbitrators.registry import register_arbitrator
+from blendbench.errors import BlendbenchError
+
+INPUT_RATE = "input_rate"
+
+
+def performance_step(b: float, progress: float, rate: float, scale: float, low: float, high: float) -> float:
+    """b after one step of recent progress `progress`: down when it is positive, up when negative, within [low, high]."""
+    return min(max(b - rate * float(np.tanh(progress / scale)), low), high)
+
+
+def workload_share(value: float | None, low: float, high: float) -> float:
+    """A live signal's value as a workload in [0, 1] (0.5, neutral, before the first sample)."""
+    if value is None or not np.isfinite(value):
+        return 0.5
+    return min(max((float(value) - low) / (high - low), 0.0), 1.0)
+
+
+@register_arbitrator("adaptive")
+class AdaptiveBlending(Arbitrator):
+    """Aβ with β from the team's recent progress and the pilot's workload (module docstring: the rule)."""
+
+    def __init__(self, beta0: float = 0.5, rate: float = 0.005, window: int = 50, progress_scale: float = 10.0,
+                 workload: str = INPUT_RATE, workload_gain: float = 0.3, workload_range: tuple[float, float] = (0.0, 1.0),
+                 beta_min: float = 0.1, beta_max: float = 0.9):
+        super().__init__()
+        self.beta0 = check_unit_interval("beta0", beta0)
+        self.beta_min, self.beta_max = check_unit_interval("beta_min", beta_min), check_unit_interval("beta_max", beta_max)
+        if not self.beta_min <= self.beta0 <= self.beta_max:
+            raise BlendbenchError(f"beta_min={beta_min} <= beta0={beta0} <= beta_max={beta_max} does not hold: adaptive needs it")
+        self.rate, self.workload_gain = float(rate), float(workload_gain)
+        if not (isinstance(window, int) and window >= 1) or progress_scale <= 0 or self.rate < 0:
+            raise BlendbenchError(f"adaptive needs window >= 1 (got {window!r}), progress_scale > 0 (got {progress_scale}) and rate >= 0 (got {rate})")
+        low, high = (float(v) for v in workload_range)
+        if not high > low:
+            raise BlendbenchError(f"workload_range={list(workload_range)} is not allowed: it is [low, high] with high > low")
+        self.window, self.progress_scale, self.workload, self.workload_range = window, float(progress_scale), str(workload), (low, high)
+        self.reset()
+
+    def reset(self, seed=None):
+        super().reset(seed)
+        self.b = self.beta0  # the performance term
+        self.rewards: deque[float] = deque(maxlen=self.window)
+        self.inputs: deque[bool] = deque(maxlen=self.window)
+        self.signal_value: float | None = None
+        self.beta = self.beta0
+
+    def signal_names(self):
+        return () if self.workload == INPUT_RATE else (self.workload,)
+
+    def workload_estimate(self) -> float:
+        """W_t in [0, 1]: the pilot's recent input rate, or the bound signal's latest value on its range."""
+        if self.workload == INPUT_RATE:
+            return sum(self.inputs) / len(self.inputs) if self.inputs else 0.5
+        return workload_share(self.signal_value, *self.workload_range)
+
+    def observe(self, pilot_action: int, reward: float, signals: dict[str, float | None]) -> None:
+        """One step's evidence: update the performance term, the workload, and the β of the next step."""
+        self.rewards.append(float(reward))
+        self.inputs.append(int(pilot_action) != NO_INPUT)
+        if self.workload != INPUT_RATE:
+            self.signal_value = signals.get(self.workload)
+        self.b = performance_step(self.b, sum(self.rewards), self.rate, self.progress_scale, self.beta_min, self.beta_max)
+        beta = self.b + self.workload_gain * (self.workload_estimate() - 0.5)
+        self.beta = min(max(beta, self.beta_min), self.beta_max)
+
+    @classmethod
+    def observe_batch(cls, arbitrators, pilot_actions, rewards, infos, signals):
+        for arbitrator, a_h, reward in zip(arbitrators, np.asarray(pilot_actions).tolist(), rewards):
+            arbitrator.observe(a_h, reward, signals)
+
+    @classmethod
+    def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
+        coins = [a.rng.random() < a.beta for a in arbitrators]  # each episode's own coin stream, as Aβ
+        return np.where(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
+
+    def params(self):
+        return {"beta0": self.beta0, "rate": self.rate, "window": self.window, "progress_scale": self.progress_scale,
+                "workload": self.workload, "workload_gain": self.workload_gain, "beta_min": self.beta_min, "beta_max": self.beta_max}
