@@ -23,11 +23,14 @@ CONDITIONS = [
     ({"name": "hoai"}, {"name": "sensor"}),
     ({"name": "bl"}, {"name": "optimal"}),
     ({"name": "ai"}, {"name": "noop"}),
+    ({"name": "ida"}, {"name": "surrogate", "base": "optimal", "corruption": "noise"}),
+    ({"name": "adaptive"}, {"name": "novice"}),
+    ({"name": "abeta", "beta": 0.3}, {"name": "surrogate", "base": "optimal", "corruption": "lag"}),
 ]
 
 
 @pytest.mark.parametrize("lanes", [5, 16])
-@pytest.mark.parametrize("arbitrator,pilot", CONDITIONS, ids=[f"{a['name']}-{p['name']}" for a, p in CONDITIONS])
+@pytest.mark.parametrize("arbitrator,pilot", CONDITIONS, ids=[f"{a['name']}-{p['name']}-{p.get('corruption', '')}" for a, p in CONDITIONS])
 def test_batched_equals_one_at_a_time(arbitrator, pilot, lanes):
     seeds = episode_seeds(3, 20)
     env, one_pilot = SharedLunarLander(make_arbitrator(arbitrator)), make_pilot(pilot)
@@ -54,7 +57,7 @@ def test_optimal_pilot_is_gymnasiums_heuristic_one_by_one_and_batched():
     assert np.array_equal(type(pilots[0]).act_batch(pilots, states), [p.act(s) for p, s in zip(pilots, states)])
 
 
-@pytest.mark.parametrize("name", ["bl", "ai", "hoai", "abeta", "qblend"])
+@pytest.mark.parametrize("name", ["bl", "ai", "hoai", "abeta", "qblend", "adaptive"])
 def test_vectorised_arbitration_equals_deciding_one_by_one(name):
     rng = np.random.default_rng(1)
     a_h, a_r, q = rng.integers(0, 6, 400), rng.integers(0, 6, 400), rng.normal(size=(400, 6))

@@ -5,8 +5,8 @@ import pytest
 from cli_helpers import run_plain
 
 COMMANDS = {
-    ("blendbench", "--help"): ["Evaluate shared control", "blendbench +arbitrator=abeta beta=0.5 pilot=laggy", "+arbitrator  abeta, ai, bl, hoai, qblend",
-                               "pilot        cloned, keyboard, laggy", "comparison   default, published", "seed=0", "lanes=16",
+    ("blendbench", "--help"): ["Evaluate shared control", "blendbench +arbitrator=abeta beta=0.5 pilot=laggy", "+arbitrator  abeta, adaptive, ai, bl, hoai, ida, qblend",
+                               "pilot        cloned, keyboard, laggy", "comparison   default, paper, published", "seed=0", "lanes=16",
                                "hydra/launcher=joblib", "/state/blendbench/runs/"],
     ("blendbench-train", "-h"): ["Train a DDQN agent", "blendbench-train agent=reddy_laggy", "agent        paper_copilot",
                                  "max_env_steps=1500000"],
@@ -17,6 +17,7 @@ COMMANDS = {
     ("blendbench-publish", "--help"): ["Regenerate the published leaderboard"],
     ("blendbench-view", "--help"): ["Open blendbench recordings"],
     ("blendbench-physio-sim", "--help"): ["synthetic physiological LSL stream"],
+    ("blendbench-calibrate", "--help"): ["fit a simulated pilot", "pilot=novice target=paper_bl1"],
 }
 NOT_FOR_TRAINING = ["comparison", "logger", "+arbitrator", "is powered by Hydra"]
 

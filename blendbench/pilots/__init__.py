@@ -1,4 +1,4 @@
-"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; IDA's surrogate; a trained one) and real ones."""
+"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; IDA's surrogate; a novice; a trained one) and real ones."""
 
 from blendbench.pilots.base import Pilot, pilot_registry, register_pilot
 from blendbench.pilots.factory import make_pilot
@@ -6,6 +6,7 @@ from blendbench.pilots.optimal import OptimalPilot
 from blendbench.pilots.noisy import NoisyPilot
 from blendbench.pilots.laggy import LaggyPilot
 from blendbench.pilots.surrogate import SurrogatePilot
+from blendbench.pilots.novice import NovicePilot
 from blendbench.pilots.noop import NoopPilot
 from blendbench.pilots.sensor import SensorPilot
 from blendbench.pilots.trained import TrainedPilot  # torch loads only when one is made
@@ -14,6 +15,6 @@ from blendbench.pilots.cloned import ClonedPilot
 
 __all__ = [
     "Pilot", "pilot_registry", "register_pilot", "make_pilot",
-    "OptimalPilot", "NoisyPilot", "LaggyPilot", "SurrogatePilot", "NoopPilot", "SensorPilot", "TrainedPilot",
+    "OptimalPilot", "NoisyPilot", "LaggyPilot", "SurrogatePilot", "NovicePilot", "NoopPilot", "SensorPilot", "TrainedPilot",
     "KeyboardPilot", "ClonedPilot",
 ]

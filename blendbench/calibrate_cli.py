@@ -1,0 +1,105 @@
+"""`blendbench-calibrate`: fit a simulated pilot to people's solo rates and write its pilot YAML.
+
+    blendbench-calibrate pilot=novice target=paper_bl1 out=conf/pilot/novice.yaml
+    blendbench-calibrate pilot=novice target=path/to/study out=my_novice.yaml   (that study's own BL1 trials)
+
+Settings (key=value): pilot (novice), target (paper_bl1, or a study folder),
+episodes (calibration episodes a grid point, 500), seed (of the calibration
+episodes, 7; keep it off the seed you check with), grid (full or tiny),
+out (the YAML to write; default <pilot>.yaml here), throttle (0.75).
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from blendbench.errors import BlendbenchError, one_line_errors
+
+DEFAULTS = {"pilot": "novice", "target": "paper_bl1", "episodes": "500", "seed": "7", "grid": "full", "out": None, "throttle": "0.75"}
+GRIDS = ("full", "tiny")
+
+
+def parse(argv: list[str]) -> dict:
+    """key=value words into the settings, every key known, numbers numbers."""
+    settings = dict(DEFAULTS)
+    for word in argv:
+        key, eq, value = word.partition("=")
+        if not eq or key not in DEFAULTS:
+            raise BlendbenchError(f"{word!r} is not a setting: give key=value with key one of {', '.join(DEFAULTS)}")
+        settings[key] = value
+    if settings["pilot"] != "novice":
+        raise BlendbenchError(f"pilot={settings['pilot']} cannot be calibrated: only novice has a search grid")
+    if settings["grid"] not in GRIDS:
+        raise BlendbenchError(f"grid={settings['grid']} is not allowed: allowed are {', '.join(GRIDS)}")
+    try:
+        settings["episodes"], settings["seed"] = int(settings["episodes"]), int(settings["seed"])
+        settings["throttle"] = float(settings["throttle"])
+    except ValueError:
+        raise BlendbenchError("episodes and seed must be whole numbers and throttle a number") from None
+    if settings["episodes"] < 1:
+        raise BlendbenchError(f"episodes={settings['episodes']} is not allowed: it must be >= 1")
+    return settings
+
+
+def target_rates(target: str) -> tuple[dict, str]:
+    """The rates to fit and where they come from: the paper's BL1, or a study folder's BL1 trials (last 30 episodes)."""
+    from blendbench.calibration import PAPER_BL1
+
+    if target == "paper_bl1":
+        return dict(PAPER_BL1), "the paper's Table I, BL1 (six people alone, the last 30 of 100 episodes)"
+    folder = Path(target)
+    if not folder.is_dir():
+        raise BlendbenchError(f"target={target} is neither paper_bl1 nor a study folder")
+    from blendbench.study.analysis import BASELINE, per_participant
+    from blendbench.study.study_data import load_study
+
+    values = per_participant(load_study(folder, {}), last_n=30)
+    bl1 = values[values.condition == BASELINE]
+    if bl1.empty:
+        raise BlendbenchError(f"study folder {folder} has no {BASELINE} trial to calibrate to")
+    rates = {k: float(bl1[k].mean()) for k in ("crash_rate", "success_rate", "pad_rate", "reward")}
+    return rates, f"{len(bl1)} participants' {BASELINE} trials in {folder} (the last 30 episodes each)"
+
+
+def yaml_text(settings: dict, fit, target: dict, source: str, command: str) -> str:
+    """The pilot YAML: the fitted parameters, with how they were made and what they gave."""
+    from blendbench.calibration import BAND, within_band
+
+    lines = [
+        f"# A novice pilot, fitted by: {command}",
+        f"# Target: {source}: " + ", ".join(f"{k} {v:.4g}" for k, v in target.items()),
+        f"# Fit ({fit.points} grid points, {settings['episodes']} calibration episodes each, seed {settings['seed']}, throttle {settings['throttle']:g}): "
+        + ", ".join(f"{k} {v:.4g}" for k, v in fit.rates.items()) + f"; distance {fit.distance:.3g}; "
+        + ("every rate within" if within_band(fit.rates, target) else "NOT every rate within") + f" {BAND} of its target",
+        "# The model and why: blendbench/pilots/novice.py; the search: blendbench/calibration.py.",
+        f"name: {settings['pilot']}",
+    ]
+    return "\n".join(lines + [f"{k}: {v}" for k, v in fit.params.items()]) + "\n"
+
+
+def calibrate(argv: list[str]) -> Path:
+    from blendbench.calibration import NOVICE_GRID, TINY_GRID, grid_search
+
+    settings = parse(argv)
+    target, source = target_rates(settings["target"])
+    grid = NOVICE_GRID if settings["grid"] == "full" else TINY_GRID
+
+    def report(params, rates, d):
+        print(" ".join(f"{k}={v}" for k, v in params.items()), "->", " ".join(f"{k}={v:.3f}" for k, v in rates.items()), f"d={d:.2f}", flush=True)
+
+    fit = grid_search(settings["pilot"], grid, target, settings["episodes"], settings["seed"], settings["throttle"], report)
+    out = Path(settings["out"] or f"{settings['pilot']}.yaml")
+    command = "blendbench-calibrate " + " ".join(argv)
+    out.write_text(yaml_text(settings, fit, target, source, command))
+    print(f"wrote {out}: " + " ".join(f"{k}={v}" for k, v in fit.params.items()))
+    return out
+
+
+@one_line_errors("blendbench-calibrate")
+def main(argv: list[str] | None = None) -> None:
+    argv = sys.argv[1:] if argv is None else argv
+    if {"-h", "--help"} & set(argv):
+        print("usage: blendbench-calibrate [KEY=VALUE ...]\n\n" + __doc__.strip().replace("`", ""))
+        return
+    calibrate(argv)
