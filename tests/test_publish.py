@@ -46,15 +46,15 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
     assert done.returncode == 0, done.stderr
     readme = (out / "README.md").read_text()
     assert "## pilot = laggy" in readme and "![laggy: metrics against β](lunarlander-laggy.png)" in readme
-    for label in ["| bl |", "| ai |", "| hoai |", "| abeta beta=0.1 |", "| abeta beta=0.9 |", "| qblend alpha=0 |", "| qblend alpha=1 |"]:
+    for label in ["| bl |", "| ai |", "| hoai |", "| abeta beta=0.1 |", "| abeta beta=0.9 |", "| qblend alpha=0 |", "| qblend alpha=1 |", "| ida |", "| adaptive |"]:
         assert label in readme, label
     for section in ["## The paper's H1, tested paired", "## Across copilot training seeds", "## A published anchor: the laggy pilot at 0.85"]:
         assert section in readme, section
     for png in ["lunarlander-laggy.png", "lunarlander-copilots.png", "lunarlander-profiles.png"]:
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     episodes = pd.read_parquet(out / "lunarlander-episodes")
-    # 23 published conditions and the 7 with the laggy pilot at 0.85 on seeds 0 and 1, the 7 paper ones with copilot seed 1 on seed 0
-    assert len(episodes) == ((23 + 7) * 2 + 7) * 2 and episodes["condition_id"].nunique() == (23 + 7) * 2 + 7
+    # 25 published conditions and the 7 with the laggy pilot at 0.85 on seeds 0 and 1, the 7 paper ones with copilot seed 1 on seed 0
+    assert len(episodes) == ((25 + 7) * 2 + 7) * 2 and episodes["condition_id"].nunique() == (25 + 7) * 2 + 7
     assert "the same 2 episodes (evaluation seed(s)\n0," in readme
     paired = pd.read_csv(out / "lunarlander-paired.csv")
     assert set(paired["metric"]) == {"reward", "success", "on_pad", "crash"} and set(paired["baseline"]) == {"bl", "ai"}

@@ -167,3 +167,12 @@ def test_physio_channels_name_table_iiis_columns():
     assert parse_channels("HR=HeartRate,RR=BreathingRate") == {"HR": "HeartRate", "RR": "BreathingRate"}
     with pytest.raises(BlendbenchError, match="COLUMN one of HR, HRV, RR"):
         parse_channels("EDA=GSR")
+
+
+def test_calibrate_targets_a_study_folders_own_bl1(mini_study, tmp_path):
+    from blendbench.calibrate_cli import calibrate
+
+    root, _ = mini_study
+    out = calibrate([f"target={root}", "grid=tiny", "episodes=4", f"out={tmp_path / 'mine.yaml'}"])
+    text = out.read_text()
+    assert "2 participants' BL1 trials in" in text and "name: novice" in text

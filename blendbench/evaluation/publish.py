@@ -18,7 +18,9 @@ records (`episode_store.py`): pooled tables by pilot, `lunarlander-paired.csv`
 and the H1 table (`comparisons.py`), the copilot seeds (`copilot_spread.py`).
 The README also shows Reddy et al.'s tables when their CSVs are there (written by
 `benchmarks/reddy_tables.py`, docs/reddy.md): the α sweep (`lunarlander-qblend.csv`,
-with its plot `lunarlander-qblend.png`) and the cross-evaluation (`lunarlander-cross.csv`).
+with its plot `lunarlander-qblend.png`) and the cross-evaluation (`lunarlander-cross.csv`); and the
+paper's Table I with simulated novices and adaptive β against A0.5 when theirs are there
+(`lunarlander-novice.csv`, `lunarlander-adaptive.csv`, written by `benchmarks/novice_table1.py`).
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ from blendbench.evaluation.comparisons import h1_section, paired_rows, write_pai
 from blendbench.evaluation.copilot_spread import copilot_section
 from blendbench.evaluation.episode_store import read_store, store_path
 from blendbench.evaluation.leaderboard import read_leaderboard
+from blendbench.evaluation.novice_table1 import novice_section
 from blendbench.evaluation.plots import plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
 from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, paper_labels
@@ -266,6 +269,7 @@ def render(board: Path, out_dir: Path) -> Path:
     if "laggy" in labels_of:
         text += anchor_section(conditions_of(records, "laggy", extra=ANCHOR_PILOT[1]), labels_of["laggy"])
     text += [line for lines in reddy.values() for line in lines]
+    text += novice_section(out_dir)
     readme = out_dir / "README.md"
     atomic_write(readme, lambda file: file.write("\n".join(text) + "\n"), mode="w")
     return readme

@@ -14,8 +14,8 @@ import numpy as np
 
 from blendbench.evaluation.pooling import group_conditions
 
-PILOTS = ("optimal", "noisy", "laggy", "noop", "sensor")
-ORDER = {"bl": 0, "ai": 1, "hoai": 2, "abeta": 3, "qblend": 4}
+PILOTS = ("optimal", "noisy", "laggy", "noop", "sensor", "surrogate", "novice")
+ORDER = {"bl": 0, "ai": 1, "hoai": 2, "abeta": 3, "qblend": 4, "ida": 5, "adaptive": 6}
 PAPER_BETAS = (0.3, 0.5, 0.7)
 Records = list[dict[str, Any]]
 

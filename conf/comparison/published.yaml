@@ -1,5 +1,5 @@
 # The published leaderboard's conditions (blendbench-publish): every arbitrator,
-# Aβ at β 0.1..0.9 and qblend on Reddy's α grid 0..1 (step 0.1).
+# Aβ at β 0.1..0.9, qblend on Reddy's α grid 0..1 (step 0.1), IDA and adaptive β (their defaults).
 conditions:
   - {name: bl}
   - {name: ai}
@@ -24,3 +24,5 @@ conditions:
   - {name: qblend, alpha: 0.8}
   - {name: qblend, alpha: 0.9}
   - {name: qblend, alpha: 1.0}
+  - {name: ida}
+  - {name: adaptive}

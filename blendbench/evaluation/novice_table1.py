@@ -1,0 +1,157 @@
+"""The README's novice section: the paper's Table I with simulated novices beside the paper's, and adaptive β against A0.5.
+
+Written by `benchmarks/novice_table1.py` into `lunarlander-novice.csv` (six seeds,
+the six "participants", 100 episodes each, the last 30 scored) and
+`lunarlander-adaptive.csv` (laggy and noisy), with their per-episode folders;
+rendered here from the per-episode records when they are there.
+
+- The table: per condition the mean (sd) across the six seeds of each seed's
+  mean over its scored episodes, as the paper's Table I averages its six people.
+- The verdicts: each condition against BL and AI, paired on the same episode
+  seeds, Holm-corrected within each throttle × metric family (`comparisons.paired_rows`).
+- The ordering, point by point: for each (condition, baseline) pair of the paper's
+  conditions, the paper's direction (the sign of its Table I difference) against
+  blendbench's paired verdict.
+- adaptive against A0.5 in reward, paired, Holm over the three pilots.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from blendbench.evaluation.comparisons import paired_rows
+from blendbench.evaluation.episode_store import read_store, store_path
+from blendbench.evaluation.paired import holm, pair_up, paired_reward, verdict
+from blendbench.evaluation.selection import Records, conditions_of, paper_labels
+
+NOVICE_BOARD, ADAPTIVE_BOARD = "lunarlander-novice.csv", "lunarlander-adaptive.csv"
+NOVICE_SEEDS = (0, 1, 2, 3, 4, 5)  # six "participants"
+THROTTLES = (0.75, 1.0)
+QBLEND_ALPHA = 0.5  # the CLI's default α (conf/config.yaml); the novice's own best α is not searched
+# The paper's Table I (Singh & Heard 2023): reward, crash, success, on pad; BL is its BL1
+PAPER = {
+    "bl": (-183.66, 0.91, 0.02, 0.02),
+    "ai": (-60.14, 0.67, 0.28, 0.19),
+    "hoai": (-117.80, 0.81, 0.18, 0.16),
+    "abeta beta=0.3": (-105.27, 0.82, 0.16, 0.13),
+    "abeta beta=0.5": (-25.58, 0.65, 0.32, 0.27),
+    "abeta beta=0.7": (-13.03, 0.63, 0.29, 0.22),
+}
+SHOWN = (("reward", "reward", 1), ("crash_rate", "crash", 2), ("success_rate", "success", 2), ("pad_rate", "on pad", 2))
+NAMES = {"bl": "BL", "ai": "AI", "hoai": "HoAI", "abeta beta=0.3": "A0.3", "abeta beta=0.5": "A0.5", "abeta beta=0.7": "A0.7",
+         f"qblend alpha={QBLEND_ALPHA:g}": f"qblend α{QBLEND_ALPHA:g}", "ida": "ida", "adaptive": "adaptive"}
+
+
+def labels() -> list[str]:
+    return paper_labels(QBLEND_ALPHA) + ["ida", "adaptive"]
+
+
+def throttle_extra(throttle: float) -> list[str]:
+    return [] if throttle == THROTTLES[0] else [f"env.throttle={throttle:g}"]
+
+
+def across_seeds(records: Records, metric: str) -> tuple[float, float]:
+    """Mean and sd (n - 1) across seeds of each seed's mean over its scored episodes."""
+    per_seed = {}
+    for r in records:
+        if r["scored"]:
+            per_seed.setdefault(r["seed"], []).append(float(r[metric]))
+    means = [np.mean(v) for v in per_seed.values()]
+    return float(np.mean(means)), float(np.std(means, ddof=1)) if len(means) > 1 else 0.0
+
+
+def _table(conditions: Mapping[str, Records]) -> list[str]:
+    header = ["condition"] + [f"{title} (paper)" if i % 2 == 0 else f"{title} (blendbench)" for _, title, _ in SHOWN for i in range(2)]
+    body = []
+    for name in labels():
+        if name not in conditions:
+            continue
+        paper = PAPER.get(name)
+        cells = [NAMES[name]]
+        for k, (metric, _, digits) in enumerate(SHOWN):
+            mean, sd = across_seeds(conditions[name], metric)
+            cells += ["–" if paper is None else f"{paper[k]:.{digits}f}", f"{mean:.{digits}f} ({sd:.{digits}f})"]
+        body.append(cells)
+    return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(r) + " |" for r in body]
+
+
+def _verdicts(rows: Sequence[dict]) -> list[str]:
+    at = {(r["condition"], r["baseline"], r["metric"]): r for r in rows}
+    header = ["condition", "reward vs BL", "reward vs AI", "on pad vs BL", "on pad vs AI", "crash vs BL", "crash vs AI"]
+    body = []
+    for name in labels():
+        cells = [at.get((name, b, m)) for m in ("reward", "on_pad", "crash") for b in ("bl", "ai")]
+        if all(c is None for c in cells):
+            continue
+        body.append([NAMES[name]] + ["" if c is None else f"{c['difference']:+.{1 if c['metric'] == 'reward' else 2}f}, "
+                                     f"p<sub>Holm</sub> {c['p_holm']:.2g}: {c['verdict']}" for c in cells])
+    return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(r) + " |" for r in body]
+
+
+def ordering_points(rows: Sequence[dict]) -> list[tuple[str, str, str, str, str]]:
+    """(condition, baseline, metric, the paper's direction, blendbench's verdict) for the paper's pairs, and whether they match."""
+    at = {(r["condition"], r["baseline"], r["metric"]): r for r in rows}
+    points = []
+    for metric, k, higher in (("reward", 0, True), ("on_pad", 3, True), ("crash", 1, False)):
+        for condition in ("hoai", "abeta beta=0.3", "abeta beta=0.5", "abeta beta=0.7", "ai"):
+            for baseline in ("bl", "ai"):
+                row = at.get((condition, baseline, metric))
+                if row is None:
+                    continue
+                paper = verdict(PAPER[condition][k] - PAPER[baseline][k], 0.0, higher)
+                match = "matches" if row["verdict"] == paper else ("not confirmed (n.s.)" if row["verdict"] == "no difference" else "opposite")
+                points.append((NAMES[condition], NAMES[baseline], metric, paper, f"{row['verdict']}: {match}"))
+    return points
+
+
+def adaptive_rows(adaptive_records: Records, novice: Mapping[str, Records]) -> list[dict]:
+    """adaptive minus A0.5 in reward for laggy, noisy and novice, paired, Holm over the three."""
+    groups = {p: conditions_of(adaptive_records, p) for p in ("laggy", "noisy")} | {"novice": novice}
+    tests = []
+    for pilot, conditions in groups.items():
+        if "adaptive" in conditions and "abeta beta=0.5" in conditions:
+            x, y = pair_up(conditions["adaptive"], conditions["abeta beta=0.5"], "reward")
+            tests.append((pilot, paired_reward(x, y, np.random.default_rng(0))))
+    return [{"pilot": p, "test": t, "p_holm": h, "verdict": verdict(t.difference, h, True)}
+            for (p, t), h in zip(tests, holm([t.p_value for _, t in tests]))]
+
+
+def novice_section(out_dir: Path) -> list[str]:
+    """The README's lines (none when the novice board is not there)."""
+    store = store_path(out_dir / NOVICE_BOARD)
+    if not store.is_dir():
+        return []
+    records = read_store(store)
+    text = ["", "## The paper's Table I with simulated novices", "",
+            "`pilot=novice` (conf/pilot/novice.yaml, fitted to the paper's BL1 by `blendbench-calibrate pilot=novice target=paper_bl1`),",
+            f"six seeds for the six participants, 100 episodes each, the last 30 scored; mean (sd) across the six. qblend at α {QBLEND_ALPHA:g}.",
+            "The paper's numbers are its Table I (BL is its BL1). Verdicts: paired on the same episode seeds, Holm within each",
+            "throttle × metric family (reward: Wilcoxon; rates: McNemar exact); \"better\" / \"worse\" at 0.05.",
+            "Made by `python benchmarks/novice_table1.py`."]
+    novice_075 = {}
+    for throttle in THROTTLES:
+        conditions = conditions_of(records, "novice", extra=throttle_extra(throttle))
+        if not conditions:
+            continue
+        novice_075 = novice_075 or conditions
+        rows = paired_rows("novice", conditions, labels())
+        text += ["", f"### env.throttle {throttle:g}" + (" (Reddy's; blendbench's default)" if throttle == 0.75 else " (the paper's stated −0.3 a frame: full power)"), ""]
+        points = ordering_points(rows)
+        tally = {word: sum(v.endswith(word) for *_, v in points) for word in ("matches", "opposite", "(n.s.)")}
+        text += _table(conditions) + [""] + _verdicts(rows) + [
+            "", f"Where the ordering matches the paper's, point by point: {tally['matches']} of {len(points)} pairs match, "
+            f"{tally['opposite']} go the opposite way, {tally['(n.s.)']} are not confirmed (no difference after Holm).", ""]
+        text += [f"- {c} vs {b}, {m}: paper {p}; blendbench {v}" for c, b, m, p, v in points]
+    adaptive_store = store_path(out_dir / ADAPTIVE_BOARD)
+    if adaptive_store.is_dir():
+        rows = adaptive_rows(read_store(adaptive_store), novice_075)
+        text += ["", "## adaptive β against A0.5, one setting for every pilot", "",
+                 "Reward, adaptive minus A0.5, paired on the same episode seeds (laggy, noisy: seeds 0-2 × 100 episodes;",
+                 "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), Wilcoxon, Holm over the three pilots.", "",
+                 "| pilot | difference [95% CI] | pairs | p<sub>Holm</sub> | verdict |", "|---|---|---|---|---|"]
+        text += [f"| {r['pilot']} | {r['test'].difference:+.1f} [{r['test'].ci_low:+.1f}, {r['test'].ci_high:+.1f}] | {r['test'].pairs} | "
+                 f"{r['p_holm']:.2g} | {r['verdict']} |" for r in rows]
+    return text

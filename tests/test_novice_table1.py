@@ -1,0 +1,17 @@
+"""The README's novice section: the paper's directions against blendbench's paired verdicts."""
+
+from blendbench.evaluation.novice_table1 import PAPER, labels, ordering_points
+
+
+def row(condition, baseline, metric, verdict):
+    return {"condition": condition, "baseline": baseline, "metric": metric, "verdict": verdict}
+
+
+def test_each_pair_is_called_matching_opposite_or_not_confirmed():
+    rows = [row("abeta beta=0.5", "bl", "reward", "better"), row("abeta beta=0.3", "ai", "reward", "better"),
+            row("hoai", "bl", "crash", "no difference")]
+    points = {(c, b, m): v for c, b, m, _, v in ordering_points(rows)}
+    assert points[("A0.5", "BL", "reward")] == "better: matches"  # the paper: -25.6 against -183.7
+    assert points[("A0.3", "AI", "reward")] == "better: opposite"  # the paper: -105.3 against -60.1
+    assert points[("HoAI", "BL", "crash")] == "no difference: not confirmed (n.s.)"
+    assert set(PAPER) <= set(labels()) and labels()[-2:] == ["ida", "adaptive"]
