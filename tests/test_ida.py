@@ -59,3 +59,18 @@ def test_the_env_gives_it_the_state_and_bad_margins_are_one_line():
         make_arbitrator("ida").decide(1, 4)
     with pytest.raises(BlendbenchError, match="margin=2.0 is not allowed"):
         make_arbitrator({"name": "ida", "margin": 2})
+
+
+def test_a_one_step_rule_that_needs_the_state_gets_it_batched_too():
+    from blendbench.arbitrators import Arbitrator, Decision
+
+    class PadSide(Arbitrator):
+        needs_state = True
+
+        def decide(self, pilot_action, copilot_action, q_values=None, state=None):
+            return Decision(copilot_action if state[0] > 0 else pilot_action, "copilot" if state[0] > 0 else "pilot")
+
+    env = SharedLunarLander(PadSide())
+    env.reset(seed=1)
+    _, _, _, _, infos = env.step({"pilot": 1, "copilot": 4})
+    assert infos["pilot"]["source"] in ("pilot", "copilot")

@@ -68,17 +68,18 @@ class Arbitrator(Registered):
         return Decision(int(actions[0]), str(sources[0]))
 
     @classmethod
-    def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None) -> tuple[np.ndarray, list[str]]:
+    def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None, states=None) -> tuple[np.ndarray, list[str]]:
         """Each lane's decision, `(actions (N,), sources)`: lane i is `arbitrators[i]` with row i of the arrays.
 
         Derived from `decide` unless a subclass writes it; the result must equal
-        calling `decide` on each lane, in order.
+        calling `decide` on each lane, in order. `states` comes only to a `needs_state` rule.
         """
         if cls.decide is Arbitrator.decide:
             raise BlendbenchError(f"arbitrator {cls.__name__} writes neither decide nor decide_batch: write one of them")
         actions, sources = [], []
         for i, (arbitrator, h, r) in enumerate(zip(arbitrators, pilot_actions.tolist(), copilot_actions.tolist())):
-            decision = arbitrator.decide(h, r, None if q_values is None else q_values[i])
+            extra = {"state": states[i]} if cls.needs_state else {}
+            decision = arbitrator.decide(h, r, None if q_values is None else q_values[i], **extra)
             actions.append(checked_action(arbitrator, decision))
             sources.append(decision.source)
         return np.array(actions, dtype=np.int64), sources
