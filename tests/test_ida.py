@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from blendbench.arbitrators import make_arbitrator
-from blendbench.arbitrators.ida import CANDIDATE_PADS, InterventionalAssistance, candidate_states, goal_advantage
+from blendbench.experts.ida import CANDIDATE_PADS, InterventionalAssistance, candidate_states, goal_advantage
 from blendbench.envs.lunar_lander import PAD_CHUNKS, pad_x_of_chunk
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError

@@ -6,11 +6,10 @@ from blendbench.arbitrators.solo import SoloAI, SoloHuman
 from blendbench.arbitrators.hoai import HumanOverride
 from blendbench.arbitrators.abeta import ProbabilisticBlending
 from blendbench.arbitrators.qblend import QValueBlending
-from blendbench.arbitrators.ida import InterventionalAssistance
 from blendbench.arbitrators.adaptive import AdaptiveBlending
 
 __all__ = [
     "Arbitrator", "Decision", "PILOT", "COPILOT", "BLEND", "SOURCES",
     "arbitrator_registry", "make_arbitrator", "register_arbitrator",
-    "SoloHuman", "SoloAI", "HumanOverride", "ProbabilisticBlending", "QValueBlending", "InterventionalAssistance", "AdaptiveBlending",
+    "SoloHuman", "SoloAI", "HumanOverride", "ProbabilisticBlending", "QValueBlending", "AdaptiveBlending",
 ]

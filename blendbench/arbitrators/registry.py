@@ -9,7 +9,9 @@ from blendbench.arbitrators.base import Arbitrator
 from blendbench.errors import BlendbenchError
 from blendbench.registry import Registry
 
-arbitrator_registry: Registry[Arbitrator] = Registry("arbitrator", "blendbench.arbitrators")
+# built-in arbitrators that live above this package (they load a network), imported when first named
+ABOVE = {"ida": "blendbench.experts.ida:InterventionalAssistance"}
+arbitrator_registry: Registry[Arbitrator] = Registry("arbitrator", "blendbench.arbitrators", ABOVE)
 register_arbitrator = arbitrator_registry.register
 
 
