@@ -52,11 +52,11 @@ def test_eight_concurrent_joblib_jobs_write_eight_rows(tmp_path):
     board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
     assert sorted(r["beta"] for r in board) == [f"{b / 10:.1g}" for b in range(1, 9)]
     lines = out.stdout.splitlines()  # each job's table, and its leaderboard line, printed whole
-    starts = [i for i, line in enumerate(lines) if line.startswith("env=lunarlander")]
+    starts = [i for i, line in enumerate(lines) if line.startswith("seed=0 episodes=2")]
     assert len(starts) == 8
     for i in starts:
-        assert [set(lines[j]) == {"-"} for j in (i + 1, i + 3, i + 5)] == [True] * 3, lines[i:i + 7]
-        assert lines[i + 2].startswith("condition") and lines[i + 4].startswith("abeta beta=") and lines[i + 6].startswith("leaderboard:")
+        assert [set(lines[j]) == {"-"} for j in (i + 1, i + 3, i + 5)] == [True] * 3, lines[i:i + 8]
+        assert lines[i + 2].startswith("condition") and lines[i + 4].startswith("abeta beta=") and lines[i + 6].startswith("episodes:") and lines[i + 7].startswith("leaderboard:")
 
 
 def test_submitit_local_launcher_runs_a_sweep(tmp_path):

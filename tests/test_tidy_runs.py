@@ -6,6 +6,7 @@ import subprocess
 import time
 
 from cli_helpers import BIN, run_plain
+from blendbench.evaluation.leaderboard import COLUMNS
 from blendbench.leftovers import part_path
 
 
@@ -13,14 +14,17 @@ def files_under(folder):
     return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
 
 
-def test_a_run_and_a_sweep_leave_only_the_leaderboard_and_its_lock_in_the_working_directory(tmp_path):
+def test_a_run_and_a_sweep_leave_only_the_leaderboard_its_records_and_its_lock_in_the_working_directory(tmp_path):
     cwd, state = tmp_path / "cwd", tmp_path / "state"
     cwd.mkdir()
     out = run_plain("+arbitrator=bl", "pilot=noisy", "episodes=1", "progress=false", cwd=cwd, state=state)
     assert out.returncode == 0, out.stderr
     out = run_plain("-m", "+arbitrator=bl,ai", "pilot=noisy", "episodes=1", "progress=false", cwd=cwd, state=state)
     assert out.returncode == 0, out.stderr
-    assert files_under(cwd) == ["leaderboards/lunarlander.csv", "leaderboards/lunarlander.csv.lock"]
+    files = files_under(cwd)
+    records = [f for f in files if f.startswith("leaderboards/lunarlander-episodes/") and f.endswith(".parquet")]
+    assert len(records) == 2  # one per set of conditions: the sweep's bl job replaced the first run's file
+    assert sorted(set(files) - set(records)) == ["leaderboards/lunarlander.csv", "leaderboards/lunarlander.csv.lock"]
     logs = files_under(state / "blendbench")
     assert sum(f.startswith("runs/") and f.endswith("/cli.log") for f in logs) == 1, logs  # Hydra's log, where the docs say
     assert sum(f.startswith("multirun/") and f.endswith("/cli.log") for f in logs) == 2, logs
@@ -53,7 +57,7 @@ def test_what_a_killed_run_left_is_removed_by_the_next(tmp_path):
 def test_ctrl_c_is_one_line_and_leaves_the_leaderboard_untouched(tmp_path):
     board = tmp_path / "leaderboards" / "lunarlander.csv"
     board.parent.mkdir()
-    board.write_text("env,pilot,copilot,arbitrator,beta,alpha,params,seed,episodes,last_n\nkeep,me,as,I,am,,,0,1,\n")
+    board.write_text(",".join(COLUMNS) + "\n")  # a valid leaderboard with no rows yet
     before = board.read_bytes()
     env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
     run = subprocess.Popen([str(BIN / "blendbench"), "+arbitrator=abeta", "episodes=100000", "lanes=1", "progress=false"],

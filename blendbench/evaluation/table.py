@@ -18,6 +18,9 @@ _COLUMNS = (
 )
 
 
+_IN_TITLE = ("seed=", "episodes=", "last_n=")  # the title states these itself
+
+
 def format_table(results: list[ConditionResult]) -> str:
     """A plain-text table: reward as mean ± std [95% bootstrap CI], on pad with its Wilson interval, the others as means.
 
@@ -27,7 +30,8 @@ def format_table(results: list[ConditionResult]) -> str:
     """
     first = results[0]
     scope = f"last {first.last_n} of {first.episodes}" if first.last_n else f"{first.episodes}"
-    title = f"seed={first.seed} episodes={scope}  {first.identity.shared()}"
+    settings = [t for t in first.identity.shared().split(" ") if not t.startswith(_IN_TITLE)]
+    title = f"seed={first.seed} episodes={scope}  {' '.join(settings)}"
     if first.identity.copilot_sha:
         title += f"  (copilot sha256 {first.identity.copilot_sha})"
     header = ["condition"] + [name for _, name, _ in _COLUMNS]
