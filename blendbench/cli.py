@@ -10,6 +10,7 @@ Hydra's own folders go to the user's state folder (run_dirs.py).
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -78,12 +79,12 @@ def _evaluate(cfg: DictConfig) -> None:
     for condition in conditions:
         make_arbitrator(condition)  # every condition's parameters are checked before any episode runs
     copilot = Copilot.from_config(cfg.copilot)
-    pilot = OmegaConf.to_container(cfg.pilot, resolve=True)
-    env = OmegaConf.to_container(cfg.env, resolve=True)
     board = _in_launch_dir(cfg.leaderboard.path) if cfg.leaderboard.write else None
     store = store_path(board) if board and cfg.leaderboard.episodes else None
     check_run_outputs(board, store, _recording_path(cfg), Path(hydra.core.hydra_config.HydraConfig.get().runtime.output_dir))
     _clean_leftovers(cfg)
+    pilot = OmegaConf.to_container(cfg.pilot, resolve=True)
+    env = OmegaConf.to_container(cfg.env, resolve=True)
     results = []
     with (
         recording(cfg, conditions, hydra.utils.get_original_cwd()) as recorder,
@@ -116,7 +117,7 @@ def _clean_leftovers(cfg: DictConfig) -> None:
     from blendbench.leftovers import remove_dead_parts, remove_stale_temps
     from blendbench.run_dirs import runs_root
 
-    remove_stale_temps(_in_launch_dir(cfg.leaderboard.path))
+    remove_stale_temps(Path(os.path.realpath(_in_launch_dir(cfg.leaderboard.path))))  # a symlinked board: its target's folder
     remove_dead_parts(runs_root(), recursive=True)
 
 

@@ -45,6 +45,7 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
     whole_number("lanes", cfg["lanes"], 1)
     flag("progress", cfg["progress"])
     flag("leaderboard.write", cfg["leaderboard"]["write"])
+    flag("leaderboard.episodes", cfg["leaderboard"].get("episodes", True))
     for key in ("beta", "alpha"):
         number(key, cfg[key])
     from omegaconf import OmegaConf

@@ -56,7 +56,8 @@ def test_eight_concurrent_joblib_jobs_write_eight_rows(tmp_path):
     assert len(starts) == 8
     for i in starts:
         assert [set(lines[j]) == {"-"} for j in (i + 1, i + 3, i + 5)] == [True] * 3, lines[i:i + 7]
-        assert lines[i + 2].startswith("condition") and lines[i + 4].startswith("abeta beta=") and lines[i + 6].startswith("leaderboard:")
+        assert lines[i + 2].startswith("condition") and lines[i + 4].startswith("abeta beta=")
+        assert lines[i + 6].startswith("episodes:") and lines[i + 7].startswith("leaderboard:")
 
 
 def test_submitit_local_launcher_runs_a_sweep(tmp_path):

@@ -20,7 +20,10 @@ def test_a_run_and_a_sweep_leave_only_the_leaderboard_and_its_lock_in_the_workin
     assert out.returncode == 0, out.stderr
     out = run_plain("-m", "+arbitrator=bl,ai", "pilot=noisy", "episodes=1", "progress=false", cwd=cwd, state=state)
     assert out.returncode == 0, out.stderr
-    assert files_under(cwd) == ["leaderboards/lunarlander.csv", "leaderboards/lunarlander.csv.lock"]
+    files = files_under(cwd)
+    episodes = [f for f in files if f.startswith("leaderboards/lunarlander-episodes/")]  # the per-episode records (issue #11)
+    assert [f for f in files if f not in episodes] == ["leaderboards/lunarlander.csv", "leaderboards/lunarlander.csv.lock"]
+    assert episodes and all(f.endswith(".parquet") for f in episodes)
     logs = files_under(state / "blendbench")
     assert sum(f.startswith("runs/") and f.endswith("/cli.log") for f in logs) == 1, logs  # Hydra's log, where the docs say
     assert sum(f.startswith("multirun/") and f.endswith("/cli.log") for f in logs) == 2, logs
@@ -53,7 +56,7 @@ def test_what_a_killed_run_left_is_removed_by_the_next(tmp_path):
 def test_ctrl_c_is_one_line_and_leaves_the_leaderboard_untouched(tmp_path):
     board = tmp_path / "leaderboards" / "lunarlander.csv"
     board.parent.mkdir()
-    board.write_text("env,pilot,copilot,arbitrator,beta,alpha,params,seed,episodes,last_n\nkeep,me,as,I,am,,,0,1,\n")
+    board.write_text("condition_id,condition,env,pilot,copilot,arbitrator,beta,alpha,params,seed,episodes,last_n\nkeep,me,as,I,am,,,,,0,1,\n")
     before = board.read_bytes()
     env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
     run = subprocess.Popen([str(BIN / "blendbench"), "+arbitrator=abeta", "episodes=100000", "lanes=1", "progress=false"],

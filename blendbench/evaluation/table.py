@@ -21,13 +21,17 @@ _COLUMNS = (
 def format_table(results: list[ConditionResult]) -> str:
     """A plain-text table: reward as mean ± std [95% bootstrap CI], on pad with its Wilson interval, the others as means.
 
-    The title line gives the seed, the episodes, and every setting the conditions
-    share that is not at its default (`identity.py`); `hover` is the rate of
-    timeouts that end over the pad.
+    The title line gives the env, pilot, copilot, seed and episodes, then every
+    other setting the conditions share that is not at its default (`identity.py`),
+    and the copilot checkpoint's hash; `hover` is the rate of timeouts that end over the pad.
     """
     first = results[0]
     scope = f"last {first.last_n} of {first.episodes}" if first.last_n else f"{first.episodes}"
-    title = f"seed={first.seed} episodes={scope}  {first.identity.shared()}"
+    title = f"env={first.env} pilot={first.pilot} copilot={first.copilot} seed={first.seed} episodes={scope}"
+    named = {f"env={first.env}", f"pilot={first.pilot}", f"copilot={first.copilot}", f"episodes={first.episodes}", f"last_n={first.last_n}"}
+    others = [t for t in first.identity.shared().split(" ") if t not in named]
+    if others:
+        title += "  non-default: " + " ".join(others)
     if first.identity.copilot_sha:
         title += f"  (copilot sha256 {first.identity.copilot_sha})"
     header = ["condition"] + [name for _, name, _ in _COLUMNS]
