@@ -4,6 +4,8 @@
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
 #   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
+#   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained about 3x faster (conf/preset/fast.yaml)
+#   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
 #   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
 # The values below are the paper copilot's; an `agent` (conf/agent/) overrides the ones its recipe changes.
 # Sources: [paper] Singh & Heard 2023, Sec. III-B-1; [zoo] rl-baselines3-zoo hyperparams/dqn.yml, LunarLander;
@@ -13,6 +15,7 @@ defaults:
   - copilot: paper    # the copilot's name and observation view (its `checkpoint` is not read by training)
   - _self_
   - agent: paper_copilot   # what to train: paper_copilot, trained_pilot, reddy_laggy, reddy_noisy, reddy_noop, reddy_sensor
+  - preset: paper          # how fast it learns: paper (these values, which made the shipped copilots) or fast (conf/preset/)
 
 seed: 0                                  # fixes torch (init, replay sampling), numpy (ε-greedy, pilots) and the env resets
 name: ${copilot.name}                    # the agent's name (in its metadata)
@@ -20,7 +23,12 @@ observation: ${copilot.observation}      # what it sees: paper (7 values), reddy
 out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt  # the checkpoint (seed k > 0: <name>_seed<k>_copilot.pt); its .json metadata, .csv log and .state.pt go beside it; relative to where the command runs
 resume: null                             # a checkpoint written by blendbench-train: continue that run (docs/copilot.md, "Resuming")
 progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
-keep: best                               # the weights a run that misses the criterion keeps: best (the best 100-episode mean's) or last
+preset: paper                            # the preset's name (set by conf/preset/<name>.yaml; recorded in the metadata)
+keep: best                               # the weights a run that misses the criterion keeps: best (the best 100-episode mean's) or last;
+                                         # eval: (always) the best greedy evaluation's, below (blendbench/copilots/greedy_eval.py)
+eval_interval: 10000                     # [ours] keep=eval: evaluate every 10k env steps, and once at the end
+eval_episodes: 20                        # [ours] keep=eval: greedy episodes per evaluation
+eval_seed: 1000000                       # [ours] keep=eval: evaluation episode k is reset with seed 1000000 + k (never a training episode's)
 compile: false                           # torch.compile the update (about 2x faster updates, but 10-40 s to compile)
 
 # What it flies and with whom.
@@ -54,6 +62,10 @@ target_update_interval: 250  # [zoo] copy the online network to the target every
 num_envs: 8                  # [probe] landers stepped in lockstep: one numpy forward pass (and one pilot call) for all of them
 frames_per_batch: 64         # [probe] frames per batch (8 steps of each lander); ε, the criterion and updates run between batches
 updates_per_batch: 16        # [probe] gradient updates per batch: 0.25 per env step, SB3's default train_freq=4 (~2.4x faster than 1 per step)
+n_steps: 1                   # [paper] one-step TD targets; n > 1: torchrl's MultiStep n-step returns (blendbench/copilots/replay.py)
+replay: uniform              # [paper] uniform replay; prioritized: torchrl's TensorDictPrioritizedReplayBuffer on DQNLoss's td_error
+priority_alpha: 0.6          # [ours, after Schaul et al.] prioritized replay: priority exponent
+priority_beta: 0.4           # [ours, after Schaul et al.] prioritized replay: importance-weight exponent (fixed)
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
 # (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/run_dirs.py and docs/quickstart.md.

@@ -9,7 +9,9 @@ from omegaconf import OmegaConf
 
 from blendbench.arbitrators.qblend import q_blend
 from blendbench.copilots.copilot import Copilot, shipped_checkpoint
-from blendbench.copilots.ddqn import LanePolicy, _make_collector, _replay_frames, train_copilot
+from blendbench.copilots.ddqn import _make_collector, train_copilot
+from blendbench.copilots.lane_policy import LanePolicy
+from blendbench.copilots.replay import replay_frames
 from blendbench.networks.network import forward, make_network, numpy_layers
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes
@@ -47,7 +49,7 @@ def collect(pilot, alpha, eps=0.0, steps=64):
     policy = LanePolicy(layers, alpha, np.random.default_rng(0))
     policy.epsilon = eps
     collector = _make_collector(TrainingLanes("reddy", 2, seed=0, flat=False, pilot=pilot, alpha=alpha), policy, settings)
-    frames = _replay_frames(next(iter(collector)))
+    frames = replay_frames(next(iter(collector)), 0.99, 1)
     collector.shutdown()
     return frames, layers
 

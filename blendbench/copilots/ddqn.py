@@ -35,14 +35,17 @@ import torchrl
 from omegaconf import DictConfig, OmegaConf
 from tensordict import TensorDict
 from torchrl.collectors import Collector
-from torchrl.data import Categorical, LazyTensorStorage, TensorDictReplayBuffer
+from torchrl.data import Categorical
 from torchrl.modules import QValueActor
 from torchrl.objectives import DQNLoss, HardUpdate
 from tqdm import tqdm
 
 import blendbench
 from blendbench.networks.checkpoint import StateDict, save_checkpoint
-from blendbench.networks.network import Layers, forward, layer_sizes, make_network, numpy_layers
+from blendbench.networks.network import layer_sizes, make_network, numpy_layers
+from blendbench.copilots.greedy_eval import EvalKeeper
+from blendbench.copilots.lane_policy import LanePolicy
+from blendbench.copilots.replay import make_buffer, minibatches, replay_frames
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog
@@ -118,7 +121,7 @@ def train_copilot(
     loss.make_value_estimator(gamma=settings.gamma)
     target_update = HardUpdate(loss, value_network_update_interval=settings.target_update_interval)
     optimizer = torch.optim.Adam(loss.parameters(), lr=settings.lr, fused=True)
-    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(settings.buffer_size))
+    buffer = make_buffer(settings)
     update = _make_update(loss, optimizer, settings)
     learning_starts = max(settings.learning_starts, settings.batch_size)
     # acting reads views of the weights (they follow every optimizer step); its rng draws the ε-greedy coins
@@ -127,6 +130,7 @@ def train_copilot(
 
     log, best = restore(state, loss, optimizer) if state else (TrainingLog(), None)
     best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
+    evaluations = EvalKeeper(settings, view, pilot) if settings.keep == "eval" else None  # a resumed run's start anew
     stopped = None
     bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
     try:
@@ -135,7 +139,7 @@ def train_copilot(
             eps = policy.epsilon = 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
             batch = next(batches)
             ended = _record_episodes(batch, log, eps)
-            buffer.extend(_replay_frames(batch))
+            buffer.extend(replay_frames(batch, settings.gamma, settings.n_steps))
             bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{eps:.3f}", steps=str(log.env_steps), refresh=False)
             bar.update(ended)
 
@@ -143,10 +147,11 @@ def train_copilot(
             if log.full_window and log.mean100 > best_mean100:
                 best_mean100, best = log.mean100, (copy.deepcopy(network.state_dict()), log.episodes)
             stopped = _stop_reason(settings, log, best_mean100)
+            if evaluations and (stopped or evaluations.due(log.env_steps)):
+                evaluations.evaluate(policy.acting, network.state_dict(), log.env_steps, log.episodes)
 
             if stopped is None and len(buffer) >= learning_starts and settings.updates_per_batch:
-                # the batch's minibatches in one draw: uniform with replacement, as separate draws would be, ~4x cheaper
-                for minibatch in buffer.sample(settings.updates_per_batch * settings.batch_size).split(settings.batch_size):
+                for minibatch in minibatches(buffer, settings):
                     update(minibatch)
                     target_update.step()
     except KeyboardInterrupt:
@@ -154,13 +159,20 @@ def train_copilot(
     collector.shutdown()
     bar.close()
 
-    result = _result(log, stopped, None if settings.keep == "last" and stopped != "criterion" else best, network.state_dict())
+    result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
     if out is not None:
         out, earlier = Path(out), state.get("commands", []) if state else []
-        _write_files(out, result, log, settings, view, name, pilot, command or _this_command(), resume, earlier)
+        _write_files(out, result, log, settings, view, name, pilot, command or _this_command(), resume, earlier, evaluations)
         if save_training_state:
             save_state(out, layers, loss, optimizer, log, best, [*earlier, command or _this_command()])
     return result
+
+
+def _kept(settings: TrainSettings, stopped: str, best: tuple | None, evaluations: EvalKeeper | None) -> tuple | None:
+    """The (state_dict, episodes) to keep: the best evaluation's (keep=eval), the criterion's or best mean's, or None: the last."""
+    if evaluations is not None:
+        return evaluations.best
+    return None if settings.keep == "last" and stopped != "criterion" else best
 
 
 def _stop_reason(settings: TrainSettings, log: TrainingLog, best_mean100: float) -> str | None:
@@ -211,29 +223,6 @@ def _compiled(backward):
     return call
 
 
-class LanePolicy:
-    """The agent's proposals for all lanes, from the Q-values of the weights `acting` (numpy views, `network.py`).
-
-    Greedy when α > 0 (the env's Q-value blending with the pilot explores), else
-    ε-greedy; `epsilon` is set before each batch. It also hands the env its
-    Q-values, which the env's arbitrator reads. A policy as torchrl's Collector
-    calls it: it reads `in_keys` from a TensorDict and writes `out_keys` into it.
-    """
-
-    in_keys = ["observation"]
-    out_keys = ["action", "q_values"]
-
-    def __init__(self, acting: Layers, alpha: float | None, rng: np.random.Generator):
-        self.acting, self.alpha, self.rng = acting, alpha, rng
-        self.epsilon = 1.0
-
-    def __call__(self, tensordict: TensorDict) -> TensorDict:
-        q = forward(self.acting, tensordict["observation"].numpy())
-        tensordict["action"] = torch.from_numpy(_choose(q, self.epsilon, self.alpha, self.rng))
-        tensordict["q_values"] = torch.from_numpy(q)
-        return tensordict
-
-
 def _make_collector(lanes: TrainingLanes, policy: LanePolicy, settings: TrainSettings) -> Collector:
     """torchrl's Collector over the lanes, `frames_per_batch` frames a batch, for as long as it is asked."""
     return Collector(
@@ -248,19 +237,6 @@ def _make_collector(lanes: TrainingLanes, policy: LanePolicy, settings: TrainSet
     )
 
 
-REPLAY_KEYS = ("observation", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
-
-
-def _replay_frames(batch: TensorDict) -> TensorDict:
-    """The frames DQNLoss reads, flattened time-major (all lanes' first step, then their second, ...).
-
-    Their `action` is the executed one (the env's arbitrator's), not the agent's proposal.
-    """
-    frames = batch.select(*REPLAY_KEYS)
-    frames["action"] = batch["next", "executed_action"]
-    return frames.transpose(0, 1).reshape(-1)
-
-
 def _record_episodes(batch: TensorDict, log: TrainingLog, eps: float) -> int:
     """Add the batch's steps to the log, one lockstep step at a time; how many episodes ended."""
     done = batch["next", "done"].squeeze(-1).T.numpy()  # (steps, lanes)
@@ -268,26 +244,18 @@ def _record_episodes(batch: TensorDict, log: TrainingLog, eps: float) -> int:
     return sum(log.add(done_t, returns_t[done_t].tolist(), eps) for done_t, returns_t in zip(done, returns))
 
 
-def _choose(q: np.ndarray, eps: float, alpha: float | None, rng: np.random.Generator) -> np.ndarray:
-    """The agent's proposals: greedy when α > 0 (no ε: the env blends with the pilot), else ε-greedy on the Q-values."""
-    if alpha:
-        return q.argmax(axis=1)
-    explore = rng.random(len(q)) < eps
-    return np.where(explore, rng.integers(0, N_ACTIONS, len(q)), q.argmax(axis=1))
-
-
 def _window_mean(returns: list[float], episode: int) -> float:
     """The mean return of the 100 episodes up to `episode`; nan for none."""
     return float(np.mean(returns[max(0, episode - WINDOW) : episode])) if episode else math.nan
 
 
-def _result(log: TrainingLog, stopped: str, best: tuple | None, last: StateDict) -> TrainResult:
+def _result(log: TrainingLog, stopped: str, best: tuple | None, last: StateDict, keep: str) -> TrainResult:
     reached = stopped == "criterion"
     if best is None:
         state_dict, weights, weights_episode = copy.deepcopy(last), "last", log.episodes
     else:
         state_dict, weights_episode = best
-        weights = "criterion" if reached else "best mean100"
+        weights = "best eval" if keep == "eval" else "criterion" if reached else "best mean100"
     return TrainResult(
         episodes=log.episodes,
         env_steps=log.env_steps,
@@ -304,7 +272,8 @@ def _result(log: TrainingLog, stopped: str, best: tuple | None, last: StateDict)
 
 
 def _write_files(
-    out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, pilot, command: str, resume, earlier
+    out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, pilot, command: str, resume, earlier,
+    evaluations: EvalKeeper | None = None,
 ) -> None:
     """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
     log_path = out.with_suffix(".csv")
@@ -313,6 +282,7 @@ def _write_files(
         "name": name,
         "command": command,
         "seed": settings.seed,
+        "preset": settings.preset,
         "episodes": result.episodes,
         "env_steps": result.env_steps,
         "final_mean100": _rounded(result.mean100),
@@ -323,6 +293,7 @@ def _write_files(
         "weights_episode": result.weights_episode,
         "weights_mean100": _rounded(result.weights_mean100),
         "wall_s": round(result.wall_s, 1),
+        "evaluation": None if evaluations is None else evaluations.metadata(),  # keep=eval: the greedy evaluations (greedy_eval.py)
         "observation": view,
         "layers": layer_sizes(observation_size(view), settings.hidden),
         "env": {"flat": settings.flat},

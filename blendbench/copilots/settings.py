@@ -17,7 +17,8 @@ from blendbench.errors import BlendbenchError
 # the train.yaml keys that train_from_config reads itself
 NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
-KEEP = ("best", "last")  # the weights a run that misses the criterion keeps: the best 100-episode mean's, or the last
+KEEP = ("best", "last", "eval")  # the weights kept: the best 100-episode mean's, the last, or the best greedy evaluation's
+REPLAYS = ("uniform", "prioritized")  # replay.py
 
 # name -> (type, check, what is allowed)
 _RULES = {
@@ -44,6 +45,14 @@ _RULES = {
     "frames_per_batch": (int, lambda v: v > 0, "a positive integer"),
     "updates_per_batch": (int, lambda v: v >= 0, "an integer >= 0"),
     "keep": (str, lambda v: v in KEEP, f"one of {', '.join(KEEP)}"),
+    "eval_interval": (int, lambda v: v > 0, "a positive integer (env steps)"),
+    "eval_episodes": (int, lambda v: v > 0, "a positive integer"),
+    "eval_seed": (int, lambda v: v >= 0, "an integer >= 0"),
+    "preset": (str, lambda v: v != "", "the name of a conf/preset/ file"),
+    "n_steps": (int, lambda v: v > 0, "a positive integer"),
+    "replay": (str, lambda v: v in REPLAYS, f"one of {', '.join(REPLAYS)}"),
+    "priority_alpha": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
+    "priority_beta": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "compile": (bool, lambda v: True, "true or false"),
     "progress": (bool, lambda v: True, "true or false"),
 }
@@ -77,6 +86,14 @@ class TrainSettings:
     frames_per_batch: int
     updates_per_batch: int
     keep: str
+    eval_interval: int
+    eval_episodes: int
+    eval_seed: int
+    preset: str
+    n_steps: int
+    replay: str
+    priority_alpha: float
+    priority_beta: float
     compile: bool
     progress: bool
 
@@ -105,9 +122,14 @@ class TrainSettings:
         return cls(**{name: values[name] for name in _RULES})
 
     @classmethod
-    def defaults(cls) -> TrainSettings:
-        """The settings in the packaged conf/train.yaml: the paper copilot's."""
+    def defaults(cls, preset: str = "paper") -> TrainSettings:
+        """The settings in the packaged conf/train.yaml (the paper copilot's), with conf/preset/<preset>.yaml's on top."""
         cfg = OmegaConf.load(files("blendbench.conf").joinpath("train.yaml"))
+        path = files("blendbench.conf").joinpath("preset", f"{preset}.yaml")
+        if not path.is_file():
+            known = sorted(p.name.removesuffix(".yaml") for p in files("blendbench.conf").joinpath("preset").iterdir() if p.name.endswith(".yaml"))
+            raise BlendbenchError(f"unknown preset '{preset}': allowed are {', '.join(known)}")
+        cfg = OmegaConf.merge(cfg, OmegaConf.load(path))
         return cls.from_mapping(OmegaConf.to_container(cfg))
 
     def replace(self, **changes) -> TrainSettings:

@@ -1,0 +1,95 @@
+"""The seeded search that chose conf/preset/fast.yaml: candidates trained to the paper's criterion, timed.
+
+    python benchmarks/tune_fast_preset.py [--seeds 10] [--max-steps 250000]
+
+Each candidate is conf/preset/fast.yaml's starting point (BASE) with a few
+changes, trained with the paper copilot's network, env, view and criterion
+(last-100 training mean >= 180) on tuning seeds that the race
+(benchmarks/train_speed.py, seeds 0-2) does not use, one run at a time on one
+thread, in this process. Writes every run and each candidate's median wall
+clock to benchmarks/results/tune_fast_preset.json (after every run); the
+fastest candidate that reached the criterion on every seed wins. A run that
+misses the criterion counts as its wall clock at the cap, so it cannot win.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import statistics  # noqa: E402
+import time  # noqa: E402
+from datetime import datetime, timezone  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+RESULTS = Path(__file__).parent / "results" / "tune_fast_preset.json"
+
+# the search's starting point (changes to conf/train.yaml), then each candidate's changes to it
+BASE = dict(loss="smooth_l1", n_steps=3, eps_decay=0.99, num_envs=16, frames_per_batch=128, updates_per_batch=8, batch_size=256, lr=0.002)
+CANDIDATES = {
+    "base": {},
+    "upd4": dict(updates_per_batch=4),
+    "upd4_lr3e-3": dict(updates_per_batch=4, lr=0.003),
+    "nstep5": dict(n_steps=5),
+    "prioritized": dict(replay="prioritized"),
+    "target500": dict(target_update_interval=500),
+    "eps0.98": dict(eps_decay=0.98),
+    "lanes32": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16),
+}
+
+
+def run(changes: dict, seed: int, max_steps: int) -> dict:
+    """One training of the candidate `changes` on `seed`: its wall clock, env steps and whether it met the criterion."""
+    from blendbench.copilots.ddqn import train_copilot
+    from blendbench.copilots.settings import TrainSettings
+
+    settings = TrainSettings.defaults().replace(**{**BASE, **changes}, seed=seed, max_env_steps=max_steps, progress=False)
+    start = time.perf_counter()
+    result = train_copilot(settings)
+    return {
+        "seed": seed,
+        "wall_s": round(time.perf_counter() - start, 1),
+        "env_steps": result.env_steps,
+        "episodes": result.episodes,
+        "final_mean100": round(result.mean100, 1),
+        "reached_criterion": result.reached_criterion,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[10])
+    parser.add_argument("--max-steps", type=int, default=250_000)
+    parser.add_argument("--only", nargs="+", choices=list(CANDIDATES), help="run these candidates only")
+    args = parser.parse_args()
+    report = {"base": BASE, "seeds": args.seeds, "max_steps": args.max_steps, "candidates": {}}
+    for name in args.only or CANDIDATES:
+        rows = []
+        for seed in args.seeds:
+            rows.append(run(CANDIDATES[name], seed, args.max_steps))
+            print(name, rows[-1], flush=True)
+        report["candidates"][name] = {
+            "changes": CANDIDATES[name],
+            "median_wall_s": statistics.median(r["wall_s"] for r in rows),
+            "all_reached": all(r["reached_criterion"] for r in rows),
+            "runs": rows,
+        }
+        _write(report)
+    finished = {name: c for name, c in report["candidates"].items() if c["all_reached"]}
+    best = min(finished, key=lambda name: finished[name]["median_wall_s"]) if finished else None
+    report["fastest"] = best
+    _write(report)
+    print(f"fastest: {best}")
+
+
+def _write(report: dict) -> None:
+    report["created"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(report, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
