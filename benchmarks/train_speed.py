@@ -1,6 +1,6 @@
 """Training speed race: the paper's copilot trained by blendbench and by Stable-Baselines3's DQN.
 
-    python benchmarks/train_speed.py [--seeds 0 1 2] [--max-steps 400000] [--loss l2|smooth_l1]
+    python benchmarks/train_speed.py [--preset paper|fast] [--seeds 0 1 2] [--max-steps 400000] [--loss l2|smooth_l1]
 
 Both train on the same env (blendbench's flat variant, the lander's x hidden:
 7 values), with the same 32-64-32-16 ReLU network, 8 landers stepped in one
@@ -19,6 +19,13 @@ conf/train.yaml's, mapped onto SB3 as closely as they go:
 
 `--loss smooth_l1` gives blendbench SB3's Huber loss instead of the paper's MSE (results in
 train_speed_smooth_l1.json); Double DQN stays (blendbench's trainer has no plain DQN).
+
+`--preset fast` races conf/preset/fast.yaml (results in train_speed_fast.json). SB3 then gets
+every one of the preset's values it has a setting for, mapped as in the table above: its
+lanes, frames and updates per batch, batch size, learning rate, ε decay, target period and
+n-step returns (SB3's `n_steps`); it has no Double DQN and no prioritized replay. The fast
+blendbench run is eager (the preset's compile=false: compiling costs more than it saves at
+its update count); the paper run compiles, as before.
 
 Each run is a child process of this one, one at a time, blendbench then SB3 for
 each seed (interleaved, so machine drift hits both alike), on one thread. The
@@ -48,21 +55,23 @@ WINDOW, TARGET = 100, 180.0
 FRAMEWORKS = ("blendbench", "sb3")
 
 
-def run_blendbench(seed: int, max_steps: int, loss: str) -> dict:
+def run_blendbench(seed: int, max_steps: int, loss: str, preset: str) -> dict:
     import torch
 
     from blendbench.copilots.ddqn import train_copilot
     from blendbench.copilots.settings import TrainSettings
 
     torch.set_num_threads(1)
-    settings = TrainSettings.defaults().replace(seed=seed, max_env_steps=max_steps, loss=loss, compile=True, progress=False)
+    settings = TrainSettings.defaults(preset).replace(seed=seed, max_env_steps=max_steps, progress=False)
+    if preset == "paper":
+        settings = settings.replace(loss=loss, compile=True)
     start = time.perf_counter()
     result = train_copilot(settings)
     wall_s = time.perf_counter() - start
     return _row(wall_s, result.env_steps, result.returns, result.reached_criterion)
 
 
-def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
+def run_sb3(seed: int, max_steps: int, loss: str, preset: str) -> dict:
     import gymnasium as gym
     import numpy as np
     import torch
@@ -75,7 +84,7 @@ def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
     from blendbench.envs.observations import copilot_view_space, copilot_views
 
     torch.set_num_threads(1)
-    s = TrainSettings.defaults()
+    s = TrainSettings.defaults(preset)
     num_envs = s.num_envs
 
     class PaperView(gym.ObservationWrapper):
@@ -117,6 +126,7 @@ def run_sb3(seed: int, max_steps: int, loss: str) -> dict:
         gradient_steps=s.updates_per_batch,
         target_update_interval=s.target_update_interval * s.frames_per_batch // s.updates_per_batch,
         max_grad_norm=float("inf"),
+        n_steps=s.n_steps,
         policy_kwargs={"net_arch": list(s.hidden)},
         seed=seed,
         device="cpu",
@@ -137,12 +147,14 @@ def _row(wall_s: float, env_steps: int, returns: list[float], reached: bool) -> 
         "episodes": len(returns),
         "final_mean100": None if mean100 is None else round(mean100, 1),
         "reached_criterion": bool(reached),
+        "load_avg_1min": round(os.getloadavg()[0], 2),  # at the run's end: about 1 on an idle 2-core machine, about 2 with a neighbour
     }
 
 
-def child(framework: str, seed: int, max_steps: int, loss: str) -> dict:
+def child(framework: str, seed: int, max_steps: int, loss: str, preset: str) -> dict:
     """Run one training in a child process of this one; its result row."""
-    command = [sys.executable, __file__, "--run", framework, "--seed", str(seed), "--max-steps", str(max_steps), "--loss", loss]
+    command = [sys.executable, __file__, "--run", framework, "--seed", str(seed), "--max-steps", str(max_steps), "--loss", loss,
+               "--preset", preset]
     out = subprocess.run(command, capture_output=True, text=True, check=True)
     return json.loads(out.stdout.strip().splitlines()[-1])
 
@@ -164,18 +176,20 @@ def main() -> None:
     parser.add_argument("--max-steps", type=int, default=400_000, help="env-step cap per run")
     parser.add_argument("--loss", choices=("l2", "smooth_l1"), default="l2",
                         help="blendbench's loss: l2 (MSE, the paper's) or smooth_l1 (Huber, SB3's); other results file")
+    parser.add_argument("--preset", choices=("paper", "fast"), default="paper",
+                        help="blendbench's preset (conf/preset/); fast: SB3 gets its values too; other results file")
     parser.add_argument("--run", choices=FRAMEWORKS, help=argparse.SUPPRESS)  # a child: one run, its row on stdout
     parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.run:
         run = run_blendbench if args.run == "blendbench" else run_sb3
-        print(json.dumps({"seed": args.seed, **run(args.seed, args.max_steps, args.loss)}))
+        print(json.dumps({"seed": args.seed, **run(args.seed, args.max_steps, args.loss, args.preset)}))
         return
 
     rows = {framework: [] for framework in FRAMEWORKS}
     for seed in args.seeds:
         for framework in FRAMEWORKS:
-            rows[framework].append(child(framework, seed, args.max_steps, args.loss))
+            rows[framework].append(child(framework, seed, args.max_steps, args.loss, args.preset))
             print(f"{framework} seed {seed}: {rows[framework][-1]}", flush=True)
             write_report(rows, args)  # after every run, so that a cut-short race keeps what it measured
 
@@ -187,7 +201,8 @@ def write_report(rows: dict, args) -> None:
         "what": "wall clock to the paper's criterion (last-100 mean >= 180) or the step cap, flat variant, paper view, 32-64-32-16",
         "seeds": args.seeds,
         "max_steps": args.max_steps,
-        "blendbench_loss": args.loss,
+        "preset": args.preset,
+        "blendbench_loss": args.loss if args.preset == "paper" else "the preset's",
         "complete": all(len(r) == len(args.seeds) for r in rows.values()),
         "ratio_blendbench_to_sb3_median_wall_s": None if ratio is None else round(ratio, 3),
         "goal": "ratio <= 0.67",
@@ -196,7 +211,8 @@ def write_report(rows: dict, args) -> None:
         "versions": _versions(),
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    path = RESULTS if args.loss == "l2" else RESULTS.with_name(f"train_speed_{args.loss}.json")
+    path = RESULTS.with_name("train_speed_fast.json") if args.preset == "fast" else RESULTS
+    path = path if args.loss == "l2" else RESULTS.with_name(f"train_speed_{args.loss}.json")
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(report, indent=2) + "\n")
     if ratio is not None:

@@ -38,6 +38,9 @@ CANDIDATES = {
     "target500": dict(target_update_interval=500),
     "eps0.98": dict(eps_decay=0.98),
     "lanes32": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16),
+    # round 2: the three changes that each beat `base` in round 1 (upd4_lr3e-3, eps0.98, lanes32), combined
+    "upd4_lr3e-3_eps0.98": dict(updates_per_batch=4, lr=0.003, eps_decay=0.98),
+    "lanes32_upd8_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=8, lr=0.003, eps_decay=0.98),
 }
 
 
@@ -46,9 +49,14 @@ def run(changes: dict, seed: int, max_steps: int) -> dict:
     from blendbench.copilots.ddqn import train_copilot
     from blendbench.copilots.settings import TrainSettings
 
+    from blendbench.errors import BlendbenchError
+
     settings = TrainSettings.defaults().replace(**{**BASE, **changes}, seed=seed, max_env_steps=max_steps, progress=False)
     start = time.perf_counter()
-    result = train_copilot(settings)
+    try:
+        result = train_copilot(settings)
+    except BlendbenchError as err:  # a candidate this install cannot run (prioritized replay without torchrl's C++ part)
+        return {"seed": seed, "error": str(err), "wall_s": None, "reached_criterion": False}
     return {
         "seed": seed,
         "wall_s": round(time.perf_counter() - start, 1),
@@ -66,6 +74,8 @@ def main() -> None:
     parser.add_argument("--only", nargs="+", choices=list(CANDIDATES), help="run these candidates only")
     args = parser.parse_args()
     report = {"base": BASE, "seeds": args.seeds, "max_steps": args.max_steps, "candidates": {}}
+    if args.only and RESULTS.is_file():  # add to the earlier runs of the same search
+        report["candidates"] = json.loads(RESULTS.read_text())["candidates"]
     for name in args.only or CANDIDATES:
         rows = []
         for seed in args.seeds:
@@ -73,7 +83,7 @@ def main() -> None:
             print(name, rows[-1], flush=True)
         report["candidates"][name] = {
             "changes": CANDIDATES[name],
-            "median_wall_s": statistics.median(r["wall_s"] for r in rows),
+            "median_wall_s": None if any(r["wall_s"] is None for r in rows) else statistics.median(r["wall_s"] for r in rows),
             "all_reached": all(r["reached_criterion"] for r in rows),
             "runs": rows,
         }
@@ -86,6 +96,7 @@ def main() -> None:
 
 
 def _write(report: dict) -> None:
+    report["load_avg_1_5_15"] = [round(x, 2) for x in os.getloadavg()]  # this machine is shared: about 1 when only this runs
     report["created"] = datetime.now(timezone.utc).isoformat(timespec="seconds")
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(report, indent=2) + "\n")

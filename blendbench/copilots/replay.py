@@ -17,6 +17,8 @@ from tensordict import TensorDict
 from torchrl.data import LazyTensorStorage, TensorDictPrioritizedReplayBuffer, TensorDictReplayBuffer
 from torchrl.data.postprocs import MultiStep
 
+from blendbench.errors import BlendbenchError
+
 REPLAY_KEYS = ("observation", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
 
 
@@ -24,9 +26,12 @@ def make_buffer(settings) -> TensorDictReplayBuffer:
     """The replay buffer of `settings.replay`, `buffer_size` frames on a LazyTensorStorage."""
     storage = LazyTensorStorage(settings.buffer_size)
     if settings.replay == "prioritized":
-        return TensorDictPrioritizedReplayBuffer(
-            alpha=settings.priority_alpha, beta=settings.priority_beta, storage=storage, priority_key="td_error"
-        )
+        try:
+            return TensorDictPrioritizedReplayBuffer(
+                alpha=settings.priority_alpha, beta=settings.priority_beta, storage=storage, priority_key="td_error"
+            )
+        except RuntimeError as err:  # its sum trees are torchrl's C++ extension, which must match the installed torch
+            raise BlendbenchError(f"replay=prioritized is not available with this torchrl install ({err})") from None
     return TensorDictReplayBuffer(storage=storage)
 
 
