@@ -41,6 +41,12 @@ CANDIDATES = {
     # round 2: the three changes that each beat `base` in round 1 (upd4_lr3e-3, eps0.98, lanes32), combined
     "upd4_lr3e-3_eps0.98": dict(updates_per_batch=4, lr=0.003, eps_decay=0.98),
     "lanes32_upd8_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=8, lr=0.003, eps_decay=0.98),
+    # round 3, after profiling round 2's winner (the update ~60% of the time, collection ~30%): fewer, larger updates; more lanes
+    "lanes32_upd4_b512_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=4, batch_size=512, lr=0.003,
+                                            eps_decay=0.98),
+    "lanes64_upd16_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, lr=0.003, eps_decay=0.98),
+    "lanes64_upd8_b512_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=8, batch_size=512, lr=0.003,
+                                            eps_decay=0.98),
 }
 
 
