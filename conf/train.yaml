@@ -4,7 +4,7 @@
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
 #   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
-#   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained about 3x faster (conf/preset/fast.yaml)
+#   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained faster (conf/preset/fast.yaml, benchmarks/README.md)
 #   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
 #   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
 # The values below are the paper copilot's; an `agent` (conf/agent/) overrides the ones its recipe changes.
