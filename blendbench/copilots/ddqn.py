@@ -12,8 +12,10 @@ One loop, read top to bottom, CleanRL-style. It trains every DDQN agent of blend
 torchrl supplies the parts: its `Collector` runs the landers, stepped in lockstep
 in this process as one batched env (`training_env.py`), with a policy acting in
 numpy on views of the network's weights (`network.py`: ~10 µs against ~70 µs in
-torch at these sizes); a `TensorDictReplayBuffer` on `LazyTensorStorage` keeps
-the frames; `DQNLoss(double_dqn=True)` and `HardUpdate` target copies learn.
+torch at these sizes); a replay buffer on `LazyTensorStorage` keeps the frames,
+one-step or n-step (torchrl's `MultiStep`; `replay.py`); `DQNLoss(double_dqn=True)`
+and `HardUpdate` target copies learn. `preset` (conf/preset/) picks how fast it
+learns; `keep=eval` picks the kept weights by greedy evaluation (`greedy_eval.py`).
 """
 
 from __future__ import annotations
@@ -68,7 +70,7 @@ class TrainResult:
     stopped: str  # criterion, max_env_steps, max_episodes or interrupted
     returns: list[float]
     wall_s: float
-    state_dict: StateDict  # at the criterion; else the best 100-episode mean (keep=best); else the last
+    state_dict: StateDict  # keep=eval: the best evaluation's; else at the criterion, or the best 100-episode mean (keep=best), or the last
     weights: str  # which of those three `state_dict` is
     weights_mean100: float
     weights_episode: int
