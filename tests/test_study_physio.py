@@ -66,3 +66,29 @@ def test_two_streams_of_one_name_are_refused_with_the_candidates():
     recorder = PhysioRecorder([{"name": name, "source_id": "strap-b"}], resolve_timeout_s=5)
     recorder.close()
     del outlets
+
+
+ADAPTIVE_ON_HR = "{{name: {trial}, arbitrator: {{name: adaptive, workload: HR, workload_range: {range}, workload_gain: 1.0}}}}"
+
+
+def test_adaptive_reads_its_workload_live_from_the_sessions_stream(tmp_path):
+    # HR is about 80 bpm: on [0, 100] that is a high workload (β near its top), on [100, 200] none (β at its floor)
+    trials = ", ".join(ADAPTIVE_ON_HR.format(trial=t, range=r) for t, r in (("BUSY", "[0, 100]"), ("CALM", "[100, 200]")))
+    with simulator(rate=100) as name:
+        cfg = study_config("participant=S01", f"physio.streams=[{{name: {name}}}]", f"trials=[{trials}]")
+        run_session(cfg, tmp_path, LinearCopilot(), ask=answers())
+    share = {}
+    for trial in ("BUSY", "CALM"):
+        _, episodes = read_dataset(tmp_path / "S01" / f"{trial}-v0")
+        sources = np.concatenate([e.episode.sources for e in episodes])
+        share[trial] = float(np.mean(sources == 1))  # SOURCES.index("copilot")
+    assert share["BUSY"] > 0.6 and share["CALM"] < 0.4, share
+
+
+def test_a_live_signal_that_no_stream_has_is_one_line_before_flying(tmp_path):
+    trial = ADAPTIVE_ON_HR.format(trial="BUSY", range="[0, 100]").replace("workload: HR", "workload: EDA")
+    with simulator(rate=100) as name:
+        cfg = study_config("participant=S01", f"physio.streams=[{{name: {name}}}]", f"trials=[{trial}]")
+        with pytest.raises(BlendbenchError, match="reads the live signal 'EDA', but no physio stream has that channel"):
+            run_session(cfg, tmp_path, LinearCopilot(), ask=answers())
+    assert not (tmp_path / "S01" / "BUSY-v0").exists()

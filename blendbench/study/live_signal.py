@@ -11,7 +11,7 @@ recorder opens it (`physio.open_inlet`).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 from blendbench.errors import BlendbenchError
 from blendbench.study.physio import channel_labels, open_inlet
@@ -35,3 +35,29 @@ class LiveSignal:
 
     def close(self) -> None:
         self.inlet.close_stream()
+
+
+def bind_live_signals(core, streams: Sequence[Mapping[str, str]], resolve_timeout_s: float) -> list[LiveSignal]:
+    """Bind every live signal the core's arbitrators read to the channel of that name in the session's `streams`.
+
+    The first stream that has the channel serves it. A signal no stream has is a one-line error before anything is flown.
+    """
+    bound = []
+    for name in core.signal_names:
+        signal = _first_with_channel(streams, name, resolve_timeout_s)
+        core.bind_signal(name, signal.latest)
+        bound.append(signal)
+    return bound
+
+
+def _first_with_channel(streams: Sequence[Mapping[str, str]], channel: str, resolve_timeout_s: float) -> LiveSignal:
+    for query in streams:
+        inlet = open_inlet(query, resolve_timeout_s)
+        labels = channel_labels(inlet.info(timeout=resolve_timeout_s))
+        inlet.close_stream()
+        if channel in labels:
+            return LiveSignal(query, channel, resolve_timeout_s)
+    raise BlendbenchError(
+        f"the trial's arbitrator reads the live signal {channel!r}, but no physio stream has that channel "
+        f"(physio.streams={[dict(q) for q in streams]}): name a stream that has it, or use workload=input_rate"
+    )

@@ -39,6 +39,7 @@ from blendbench.pilots.keyboard import WindowClosed
 from blendbench.seeding import episode_seeds
 from blendbench.study.answers import SimulatedAnswers, terminal
 from blendbench.study.files import write_json_atomic
+from blendbench.study.live_signal import LiveSignal, bind_live_signals
 from blendbench.study.physio import PhysioRecorder, StreamRecording
 from blendbench.study.protocol import Trial, participant_index, plan_trials
 from blendbench.study.recording import RecordedEpisode, StampedPilot, stamp, write_dataset
@@ -132,12 +133,18 @@ class Session:
     def _env(self, trial: Trial, windowed: bool) -> SharedLunarLander:
         return SharedLunarLander.from_config(self.env_config, trial.arbitrator, self.copilot.view, "rgb_array" if windowed else None)
 
+    def _live_signals(self, env: SharedLunarLander) -> list[LiveSignal]:
+        """The recorded physiology channels the trial's arbitrator reads live (adaptive's `workload: HR`), bound to its core."""
+        streams = OmegaConf.to_container(self.cfg.physio.streams, resolve=True)
+        return bind_live_signals(env.core, streams, self.cfg.physio.resolve_timeout_s)
+
     def _fly(self, trial: Trial, pilot: Pilot, physio: PhysioRecorder | None) -> None:
         """Fly the trial's episodes (the keyboard pilot in its window) and write the recording."""
         env = self._env(trial, windowed=hasattr(pilot, "attach"))
         if hasattr(pilot, "attach"):
             pilot.attach(env, f"{self.cfg.participant} {trial.name}")
         stamped = StampedPilot(pilot, participant_index(self.cfg.participant))
+        signals = self._live_signals(env) if physio is not None else []
         started = stamp()
         if physio is not None:
             physio.start()
@@ -152,6 +159,8 @@ class Session:
             streams = physio.stop() if physio is not None else []
             if hasattr(pilot, "close"):
                 pilot.close()
+            for signal in signals:
+                signal.close()
             env.close()
         self.real_time = pilot.real_time.describe() if hasattr(pilot, "real_time") else None
         for stream in streams:
