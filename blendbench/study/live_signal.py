@@ -20,10 +20,11 @@ from blendbench.study.physio import channel_labels, open_inlet
 class LiveSignal:
     """The newest value of one channel of the one LSL stream `query` names."""
 
-    def __init__(self, query: Mapping[str, str], channel: str, resolve_timeout_s: float = 5.0):
-        self.inlet = open_inlet(query, resolve_timeout_s)
+    def __init__(self, query: Mapping[str, str], channel: str, resolve_timeout_s: float = 5.0, inlet=None):
+        self.inlet = inlet or open_inlet(query, resolve_timeout_s)  # `inlet`: one already opened on `query`'s stream
         labels = channel_labels(self.inlet.info(timeout=resolve_timeout_s))
         if channel not in labels:
+            self.inlet.close_stream()
             raise BlendbenchError(f"the LSL stream {dict(query)} has no channel {channel!r}: it has {', '.join(labels)}")
         self.column, self.value = labels.index(channel), None
 
@@ -53,10 +54,9 @@ def bind_live_signals(core, streams: Sequence[Mapping[str, str]], resolve_timeou
 def _first_with_channel(streams: Sequence[Mapping[str, str]], channel: str, resolve_timeout_s: float) -> LiveSignal:
     for query in streams:
         inlet = open_inlet(query, resolve_timeout_s)
-        labels = channel_labels(inlet.info(timeout=resolve_timeout_s))
+        if channel in channel_labels(inlet.info(timeout=resolve_timeout_s)):
+            return LiveSignal(query, channel, resolve_timeout_s, inlet=inlet)
         inlet.close_stream()
-        if channel in labels:
-            return LiveSignal(query, channel, resolve_timeout_s)
     raise BlendbenchError(
         f"the trial's arbitrator reads the live signal {channel!r}, but no physio stream has that channel "
         f"(physio.streams={[dict(q) for q in streams]}): name a stream that has it, or use workload=input_rate"
