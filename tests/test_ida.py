@@ -55,7 +55,7 @@ def test_the_env_gives_it_the_state_and_bad_margins_are_one_line():
     env = SharedLunarLander(make_arbitrator("ida"))
     env.reset(seed=3)
     env.step({"pilot": 1, "copilot": 4})  # no Q-values needed: the core passes the state
-    with pytest.raises(BlendbenchError, match="needs each lane's 9-value state"):
+    with pytest.raises(BlendbenchError, match="needs each lane's state"):
         make_arbitrator("ida").decide(1, 4)
     with pytest.raises(BlendbenchError, match="margin=2.0 is not allowed"):
         make_arbitrator({"name": "ida", "margin": 2})

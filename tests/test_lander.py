@@ -57,7 +57,7 @@ def test_flat_variant_has_level_ground_and_ignores_the_pad_in_its_reward():
     env.reset(seed=3)
     assert np.ptp(env.terrain()[:, 1]) < 1e-6
     obs = np.array([0.5, 0.2, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -0.8], dtype=np.float32)
-    assert env._shaping(obs) == pytest.approx(-100 * 0.2)
+    assert env.shaping(*obs.tolist()) == pytest.approx(-100 * 0.2)
 
 
 def test_equation_2_shaping_measures_distance_to_the_pad():
@@ -65,7 +65,7 @@ def test_equation_2_shaping_measures_distance_to_the_pad():
     env.reset(seed=0)
     obs = np.array([0.3, 0.4, 0.1, -0.2, 0.05, 0.0, 1.0, 0.0, -0.3], dtype=np.float32)
     expected = -100 * math.hypot(0.6, 0.4) - 100 * math.hypot(0.1, -0.2) - 100 * 0.05 + 10
-    assert env._shaping(obs) == pytest.approx(expected, rel=1e-5)
+    assert env.shaping(*obs.tolist()) == pytest.approx(expected, rel=1e-5)
 
 
 def test_action_encoding_and_engine_commands():

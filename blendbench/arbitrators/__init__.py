@@ -5,11 +5,12 @@ from blendbench.arbitrators.registry import arbitrator_registry, make_arbitrator
 from blendbench.arbitrators.solo import SoloAI, SoloHuman
 from blendbench.arbitrators.hoai import HumanOverride
 from blendbench.arbitrators.abeta import ProbabilisticBlending
+from blendbench.arbitrators.blend import LinearBlending
 from blendbench.arbitrators.qblend import QValueBlending
 from blendbench.arbitrators.adaptive import AdaptiveBlending
 
 __all__ = [
     "Arbitrator", "Decision", "PILOT", "COPILOT", "BLEND", "SOURCES",
     "arbitrator_registry", "make_arbitrator", "register_arbitrator",
-    "SoloHuman", "SoloAI", "HumanOverride", "ProbabilisticBlending", "QValueBlending", "AdaptiveBlending",
+    "SoloHuman", "SoloAI", "HumanOverride", "ProbabilisticBlending", "LinearBlending", "QValueBlending", "AdaptiveBlending",
 ]

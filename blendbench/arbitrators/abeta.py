@@ -1,8 +1,7 @@
 """Aβ, probabilistic policy blending (the paper's Eq. 1 and 7)."""
 
-import numpy as np
-
-from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval
+from blendbench.actions import ACTION_SPACES
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval, select
 from blendbench.arbitrators.registry import register_arbitrator
 
 
@@ -12,7 +11,10 @@ class ProbabilisticBlending(Arbitrator):
 
     One coin is tossed every step, whether or not the two proposals agree, so the
     copilot share of an episode estimates β. β = 0 is `bl`, β = 1 is `ai`.
+    On continuous commands the coin picks one whole command (`blend` mixes them).
     """
+
+    action_spaces = ACTION_SPACES
 
     def __init__(self, beta: float = 0.5):
         super().__init__()
@@ -21,7 +23,7 @@ class ProbabilisticBlending(Arbitrator):
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
         coins = [a.rng.random() < a.beta for a in arbitrators]  # each episode's own coin stream
-        return np.where(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
+        return select(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
 
     def params(self):
         return {"beta": self.beta}

@@ -20,7 +20,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from blendbench.actions import N_ACTIONS, is_action
+from blendbench.actions import DISCRETE, N_ACTIONS, is_action
 from blendbench.errors import BlendbenchError
 from blendbench.registry import Registered
 
@@ -38,13 +38,16 @@ class Decision:
     copilot's steering).
     """
 
-    action: int
+    action: int | np.ndarray  # a 6-way action, or a continuous [main, lateral] command
     source: str
 
 
 class Arbitrator(Registered):
     """Decides, every step, which action the system executes.
 
+    An arbitrator names the action spaces it supports in `action_spaces`
+    (discrete, the 6 actions, by default; a continuous one decides on
+    (N, 2) commands); the core refuses a task of another space before any step.
     An arbitrator that reads the copilot's Q-values sets `needs_q_values = True`;
     the core then refuses to step without them. One that reads the state sets
     `needs_state = True` and gets `states=` from the core. One that adapts online
@@ -55,8 +58,9 @@ class Arbitrator(Registered):
     calls the `reset(seed)` hook (so an override of `reset` cannot switch seeding off).
     """
 
+    action_spaces: ClassVar[tuple[str, ...]] = (DISCRETE,)  # the action spaces the rule is written for (`actions.py`)
     needs_q_values: ClassVar[bool] = False
-    needs_state: ClassVar[bool] = False  # True: `decide_batch` also gets `states=`, each lane's 9-value state (pad included: a goal-blind rule must not read obs[8])
+    needs_state: ClassVar[bool] = False  # True: `decide_batch` also gets `states=`, each lane's full state (the goal included: a goal-blind rule must not read obs[8:])
 
     def decide(self, pilot_action: int, copilot_action: int, q_values: np.ndarray | None = None, state: np.ndarray | None = None) -> Decision:
         """The executed action for this step (derived from `decide_batch` unless a subclass writes it)."""
@@ -65,7 +69,8 @@ class Arbitrator(Registered):
         q = check_q_values(type(self), None if q_values is None else np.asarray(q_values)[None], 1)
         extra = {"states": check_states(type(self), None if state is None else np.asarray(state)[None], 1)} if self.needs_state else {}
         actions, sources = type(self).decide_batch([self], np.array([pilot_action]), np.array([copilot_action]), q, **extra)
-        return Decision(int(actions[0]), str(sources[0]))
+        action = actions[0]
+        return Decision(int(action) if np.ndim(action) == 0 else np.asarray(action, dtype=np.float64), str(sources[0]))
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None, states=None) -> tuple[np.ndarray, list[str]]:
@@ -82,7 +87,7 @@ class Arbitrator(Registered):
             decision = arbitrator.decide(h, r, None if q_values is None else q_values[i], **extra)
             actions.append(checked_action(arbitrator, decision))
             sources.append(decision.source)
-        return np.array(actions, dtype=np.int64), sources
+        return np.array(actions, dtype=np.int64 if np.ndim(actions[0]) == 0 else np.float64), sources
 
     def signal_names(self) -> tuple[str, ...]:
         """The named live signals this arbitrator reads (an LSL stream's channel, bound to the core with `bind_signal`); none by default."""
@@ -103,8 +108,23 @@ class Arbitrator(Registered):
         return f"{type(self).__name__}({args})"
 
 
-def checked_action(arbitrator: Arbitrator, decision) -> int:
-    """The action of `decision` if it is a Decision with an action 0..5 and a known source, else a one-line error."""
+def check_supports(cls: type[Arbitrator], task) -> None:
+    """A one-line error unless arbitrator class `cls` supports the action space of `task` (`tasks.Task`)."""
+    if task.action_space not in cls.action_spaces:
+        raise BlendbenchError(
+            f"arbitrator '{cls.name}' supports {' and '.join(cls.action_spaces)} actions, and env {task.name} has "
+            f"{task.action_space} ones: pick a {task.action_space} task or another arbitrator"
+        )
+
+
+def select(take_copilot: np.ndarray, copilot_actions: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
+    """Row i of `copilot_actions` where `take_copilot[i]`, else of `pilot_actions` (6-way actions or (N, 2) commands)."""
+    mask = np.asarray(take_copilot, dtype=bool).reshape((-1,) + (1,) * (np.ndim(copilot_actions) - 1))
+    return np.where(mask, copilot_actions, pilot_actions)
+
+
+def checked_action(arbitrator: Arbitrator, decision):
+    """The action of `decision` if it is a Decision with a known source (and, for a 6-way action, 0..5), else a one-line error."""
     name = type(arbitrator).__name__
     if not isinstance(decision, Decision):
         raise BlendbenchError(
@@ -112,6 +132,8 @@ def checked_action(arbitrator: Arbitrator, decision) -> int:
         )
     if decision.source not in SOURCES:
         raise BlendbenchError(f"arbitrator {name}.decide returned source {decision.source!r}: allowed are {', '.join(SOURCES)}")
+    if np.ndim(decision.action) == 1:  # a continuous command: the core checks its values
+        return decision.action
     if not is_action(decision.action):
         raise BlendbenchError(f"arbitrator {name}.decide returned action {decision.action!r}: actions are integers 0..{N_ACTIONS - 1}")
     return int(decision.action)
@@ -129,9 +151,9 @@ def check_q_values(cls: type[Arbitrator], q_values, lanes: int):
 
 
 def check_states(cls: type[Arbitrator], states, lanes: int):
-    """`states` if they are `lanes` rows of the 9-value state, else a one-line error (a `needs_state` rule cannot do without them)."""
-    if states is None or np.shape(states) != (lanes, 9):
-        raise BlendbenchError(f"arbitrator '{cls.name}' needs each lane's 9-value state every step: got {None if states is None else np.shape(states)}, needs ({lanes}, 9)")
+    """`states` if they are `lanes` rows of the full state, else a one-line error (a `needs_state` rule cannot do without them)."""
+    if states is None or np.ndim(states) != 2 or len(states) != lanes:
+        raise BlendbenchError(f"arbitrator '{cls.name}' needs each lane's state every step: got {None if states is None else np.shape(states)}, needs ({lanes}, obs size)")
     return states
 
 

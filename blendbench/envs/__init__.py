@@ -1,6 +1,7 @@
 """The tasks' physics and the one shared-control step.
 
-`lunar_lander.py` (the modified Lander: gymnasium's world, reset and rendering),
+`lunar_lander.py` (the modified Lander: gymnasium's world, reset and rendering), `lunar_reacher.py`
+(the Lunar Reacher: a target in the sky), `landers.py` (each task's lander),
 `lander_step.py` (blendbench's own batched step, held equal to gymnasium's),
 `core.py` (N lanes: arbitration and stepping), `shared_control.py` (the
 PettingZoo env: the core with one lane), `observations.py` (the copilot's views).

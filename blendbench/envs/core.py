@@ -1,12 +1,14 @@
 """The shared-control core: the one place where arbitration and stepping happen.
 
-N lanes, each a lander (`BlendLunarLander`) with its own arbitrator instance,
-stepped together. Each step takes the pilots' and the copilots' proposals (and
+N lanes, each a lander of one task (`tasks.py`: the lander or the reacher,
+discrete or continuous actions) with its own arbitrator instance, stepped together. Each step takes the pilots' and the copilots' proposals (and
 the copilots' Q-values for a rule that reads them), asks the arbitrator class
 for every lane's executed action at once (`Arbitrator.decide_batch`), steps the
 landers at once (`lander_step.step_landers`) and returns the new observations,
 the team rewards, the terminations and the lander's infos.
 
+The arbitrator's class must support the task's action space
+(`Arbitrator.action_spaces`): the core refuses it otherwise, before any step.
 What an arbitrator may know, besides both proposals: the copilot's Q-values
 (`needs_q_values`), each lane's state (`needs_state`, passed as `states=`), and,
 after each step, the team rewards, the infos and the named live signals bound
@@ -27,25 +29,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from blendbench.actions import NO_INPUT, check_actions
+from blendbench.actions import COMMAND_SIZE, NO_INPUT, check_actions
 from blendbench.arbitrators import Arbitrator
-from blendbench.arbitrators.base import check_q_values
+from blendbench.arbitrators.base import check_q_values, check_supports
 from blendbench.envs.lander_step import step_landers
+from blendbench.envs.landers import make_lander
 from blendbench.envs.lunar_lander import BlendLunarLander
-from blendbench.envs.observations import check_view, copilot_views
+from blendbench.envs.observations import check_view, check_view_for, copilot_views
 from blendbench.errors import BlendbenchError
 from blendbench.seeding import ARBITRATOR_STREAM, child_seed
+from blendbench.tasks import Task, get_task
 
 
 @dataclass
 class CoreStep:
     """What one step of the stepped lanes gave, row j for the j-th lane stepped."""
 
-    observations: np.ndarray  # (k, 9) float32, the pilots' (the full state); a new array every step
+    observations: np.ndarray  # (k, obs size) float32, the pilots' (the full state); a new array every step
     rewards: list[float]  # the team reward
     terminated: list[bool]
     truncated: list[bool]
-    executed: list[int]  # the arbitrators' executed actions
+    executed: list  # the arbitrators' executed actions (ints, or [main, lateral] lists)
     sources: list[str]  # pilot, copilot or blend
     infos: list[dict]  # the lander's: `outcome` and `on_pad` when the lane's episode ended, else empty
 
@@ -58,23 +62,27 @@ class SharedControlCore:
         arbitrators: Sequence[Arbitrator],
         copilot_obs: str = "paper",
         *,
-        flat: bool = False,
-        throttle: float = 0.75,
-        max_steps: int = 1000,
+        task: str | Task = "lunarlander",
         render_mode: str | None = None,
+        **lander_settings,
     ):
-        landers = [BlendLunarLander(render_mode=render_mode, flat=flat, throttle=throttle, max_steps=max_steps) for _ in arbitrators]
-        self._setup(list(arbitrators), landers, check_view(copilot_obs))
+        """`lander_settings`: the task's lander's (`flat`, `throttle`, `max_steps`, `scoring`; `lunar_lander.py`)."""
+        task = get_task(task)
+        landers = [make_lander(task, render_mode=render_mode, **lander_settings) for _ in arbitrators]
+        self._setup(list(arbitrators), landers, check_view(copilot_obs), task)
 
-    def _setup(self, arbitrators: list[Arbitrator], landers: list[BlendLunarLander], copilot_obs: str) -> None:
+    def _setup(self, arbitrators: list[Arbitrator], landers: list[BlendLunarLander], copilot_obs: str, task: Task) -> None:
         rules = {type(a) for a in arbitrators}
         if len(rules) != 1:
             raise BlendbenchError(f"a core's lanes share one arbitrator class, got {sorted(r.__name__ for r in rules)}")
-        self.arbitrators, self.landers, self.copilot_obs = arbitrators, landers, copilot_obs
+        self.arbitrators, self.landers, self.copilot_obs, self.task = arbitrators, landers, copilot_obs, task
         self.rule: type[Arbitrator] = rules.pop()
+        check_supports(self.rule, task)
+        check_view_for(copilot_obs, task)
+        self.space = task.action_space
         self.lanes = len(landers)
-        self.states = np.zeros((self.lanes, 9), dtype=np.float32)  # each lane's current observation (the pilot's)
-        self.last_pilot_actions = np.full(self.lanes, NO_INPUT, dtype=np.int64)
+        self.states = np.zeros((self.lanes, task.obs_size), dtype=np.float32)  # each lane's current observation (the pilot's)
+        self.last_pilot_actions = np.full(self.lanes, NO_INPUT, dtype=np.int64) if not task.continuous else np.zeros((self.lanes, COMMAND_SIZE))
         self.signals: dict[str, Callable[[], float | None]] = {}  # name -> the reader of its latest value (`bind_signal`)
         self.signal_names = sorted({name for a in arbitrators for name in a.signal_names()})
 
@@ -95,11 +103,11 @@ class SharedControlCore:
     @classmethod
     def join(cls, cores: Sequence[SharedControlCore]) -> SharedControlCore:
         """One core whose lanes are the lanes of `cores`, in order (their landers and arbitrators, not copies)."""
-        views = {c.copilot_obs for c in cores}
-        if len(views) != 1:
-            raise BlendbenchError(f"joined cores must share the copilot's view, got {sorted(views)}")
+        views, tasks = {c.copilot_obs for c in cores}, {c.task for c in cores}
+        if len(views) != 1 or len(tasks) != 1:
+            raise BlendbenchError(f"joined cores must share the task and the copilot's view, got {sorted(t.name for t in tasks)} and {sorted(views)}")
         joined = cls.__new__(cls)
-        joined._setup([a for c in cores for a in c.arbitrators], [lander for c in cores for lander in c.landers], views.pop())
+        joined._setup([a for c in cores for a in c.arbitrators], [lander for c in cores for lander in c.landers], views.pop(), tasks.pop())
         for core in cores:
             joined.signals.update(core.signals)
         return joined
@@ -109,7 +117,7 @@ class SharedControlCore:
         obs, info = self.landers[lane].reset(seed=seed, options=options)
         self.arbitrators[lane].start_episode(None if seed is None else child_seed(seed, ARBITRATOR_STREAM))
         self.states[lane] = obs
-        self.last_pilot_actions[lane] = NO_INPUT
+        self.last_pilot_actions[lane] = 0  # no input: action 0, or the command (0, 0)
         return obs, info
 
     def copilot_observations(self, pilot_actions=None, lanes: Sequence[int] | None = None) -> np.ndarray:
@@ -121,8 +129,8 @@ class SharedControlCore:
 
     def step(self, pilot_actions, copilot_actions, q_values=None, lanes: Sequence[int] | None = None) -> CoreStep:
         """Arbitrate and step the lanes `lanes` (all when None); row j of each argument is lane `lanes[j]`."""
-        a_h = check_actions("pilot", pilot_actions)
-        a_r = check_actions("copilot", copilot_actions)
+        a_h = check_actions("pilot", pilot_actions, self.space)
+        a_r = check_actions("copilot", copilot_actions, self.space)
         stepped = range(self.lanes) if lanes is None else lanes
         if len(a_h) != len(stepped) or len(a_r) != len(stepped):
             raise BlendbenchError(f"step() got {len(a_h)} pilot and {len(a_r)} copilot actions for {len(stepped)} lanes: give one a lane")
@@ -130,7 +138,7 @@ class SharedControlCore:
         arbitrators = self.arbitrators if lanes is None else [self.arbitrators[i] for i in lanes]
         extra = {"states": self.states if lanes is None else self.states[lanes]} if self.rule.needs_state else {}
         executed, sources = self.rule.decide_batch(arbitrators, a_h, a_r, q, **extra)
-        executed = np.asarray(executed).tolist()
+        executed = check_actions(f"arbitrator '{self.rule.name}' executed", executed, self.space).tolist()
         landers = self.landers if lanes is None else [self.landers[i] for i in lanes]
         obs, rewards, terminated, truncated, infos = step_landers(landers, executed)
         if self.rule.observe_batch.__func__ is not Arbitrator.observe_batch.__func__:

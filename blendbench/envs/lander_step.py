@@ -1,7 +1,7 @@
 """The lander's step, owned by blendbench and batched over landers.
 
-One call steps N landers (`BlendLunarLander`s, each with its own Box2D world)
-by one 6-way action each. Written from the physics of gymnasium's Lunar Lander,
+One call steps N landers (`BlendLunarLander`s or reachers, each with its own
+Box2D world) by one action each (a 6-way action or a continuous command). Written from the physics of gymnasium's Lunar Lander,
 which stays the reference (`tests/test_lander_equivalence.py` holds the two
 bit-identical on seeded random flights over both terrains):
 
@@ -10,15 +10,15 @@ bit-identical on seeded random flights over both terrains):
    lander's axis from a point 4/SCALE below its centre, shifted by the
    dispersion; the side engine pushes sideways from a point SIDE_ENGINE_AWAY to
    the fired side and SIDE_ENGINE_HEIGHT up. Each is one linear impulse on the
-   lander at that point, scaled by the engine's power (main: (throttle + 1)/2,
-   side: throttle; the fixed throttle of Reddy's code).
+   lander at that point, scaled by the engine's power: for a discrete action
+   the fixed throttle of Reddy's code (main (throttle + 1)/2, side throttle),
+   for a continuous command gymnasium's map (`BlendLunarLander.engines`).
 2. **Box2D's world step** at 50 FPS, 180 velocity and 60 position iterations.
 3. **Observation**: position relative to the pad's height, velocity and spin
    in the viewport's units, angle, leg contacts, the pad's x; rounded to float32
    for all lanes in one numpy call.
-4. **Reward and outcome** (the paper's Eq. 2, see `lunar_lander.py`): shaping
-   difference minus the engine costs; -100 on a crash or leaving the screen,
-   +100 on coming to rest (Box2D put the lander to sleep).
+4. **Reward and outcome**, the task's (`end_of_step`: the lander's in
+   `lunar_lander.py`, the paper's Eq. 2; the reacher's in `lunar_reacher.py`).
 
 **Exhaust particles** are Box2D bodies that only the renderer draws. They are
 made only for a lander with a `render_mode` (as in gymnasium), so evaluation and
@@ -61,7 +61,6 @@ MAIN_OFFSET = MAIN_ENGINE_Y_LOCATION / SCALE  # the main engine's nozzle below t
 SIDE_OFFSET = SIDE_ENGINE_AWAY / SCALE
 HALF_W = VIEWPORT_W / SCALE / 2
 HALF_H = VIEWPORT_H / SCALE / 2
-MAIN_OF = (0, 0, 0, 1, 1, 1)  # action -> main engine on
 DIRECTION_OF = (0.0, -1.0, 1.0, 0.0, -1.0, 1.0)  # action -> side engine: none, left (-1), right (+1)
 BLOCK = 256  # dispersion values drawn at once (128 steps)
 
@@ -98,28 +97,27 @@ class DispersionStream:
         self._saved, self._values, self._next = None, [], 0
 
 
-def fire_engines(env: BlendLunarLander, action: int) -> None:
-    """Apply the engines' impulses for `action` to `env`'s lander (and, when it renders, make their particles)."""
+def fire_engines(env: BlendLunarLander, m_power: float, direction: float, s_power: float) -> None:
+    """Apply the engines' impulses (`BlendLunarLander.engines`) to `env`'s lander (and, when it renders, make their particles)."""
     u0, u1 = env.dispersion.take2()
-    main, direction = MAIN_OF[action], DIRECTION_OF[action]
-    if not (main or direction):
+    if not (m_power or direction):
         return
     body = env.lander
     sin, cos = math.sin(body.angle), math.cos(body.angle)
     d0, d1 = u0 / SCALE, u1 / SCALE
     position = body.position
     x, y = position.x, position.y
-    if main:
+    if m_power:
         along = MAIN_OFFSET + 2 * d0
         ox = sin * along - cos * d1
         oy = -cos * along - sin * d1
-        _push(env, body, ox, oy, (x + ox, y + oy), MAIN_ENGINE_POWER, env.main_power, 3.5)
+        _push(env, body, ox, oy, (x + ox, y + oy), MAIN_ENGINE_POWER, m_power, 3.5)
     if direction:
         across = 3 * d1 + direction * SIDE_OFFSET
         ox = sin * d0 - cos * across
         oy = -cos * d0 - sin * across
         point = (x + ox - sin * 17 / SCALE, y + oy + cos * SIDE_ENGINE_HEIGHT / SCALE)
-        _push(env, body, ox, oy, point, SIDE_ENGINE_POWER, env.side_power, 0.7)
+        _push(env, body, ox, oy, point, SIDE_ENGINE_POWER, s_power, 0.7)
 
 
 def _push(env, body, ox: float, oy: float, point, engine: float, power: float, particle_mass: float) -> None:
@@ -133,24 +131,28 @@ def _push(env, body, ox: float, oy: float, point, engine: float, power: float, p
     body.ApplyLinearImpulse((-ox * engine * power, -oy * engine * power), point, True)
 
 
-def step_landers(envs: list[BlendLunarLander], actions: list[int]):
-    """Step each env of `envs` by its action: `(observations (N, 9) float32, rewards, terminated, truncated, infos)`.
+def step_landers(envs: list[BlendLunarLander], actions: list):
+    """Step each env of `envs` by its action: `(observations (N, d) float32, rewards, terminated, truncated, infos)`.
 
+    An action is an int 0..5, or a `(main, lateral)` pair for a continuous lander.
     `infos[i]` is `{}` unless lane i's episode ended: then `outcome` and `on_pad`.
     """
-    rows = []
+    rows, fuels = [], []
     for env, action in zip(envs, actions):
-        fire_engines(env, action)
+        m_power, direction, s_power = env.engines(action)
+        fire_engines(env, m_power, direction, s_power)
         env.world.Step(TIME_STEP, VELOCITY_ITERATIONS, POSITION_ITERATIONS)
         rows.append(_state(env))
+        fuels.append(env.fuel(action, m_power, s_power))
     obs = np.array(rows, dtype=np.float32)  # the float32 rounding of all lanes at once
-    rewards, terminated, truncated, infos = zip(*map(_reward_and_outcome, envs, actions, obs.tolist()))
+    rewards, terminated, truncated, infos = zip(*[env.end_of_step(row, fuel) for env, row, fuel in zip(envs, obs.tolist(), fuels)])
     return obs, list(rewards), list(terminated), list(truncated), list(infos)
 
 
 def _state(env: BlendLunarLander) -> tuple[float, ...]:
-    """The 9 observation values, in doubles: position relative to the pad's height and velocity in the
-    viewport's half-sizes (velocity per frame), angle, spin (x20 per frame), leg contacts, the pad's x.
+    """The observation values, in doubles: position relative to the pad's height and velocity in the
+    viewport's half-sizes (velocity per frame), angle, spin (x20 per frame), leg contacts, then the goal's
+    (the pad's x; the reacher's target x, y).
 
     (Python floats: at up to a few dozen lanes, faster than numpy on the columns; the same doubles.)
     """
@@ -165,7 +167,7 @@ def _state(env: BlendLunarLander) -> tuple[float, ...]:
         20.0 * body.angularVelocity / FPS,
         1.0 if env.legs[0].ground_contact else 0.0,
         1.0 if env.legs[1].ground_contact else 0.0,
-        env.pad_x,
+        *env.goal_obs,
     )
 
 
@@ -173,17 +175,3 @@ def shaping(flat: bool, x: float, y: float, vx: float, vy: float, angle: float, 
     """The paper's Eq. 2 potential; on the flat variant the distance term is |y| alone."""
     distance = abs(y) if flat else math.hypot(x - pad_x, y)
     return -100 * distance - 100 * math.hypot(vx, vy) - 100 * abs(angle) + 10 * leg_l + 10 * leg_r
-
-
-def _reward_and_outcome(env: BlendLunarLander, action: int, row: list[float]):
-    x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = row
-    potential = shaping(env.flat, x, y, vx, vy, angle, leg_l, leg_r, pad_x)
-    reward = potential - env.last_shaping - env.fuel_cost[action]
-    env.last_shaping = potential
-    env.steps += 1
-    crashed = env.game_over or abs(x) >= 1.0
-    if crashed or not env.lander.awake:
-        return (-100.0 if crashed else 100.0), True, False, {"outcome": "crash" if crashed else "success", "on_pad": not crashed and env.over_pad()}
-    if env.steps >= env.max_steps:
-        return reward, False, True, {"outcome": "timeout", "on_pad": False}
-    return reward, False, False, {}

@@ -45,13 +45,16 @@ from gymnasium import spaces
 from gymnasium.envs.box2d.lunar_lander import LEG_DOWN, SCALE, VIEWPORT_H, VIEWPORT_W, LunarLander
 from Box2D.b2 import edgeShape
 
-from blendbench.actions import N_ACTIONS, NO_INPUT, is_action, split_action  # noqa: F401  (re-exported)
-from blendbench.envs.lander_step import DispersionStream, shaping, step_landers
+from blendbench.actions import COMMAND_SIZE, N_ACTIONS, NO_INPUT, check_commands, is_action, split_action  # noqa: F401  (re-exported)
+from blendbench.envs.lander_step import DIRECTION_OF, DispersionStream, shaping, step_landers
 from blendbench.errors import BlendbenchError
 
 CHUNKS = 11
 PAD_CHUNKS = tuple(range(1, CHUNKS - 1))  # the 9 inner chunks
 OUTCOMES = ("crash", "success", "timeout")
+# the end rewards (crash, success) of each scoring: blendbench's (gymnasium's and Reddy's +-100) and the
+# diffusion-copilot papers' (+1000 for success; Yoneda et al. 2023, McMahan et al. 2024): lunar-reacher.md
+END_REWARDS = {"blendbench": (-100.0, 100.0), "yoneda": (-100.0, 1000.0)}
 
 _W = VIEWPORT_W / SCALE
 _H = VIEWPORT_H / SCALE
@@ -73,7 +76,11 @@ class BlendLunarLander(LunarLander):
         flat: bool = False,
         throttle: float = 0.75,
         max_steps: int = 1000,
+        continuous: bool = False,
+        scoring: str = "blendbench",
     ):
+        if scoring not in END_REWARDS:
+            raise BlendbenchError(f"scoring={scoring!r} is not allowed: allowed are {', '.join(END_REWARDS)}")
         if not 0.5 < throttle <= 1.0:
             raise BlendbenchError(f"throttle={throttle} is not allowed: it must be in (0.5, 1] (the side engines fire above 0.5)")
         if max_steps < 1:
@@ -82,13 +89,18 @@ class BlendLunarLander(LunarLander):
         self.flat = flat
         self.throttle = throttle
         self.max_steps = max_steps
-        low = np.append(self.observation_space.low, -1.0).astype(np.float32)
-        high = np.append(self.observation_space.high, 1.0).astype(np.float32)
+        self.continuous_actions = continuous  # (gymnasium's own `continuous` stays True: its reset steps in continuous mode)
+        self.scoring = scoring
+        self.crash_reward, self.success_reward = END_REWARDS[scoring]
+        low = np.append(self.observation_space.low[:8], [b[0] for b in self.GOAL_BOUNDS]).astype(np.float32)
+        high = np.append(self.observation_space.high[:8], [b[1] for b in self.GOAL_BOUNDS]).astype(np.float32)
         self.observation_space = spaces.Box(low, high, dtype=np.float32)
-        self.action_space = spaces.Discrete(N_ACTIONS)
+        self.action_space = spaces.Box(-1.0, 1.0, (COMMAND_SIZE,), dtype=np.float32) if continuous else spaces.Discrete(N_ACTIONS)
         self.main_power = (throttle + 1.0) * 0.5  # gymnasium's 0.5..1.0 throttle map
         self.side_power = throttle
         self.fuel_cost = [0.30 * self.main_power * (a // 3) + 0.03 * self.side_power * (a % 3 != 0) for a in range(N_ACTIONS)]
+        # the engines of each discrete action: (main power, side direction -1 left / +1 right / 0, side power)
+        self.engines_of = [(self.main_power * (a // 3), DIRECTION_OF[a], self.side_power * (a % 3 != 0)) for a in range(N_ACTIONS)]
         self._in_reset = False
         self.pad_chunk = CHUNKS // 2
         self.pad_x = 0.0
@@ -110,10 +122,44 @@ class BlendLunarLander(LunarLander):
         self.pad_x = pad_x_of_chunk(self.pad_chunk)
         self._build_terrain()
         self.steps = 0
-        obs = np.append(state, np.float32(self.pad_x))
-        self.last_shaping = self._shaping(obs)
+        self._draw_goal()
+        obs = np.append(state, np.array(self.goal_obs, dtype=np.float32))
+        self.last_shaping = self.shaping(*obs.tolist())
         self.dispersion = DispersionStream(self.np_random)
-        return obs, {"pad_x": self.pad_x}
+        return obs, self.goal_info()
+
+    # -- the goal (a subclass with another goal overrides these) ---------------
+
+    GOAL_NAMES: tuple[str, ...] = ("pad_x",)  # the observation's values after gymnasium's 8
+    GOAL_BOUNDS: tuple[tuple[float, float], ...] = ((-1.0, 1.0),)  # their observation-space bounds
+
+    def _draw_goal(self) -> None:
+        """Draw the episode's goal from `np_random`, after the terrain (the pad is the lander's goal: drawn already)."""
+        self.goal_obs = (self.pad_x,)
+
+    def goal_info(self) -> dict:
+        return {"pad_x": self.pad_x}
+
+    def shaping(self, x, y, vx, vy, angle, spin, leg_l, leg_r, pad_x) -> float:
+        """The potential of an observation's values (the paper's Eq. 2)."""
+        return shaping(self.flat, x, y, vx, vy, angle, leg_l, leg_r, pad_x)
+
+    def end_of_step(self, row: list[float], fuel: float):
+        """`(reward, terminated, truncated, info)` of a step that reached the observation `row` at engine cost `fuel`."""
+        potential = self.shaping(*row)
+        reward = potential - self.last_shaping - fuel
+        self.last_shaping = potential
+        self.steps += 1
+        crashed = self.game_over or abs(row[0]) >= 1.0
+        if crashed:
+            return self.crash_reward, True, False, {"outcome": "crash", "on_pad": False}
+        if not self.lander.awake:
+            on_pad = self.over_pad()
+            end = self.success_reward if on_pad or self.scoring == "blendbench" else reward  # yoneda: the bonus on the pad only
+            return end, True, False, {"outcome": "success", "on_pad": on_pad}
+        if self.steps >= self.max_steps:
+            return reward, False, True, {"outcome": "timeout", "on_pad": False}
+        return reward, False, False, {}
 
     def _terrain_heights(self) -> np.ndarray:
         if self.flat:
@@ -166,18 +212,37 @@ class BlendLunarLander(LunarLander):
         lateral = (0.0, -self.throttle, self.throttle)[steer]
         return np.array([self.throttle if main else -1.0, lateral])
 
+    def engines(self, action) -> tuple[float, float, float]:
+        """`(main power, side direction, side power)` of `action`: powers 0 when off; direction -1 left, +1 right.
+
+        A continuous command is read as gymnasium's continuous mode reads it:
+        main power (clip(main, 0, 1) + 1)/2 when main > 0; side power clip(|lateral|, 0.5, 1) when |lateral| > 0.5.
+        """
+        if not self.continuous_actions:
+            return self.engines_of[action]
+        main, lateral = action
+        m_power = (min(main, 1.0) + 1.0) * 0.5 if main > 0.0 else 0.0
+        if abs(lateral) > 0.5:
+            return m_power, (1.0 if lateral > 0 else -1.0), min(max(abs(lateral), 0.5), 1.0)
+        return m_power, 0.0, 0.0
+
+    def fuel(self, action, m_power: float, s_power: float) -> float:
+        """The step's engine cost (gymnasium's): 0.30 a unit of main power, 0.03 of side power."""
+        return self.fuel_cost[action] if not self.continuous_actions else 0.30 * m_power + 0.03 * s_power
+
     def step(self, action):
         if self._in_reset:
             return super().step(action)
-        if not is_action(action):
+        if self.continuous_actions:
+            action = tuple(check_commands("the", [action])[0].tolist())
+        elif not is_action(action):
             raise BlendbenchError(f"action {action!r} is not allowed: actions are integers 0..{N_ACTIONS - 1}")
-        obs, rewards, terminated, truncated, infos = step_landers([self], [int(action)])
+        else:
+            action = int(action)
+        obs, rewards, terminated, truncated, infos = step_landers([self], [action])
         return obs[0], rewards[0], terminated[0], truncated[0], infos[0]
 
     def over_pad(self) -> bool:
         """True when the lander's centre is between the flags."""
         return bool(self.helipad_x1 <= self.lander.position.x <= self.helipad_x2)
 
-    def _shaping(self, obs: np.ndarray) -> float:
-        x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = obs.tolist()
-        return shaping(self.flat, x, y, vx, vy, angle, leg_l, leg_r, pad_x)

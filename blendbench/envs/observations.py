@@ -4,6 +4,9 @@
 |---|---|---|---|
 | `paper` | 7 | the state without the lander's x (and without the pad) | Singh & Heard 2023 |
 | `reddy` | 15 | the 9 values with the pad's x set to 0, then a one-hot of the pilot's action | Reddy et al. 2018 |
+
+`paper` is the same 7 values in every task (the goal's values come after them);
+`reddy` is the discrete lander's alone.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from gymnasium import spaces
 
 from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import LANDER, Task
 
 VIEW_SIZES = {"paper": 7, "reddy": 9 + N_ACTIONS}
 
@@ -23,8 +27,15 @@ def check_view(view: str) -> str:
     return view
 
 
+def check_view_for(view: str, task: Task) -> str:
+    """`view` if the copilot of `task` can have it, else a one-line error."""
+    if view == "reddy" and task != LANDER:
+        raise BlendbenchError(f"copilot observation 'reddy' is the discrete lunarlander's alone, not {task.name}'s: use paper")
+    return view
+
+
 def copilot_views(view: str, observations: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
-    """The copilots' observations, (N, view size), from the pilots' (N, 9) and the pilots' actions (N,)."""
+    """The copilots' observations, (N, view size), from the pilots' (N, obs size) and the pilots' actions (N,)."""
     if view == "paper":
         return observations[:, 1:8]
     out = np.zeros((len(observations), VIEW_SIZES["reddy"]), dtype=np.float32)

@@ -1,15 +1,19 @@
-"""Registers the lander with gymnasium and the shared-control env with PettingZoo."""
+"""Registers every task's lander with gymnasium and its shared-control env with PettingZoo (`tasks.py`)."""
 
 import gymnasium
 import pettingzoo
 
-LANDER_ID = "blendbench/LunarLander-v0"
-SHARED_ID = "blendbench/SharedLunarLander-v0"
+from blendbench.tasks import PAD, TASKS
+
+LANDER_ID = TASKS["lunarlander"].lander_id
+SHARED_ID = TASKS["lunarlander"].shared_id
 
 
 def register_envs() -> None:
-    """Make both ids known to `gymnasium.make` and `pettingzoo.make("parallel", ...)` (idempotent)."""
-    if LANDER_ID not in gymnasium.registry:
-        gymnasium.register(id=LANDER_ID, entry_point="blendbench.envs.lunar_lander:BlendLunarLander")
-    if SHARED_ID not in pettingzoo.parallel_registry:
-        pettingzoo.register("parallel", SHARED_ID, entry_point="blendbench.envs.shared_control:SharedLunarLander")
+    """Make every task's ids known to `gymnasium.make` and `pettingzoo.make("parallel", ...)` (idempotent)."""
+    for task in TASKS.values():
+        lander = "lunar_lander:BlendLunarLander" if task.goal == PAD else "lunar_reacher:BlendLunarReacher"
+        if task.lander_id not in gymnasium.registry:
+            gymnasium.register(id=task.lander_id, entry_point=f"blendbench.envs.{lander}", kwargs={"continuous": task.continuous})
+        if task.shared_id not in pettingzoo.parallel_registry:
+            pettingzoo.register("parallel", task.shared_id, entry_point="blendbench.envs.shared_control:SharedLunarLander", kwargs={"task": task.name})

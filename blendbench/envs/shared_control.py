@@ -1,16 +1,19 @@
-"""# Shared-control Lunar Lander (`blendbench/SharedLunarLander-v0`)
+"""# Shared-control Lunar Lander (`blendbench/SharedLunarLander-v0` and the other tasks')
 
 A PettingZoo `ParallelEnv` in which a pilot and a copilot fly one lander. Each
 step both propose an action; the arbitrator picks the executed one; the lander
-takes one step; both agents get the team reward.
+takes one step; both agents get the team reward. One class for every task
+(`task=`, `tasks.py`), registered under each task's id:
+`blendbench/SharedLunarLanderContinuous-v0`, `blendbench/SharedLunarReacher-v0`,
+`blendbench/SharedLunarReacherContinuous-v0`.
 
 | | |
 |---|---|
 | Creation | `pettingzoo.make("parallel", "blendbench/SharedLunarLander-v0", arbitrator="abeta", beta=0.5)` |
 | Agents | `pilot`, `copilot` |
-| Actions | `Discrete(6)` each (see `blendbench/LunarLander-v0`) |
-| Pilot observation | `Box(9)`: the full state, pad included |
-| Copilot observation | `Box(7)` (`copilot_obs="paper"`) or `Box(15)` (`copilot_obs="reddy"`) |
+| Actions | the task's, the same for both: `Discrete(6)` (see `blendbench/LunarLander-v0`) or `Box(2)` |
+| Pilot observation | the full state, goal included: `Box(9)` (lander) or `Box(10)` (reacher) |
+| Copilot observation | `Box(7)` (`copilot_obs="paper"`, every task) or `Box(15)` (`copilot_obs="reddy"`, the discrete lander) |
 | Rewards | the lander's reward, to both agents |
 | infos | `executed_action`, `source` (`pilot`, `copilot` or `blend`), `pilot_action`, `copilot_action`, the arbitrator's parameters (`beta`, `alpha`), `q_values` when given; at the end `outcome` and `on_pad` |
 
@@ -44,12 +47,13 @@ from pettingzoo import ParallelEnv
 
 from blendbench.arbitrators import Arbitrator, make_arbitrator
 from blendbench.envs.core import SharedControlCore
+from blendbench.envs.landers import LANDER_KEYS
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.envs.observations import copilot_view_space
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import Task
 
 PILOT, COPILOT = "pilot", "copilot"
-ENV_KEYS = ("flat", "throttle", "max_steps")  # the lander's settings in an env config (conf/env/*.yaml)
 
 
 class SharedLunarLander(ParallelEnv):
@@ -63,6 +67,8 @@ class SharedLunarLander(ParallelEnv):
         flat: bool = False,
         throttle: float = 0.75,
         max_steps: int = 1000,
+        task: str | Task = "lunarlander",
+        scoring: str = "blendbench",
         **arbitrator_params: Any,
     ):
         if isinstance(arbitrator, Arbitrator):
@@ -71,21 +77,24 @@ class SharedLunarLander(ParallelEnv):
         else:
             config = {"name": arbitrator} if isinstance(arbitrator, str) else dict(arbitrator)
             arbitrator = make_arbitrator({**config, **arbitrator_params})
-        self.core = SharedControlCore([arbitrator], copilot_obs, flat=flat, throttle=throttle, max_steps=max_steps, render_mode=render_mode)
+        self.core = SharedControlCore(
+            [arbitrator], copilot_obs, task=task, render_mode=render_mode, flat=flat, throttle=throttle, max_steps=max_steps, scoring=scoring
+        )
         self.render_mode = render_mode
         self.possible_agents = [PILOT, COPILOT]
         self.agents: list[str] = []
 
     @classmethod
     def from_config(cls, env_config: Mapping[str, Any], arbitrator, copilot_obs: str = "paper", render_mode: str | None = None):
-        """The env an env config (`conf/env/*.yaml`: name, flat, throttle, max_steps) describes, with `arbitrator`.
+        """The env an env config (`conf/env/*.yaml`: the task's name, flat, throttle, max_steps, scoring) describes, with `arbitrator`.
 
         `arbitrator` is an Arbitrator or its config (a name, or `{name | _target_, **params}`).
         """
         if not isinstance(arbitrator, Arbitrator):
             arbitrator = make_arbitrator(arbitrator)
-        settings = {k: env_config[k] for k in ENV_KEYS if k in env_config}
-        return cls(arbitrator, copilot_obs=copilot_obs, render_mode=render_mode, **settings)
+        settings = {k: env_config[k] for k in LANDER_KEYS if k in env_config}
+        task = env_config.get("name", "lunarlander")
+        return cls(arbitrator, copilot_obs=copilot_obs, render_mode=render_mode, task=task, **settings)
 
     @property
     def arbitrator(self) -> Arbitrator:
@@ -106,8 +115,13 @@ class SharedLunarLander(ParallelEnv):
         return copilot_view_space(self.copilot_obs, self.lander.observation_space)
 
     @functools.cache
-    def action_space(self, agent: str) -> spaces.Discrete:
-        return spaces.Discrete(self.lander.action_space.n)
+    def action_space(self, agent: str) -> spaces.Space:
+        space = self.lander.action_space
+        return spaces.Box(space.low, space.high, dtype=np.float32) if self.task.continuous else spaces.Discrete(space.n)
+
+    @property
+    def task(self) -> Task:
+        return self.core.task
 
     def copilot_observation(self, pilot_action: int | None = None) -> np.ndarray:
         """The copilot's view of the current state; Reddy's view shows `pilot_action` (default: the last one)."""
@@ -132,8 +146,8 @@ class SharedLunarLander(ParallelEnv):
         info = {
             "executed_action": out.executed[0],
             "source": out.sources[0],
-            "pilot_action": int(actions[PILOT]),
-            "copilot_action": int(actions[COPILOT]),
+            "pilot_action": _plain(actions[PILOT]),
+            "copilot_action": _plain(actions[COPILOT]),
             **self.arbitrator.params(),
             **out.infos[0],
         }
@@ -157,5 +171,10 @@ class SharedLunarLander(ParallelEnv):
         self.core.close()
 
     def state(self) -> np.ndarray:
-        """The full 9-value state (what the pilot sees); a copy."""
+        """The full state (what the pilot sees: the goal included); a copy."""
         return self.core.states[0].copy()
+
+
+def _plain(action):
+    """A 6-way action as an int, a continuous command as a list of two floats (as `executed_action` is)."""
+    return int(action) if np.ndim(action) == 0 else np.asarray(action, dtype=np.float64).tolist()
