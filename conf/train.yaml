@@ -4,6 +4,7 @@
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
 #   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
+#   blendbench-train agent=reacher_copilot       the goal-blind copilot of the discrete Lunar Reacher: blendbench/assets/reacher_copilot.*
 #   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained faster (conf/preset/fast.yaml, benchmarks/README.md)
 #   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
 #   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
@@ -14,7 +15,7 @@
 defaults:
   - copilot: paper    # the copilot's name and observation view (its `checkpoint` is not read by training)
   - _self_
-  - agent: paper_copilot   # what to train: paper_copilot, trained_pilot, reddy_laggy, reddy_noisy, reddy_noop, reddy_sensor
+  - agent: paper_copilot   # what to train: paper_copilot, trained_pilot, reddy_laggy, reddy_noisy, reddy_noop, reddy_sensor, reacher_copilot
   - preset: paper          # how fast it learns: paper (these values, which made the shipped copilots) or fast (conf/preset/)
 
 seed: 0                                  # fixes torch (init, replay sampling), numpy (ε-greedy, pilots) and the env resets
@@ -32,6 +33,7 @@ eval_seed: 1000000                       # [ours] keep=eval: evaluation episode 
 compile: false                           # torch.compile the update (about 2x faster updates, but 10-40 s to compile)
 
 # What it flies and with whom.
+task: lunarlander  # the task (blendbench/tasks.py): lunarlander or lunarreacher (the target in the sky); DDQN's are the discrete ones
 flat: true      # [paper] the training variant: flat ground, distance term -100|y| (false: the real env, random terrain and pad)
 pilot: null     # the pilot in the loop (Reddy's copilots: a conf/pilot config), else none
 alpha: null     # [reddy] Q-value blending tolerance during training (needs a pilot); > 0: no ε, the pilot's actions explore

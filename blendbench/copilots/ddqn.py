@@ -7,7 +7,11 @@ One loop, read top to bottom, CleanRL-style. It trains every DDQN agent of blend
 - Reddy et al.'s copilots (view `reddy`): a simulated pilot in the loop, the
   executed (arbitrated) action stored in replay, Q-value blending with α as the
   only exploration when α > 0, ε-greedy when α = 0;
-- the trained pilot (view `full`): sees the pad, flies the real env alone.
+- the trained pilot (view `full`): sees the pad, flies the real env alone;
+- the reacher's copilot (view `paper`, `task=lunarreacher`): flies the Lunar
+  Reacher alone, its targets hidden, and keeps its best greedy evaluation.
+
+Every agent trains on one task with discrete actions (`task`: the lander, by default, or the reacher).
 
 torchrl supplies the parts: its `Collector` runs the landers, stepped in lockstep
 in this process as one batched env (`training_env.py`), with a policy acting in
@@ -112,12 +116,12 @@ def train_copilot(
     """
     settings = settings or TrainSettings.defaults()
     check_pilot_in_the_loop(view, pilot, settings.alpha)
-    layers = layer_sizes(observation_size(view), settings.hidden)
+    layers = layer_sizes(observation_size(view, settings.task), settings.hidden)
     state = load_state(resume, layers) if resume is not None else None
     run_seed = settings.seed + (state["log"]["env_steps"] if state else 0)  # a resumed run draws new streams
     torch.set_num_threads(1)
     torch.manual_seed(run_seed)  # network init, replay sampling
-    network = make_network(observation_size(view), settings.hidden)
+    network = make_network(observation_size(view, settings.task), settings.hidden)
     actor = QValueActor(network, in_keys=["observation"], spec=Categorical(N_ACTIONS))
     loss = DQNLoss(actor, loss_function=settings.loss, delay_value=True, double_dqn=True)
     loss.make_value_estimator(gamma=settings.gamma)
@@ -128,7 +132,8 @@ def train_copilot(
     learning_starts = max(settings.learning_starts, settings.batch_size)
     # acting reads views of the weights (they follow every optimizer step); its rng draws the ε-greedy coins
     policy = LanePolicy(numpy_layers(network.state_dict()), settings.alpha, np.random.default_rng([run_seed, 1]))
-    collector = _make_collector(TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot, settings.alpha), policy, settings)
+    lanes = TrainingLanes(view, settings.num_envs, run_seed, settings.flat, pilot, settings.alpha, settings.task)
+    collector = _make_collector(lanes, policy, settings)
 
     log, best = restore(state, loss, optimizer) if state else (TrainingLog(), None)
     best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
@@ -296,8 +301,9 @@ def _write_files(
         "weights_mean100": _rounded(result.weights_mean100),
         "wall_s": round(result.wall_s, 1),
         "evaluation": None if evaluations is None else evaluations.metadata(),  # keep=eval: the greedy evaluations (greedy_eval.py)
+        "task": settings.task,  # what it flew (tasks.py); checkpoints written before tasks existed have none: lunarlander
         "observation": view,
-        "layers": layer_sizes(observation_size(view), settings.hidden),
+        "layers": layer_sizes(observation_size(view, settings.task), settings.hidden),
         "env": {"flat": settings.flat},
         "pilot": pilot,  # the pilot in the loop (Reddy's copilots), else null
         "alpha": settings.alpha,  # the Q-value blending tolerance during training, else null

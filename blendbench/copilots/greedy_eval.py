@@ -2,7 +2,7 @@
 
 Every `eval_interval` env steps (checked between batches) and once when training
 stops, the current weights fly `eval_episodes` greedy episodes (ε = 0; with a
-pilot in the loop, under the training's arbitration) in lanes of their own,
+pilot in the loop, under the training's arbitration) on the training's task, in lanes of their own,
 episode k reset with seed `eval_seed + k`: the same episodes every time, none of
 them a training episode (those continue each training lane's own RNG from
 `seed + i`). The kept weights are those of the best mean greedy return, the
@@ -21,13 +21,16 @@ import numpy as np
 from blendbench.copilots.lane_policy import LanePolicy
 from blendbench.copilots.training_env import TrainingLanes
 from blendbench.networks.network import Layers
+from blendbench.tasks import LANDER, Task
 
 MAX_STEPS = 1000  # an episode's time limit (SharedControlCore's max_steps)
 
 
-def greedy_returns(acting: Layers, view: str, flat: bool, pilot: Mapping | None, alpha: float | None, episodes: int, seed: int) -> np.ndarray:
-    """The returns of `episodes` greedy episodes of the weights `acting`, episode k reset with seed `seed + k`."""
-    lanes = TrainingLanes(view, episodes, seed, flat, pilot, alpha)
+def greedy_returns(
+    acting: Layers, view: str, flat: bool, pilot: Mapping | None, alpha: float | None, episodes: int, seed: int, task: str | Task = LANDER,
+) -> np.ndarray:
+    """The returns of `episodes` greedy episodes of the weights `acting` on `task`, episode k reset with seed `seed + k`."""
+    lanes = TrainingLanes(view, episodes, seed, flat, pilot, alpha, task)
     policy = LanePolicy(acting, alpha, np.random.default_rng(seed))
     policy.epsilon = 0.0  # greedy: the rng is never drawn from
     returns = np.full(episodes, math.nan)
@@ -59,7 +62,7 @@ class EvalKeeper:
     def evaluate(self, acting: Layers, state_dict, env_steps: int, episodes: int) -> float:
         """Score the current weights (`acting`, numpy views of `state_dict`); keep a copy if they are the best so far."""
         s = self.settings
-        score = float(np.mean(greedy_returns(acting, self.view, s.flat, self.pilot, s.alpha, s.eval_episodes, s.eval_seed)))
+        score = float(np.mean(greedy_returns(acting, self.view, s.flat, self.pilot, s.alpha, s.eval_episodes, s.eval_seed, s.task)))
         self.scores.append((env_steps, score))
         if score > self.best_score:
             self.best_score, self.best_env_steps = score, env_steps

@@ -13,17 +13,20 @@ from importlib.resources import files
 from omegaconf import OmegaConf
 
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import TASKS
 
 # the train.yaml keys that train_from_config reads itself
 NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 KEEP = ("best", "last", "eval")  # the weights kept: the best 100-episode mean's, the last, or the best greedy evaluation's
 REPLAYS = ("uniform", "prioritized")  # replay.py
+DISCRETE_TASKS = tuple(name for name, task in TASKS.items() if not task.continuous)  # DDQN picks one of the 6 actions
 
 # name -> (type, check, what is allowed)
 _RULES = {
     "seed": (int, lambda v: v >= 0, "an integer >= 0"),
     "flat": (bool, lambda v: True, "true or false"),
+    "task": (str, lambda v: v in DISCRETE_TASKS, f"a task with discrete actions, one of {', '.join(DISCRETE_TASKS)} (DDQN picks one of 6 actions)"),
     "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
     "max_episodes": (int, lambda v: v > 0, "a positive integer"),
     "target_mean": (float, lambda v: True, "a number, or null for no criterion"),
@@ -65,6 +68,7 @@ class TrainSettings:
 
     seed: int
     flat: bool
+    task: str  # what it flies (tasks.py): the lander or the reacher
     max_env_steps: int
     max_episodes: int
     target_mean: float | None

@@ -2,9 +2,12 @@
 
 | view | size | agent |
 |---|---|---|
-| `paper` | 7 | the paper's copilot (flies alone) |
-| `reddy` | 15 | Reddy et al.'s copilot: the pad's x masked, a one-hot of the pilot's action (a pilot in the loop) |
-| `full` | 9 | the trained pilot: everything, pad included |
+| `paper` | 7 | the paper's copilot, the reacher's copilot (fly alone) |
+| `reddy` | 15 | Reddy et al.'s copilot: the pad's x masked, a one-hot of the pilot's action (a pilot in the loop; the lander only) |
+| `full` | 9 (10 on the reacher) | the trained pilot: everything, the goal included |
+
+The lanes fly one task with discrete actions (`task`, `tasks.py`): the lander
+(`lunarlander`, the default) or the reacher (`lunarreacher`).
 
 `TrainingLanes` is a torchrl `EnvBase` of batch size `num_envs` over a
 `SharedControlCore`, so torchrl's `Collector` runs it (`ddqn.py`) and the
@@ -47,13 +50,14 @@ from blendbench.envs.core import SharedControlCore
 from blendbench.envs.observations import VIEW_SIZES, check_view, copilot_views
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import make_pilot
+from blendbench.tasks import LANDER, Task, get_task
 
-FULL = "full"  # the pilot's own view: all 9 values
+FULL = "full"  # the pilot's own view: all the task's values (9, or 10 on the reacher)
 
 
-def observation_size(view: str) -> int:
-    """How many values the agent of `view` observes."""
-    return 9 if view == FULL else VIEW_SIZES[check_view(view)]
+def observation_size(view: str, task: str | Task = LANDER) -> int:
+    """How many values the agent of `view` observes on `task`."""
+    return get_task(task).obs_size if view == FULL else VIEW_SIZES[check_view(view)]
 
 
 def check_pilot_in_the_loop(view: str, pilot: Mapping | None, alpha: float | None) -> None:
@@ -72,14 +76,18 @@ def training_arbitrator(alpha: float | None) -> dict:
 
 
 class TrainingLanes(EnvBase):
-    """`num_envs` lanes; the first reset seeds lander i with `seed + i`, later ones continue its own RNG."""
+    """`num_envs` lanes of `task`; the first reset seeds lander i with `seed + i`, later ones continue its own RNG."""
 
-    def __init__(self, view: str, num_envs: int, seed: int, flat: bool, pilot: Mapping | None = None, alpha: float | None = None):
+    def __init__(
+        self, view: str, num_envs: int, seed: int, flat: bool, pilot: Mapping | None = None, alpha: float | None = None,
+        task: str | Task = LANDER,
+    ):
         super().__init__(batch_size=torch.Size([num_envs]))
-        n, size = num_envs, observation_size(view)
+        n, size = num_envs, observation_size(view, task)
         self.view, self.seed = view, seed
         core_view = "paper" if view == FULL else view  # the core's own copilot view is not read here
-        self.core = SharedControlCore([make_arbitrator(training_arbitrator(alpha)) for _ in range(n)], core_view, flat=flat)
+        arbitrators = [make_arbitrator(training_arbitrator(alpha)) for _ in range(n)]
+        self.core = SharedControlCore(arbitrators, core_view, task=task, flat=flat)
         self.pilots = [make_pilot(pilot) for _ in range(n)] if pilot is not None else None
         self.rng = np.random.default_rng(seed)  # the pilots' episode seeds
         self.started = False
@@ -97,7 +105,7 @@ class TrainingLanes(EnvBase):
 
     @property
     def states(self) -> np.ndarray:
-        """(N, 9): the landers' full states."""
+        """(N, 9), or (N, 10) on the reacher: the landers' full states."""
         return self.core.states
 
     def _reset(self, tensordict: TensorDictBase | None, **kwargs) -> TensorDict:

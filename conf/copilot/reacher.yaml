@@ -1,0 +1,5 @@
+# The goal-blind copilot of the discrete Lunar Reacher: DDQN 32-64-32-16, trained alone on the reacher (random hidden targets).
+name: reacher
+observation: paper    # what it sees: the state without the lander's x and without the target (7 values)
+seed: 0               # the training seed of the shipped copilot (reacher_copilot.pt)
+checkpoint: null      # null: the shipped one; else a path
