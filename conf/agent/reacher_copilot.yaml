@@ -1,7 +1,7 @@
 # @package _global_
 # The goal-blind copilot of the discrete Lunar Reacher: the paper copilot's network and 7-value view (no lander x,
 # no target), flying the reacher alone (the real terrain, a random target each episode, hidden from it).
-#   blendbench-train agent=reacher_copilot      writes blendbench/assets/reacher_copilot.{pt,json,csv,state.pt}
+#   blendbench-train agent=reacher_copilot preset=fast   made the shipped blendbench/assets/reacher_copilot.{pt,json,csv,state.pt}
 #   blendbench copilot=reacher                  flies with it (conf/copilot/reacher.yaml)
 defaults:
   - override /copilot: reacher
