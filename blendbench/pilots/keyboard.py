@@ -4,7 +4,9 @@ UP fires the main engine, LEFT / RIGHT steer (the left / right orientation
 engine), and keys combine (UP + LEFT is action 4 = 3*1 + 1). No key held is
 action 0, "no input" (which HoAI hands to the copilot). With LEFT and RIGHT
 both held, the one pressed last counts. Esc or closing the window stops the
-session.
+session. On a continuous task the keys give a command `[main, lateral]`: UP is
+main +1 (full power), else 0 (off); LEFT is lateral -1, RIGHT +1; no key held is
+(0, 0), "no input" (inside `hoai`'s dead band).
 
 The window shows an env, so the pilot needs it: `attach(env)`, with an env made
 with `render_mode="rgb_array"` (`blendbench-study run` does this). Each `act()`
@@ -22,8 +24,10 @@ countdown to the next) is `keyboard_hud.py`; whether it keeps real time,
 
 from __future__ import annotations
 
+import numpy as np
+
 from blendbench.errors import BlendbenchError
-from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.pilots.base import EVERY_TASK, Pilot, register_pilot
 from blendbench.pilots.keyboard_hud import KeyboardHud, condition_label
 from blendbench.pilots.real_time import WARN_BELOW, RealTimeMeter
 
@@ -32,11 +36,24 @@ class WindowClosed(BlendbenchError):
     """The participant closed the window or pressed Esc."""
 
 
+def keys_action(held: list[int], continuous: bool = False):
+    """The action of the pygame keys `held` (in the order pressed): 3*main + steer, or a `[main, lateral]` command."""
+    import pygame
+
+    steer_keys = [k for k in held if k in (pygame.K_LEFT, pygame.K_RIGHT)]
+    steer = 0 if not steer_keys else 1 if steer_keys[-1] == pygame.K_LEFT else 2
+    main = int(pygame.K_UP in held)
+    if continuous:
+        return np.array([float(main), (0.0, -1.0, 1.0)[steer]])
+    return 3 * main + steer
+
+
 @register_pilot("keyboard")
 class KeyboardPilot(Pilot):
     """A person at the keyboard; `scale` enlarges gymnasium's 600x400 picture."""
 
     needs_window = True
+    tasks = EVERY_TASK
 
     def __init__(self, fps: float = 50.0, scale: float = 1.0, outcome_s: float = 2.0, countdown_s: float = 3.0):
         super().__init__()
@@ -107,13 +124,9 @@ class KeyboardPilot(Pilot):
         self._read_events()
         return self.action()
 
-    def action(self) -> int:
-        """3*main + steer for the keys held now."""
-        import pygame
-
-        steer_keys = [k for k in self.held if k in (pygame.K_LEFT, pygame.K_RIGHT)]
-        steer = 0 if not steer_keys else 1 if steer_keys[-1] == pygame.K_LEFT else 2
-        return 3 * (pygame.K_UP in self.held) + steer
+    def action(self):
+        """The task's action for the keys held now (`keys_action`)."""
+        return keys_action(self.held, self.task.continuous)
 
     def _read_events(self) -> None:
         import pygame

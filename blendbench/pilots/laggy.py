@@ -1,25 +1,26 @@
 """The `laggy` pilot of Reddy et al.: an optimal pilot that often repeats its last action."""
 
-import numpy as np
-
 from blendbench.arbitrators.base import check_unit_interval
-from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, register_pilot
 
 
 @register_pilot("laggy")
 class LaggyPilot(Pilot):
-    """With probability `lag_prob` repeat the previous action, else ask the base pilot.
+    """With probability `lag_prob` repeat the previous action (or command), else ask the base pilot.
 
     Default 0.8, Reddy's public notebook (`LaggyPilotPolicy(lag_prob=0.8)`); later
-    work (Du et al.'s AvE, Yoneda et al.'s diffusion copilot) uses 0.85. The first
-    step of an episode always asks the base pilot.
+    work (Du et al.'s AvE, Yoneda et al.'s diffusion copilot) uses 0.85, the
+    continuous lander's and the reacher's `pilot=laggy` default (`conf/env/<task>.yaml`).
+    The first step of an episode always asks the base pilot.
     """
+
+    tasks = EVERY_TASK
 
     def __init__(self, base: Pilot, lag_prob: float = 0.8):
         super().__init__()
         self.base = base
         self.lag_prob = check_unit_interval("lag_prob", lag_prob)
-        self._last: int | None = None
+        self._last = None
 
     def reset(self, seed=None):
         super().reset(seed)
@@ -34,4 +35,4 @@ class LaggyPilot(Pilot):
             bases = [pilots[i].base for i in asked]
             for i, action in zip(asked, type(bases[0]).act_batch(bases, observations[asked]).tolist()):
                 pilots[i]._last = action
-        return np.array([p._last for p in pilots], dtype=np.int64)
+        return as_actions(pilots, [p._last for p in pilots])

@@ -1,12 +1,13 @@
 """The `noop` pilot of Reddy et al.: never gives any input."""
 
-from blendbench.actions import NO_INPUT
-from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.pilots.base import EVERY_TASK, Pilot, no_input, register_pilot
 
 
 @register_pilot("noop")
 class NoopPilot(Pilot):
-    """Always action 0 (no input). With it, `hoai` is the copilot alone."""
+    """Always no input: action 0, or the command (0, 0). With it, `hoai` is the copilot alone."""
+
+    tasks = EVERY_TASK
 
     def act(self, observation):
-        return NO_INPUT
+        return no_input(self.task)

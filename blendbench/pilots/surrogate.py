@@ -1,11 +1,8 @@
 """IDA's `surrogate` pilot (McMahan et al. 2024): the optimal pilot corrupted through a two-state Markov switch."""
 
-import numpy as np
-
-from blendbench.actions import N_ACTIONS
 from blendbench.arbitrators.base import check_unit_interval
 from blendbench.errors import BlendbenchError
-from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, random_action, register_pilot
 
 CORRUPTIONS = ("noise", "lag")
 
@@ -17,10 +14,13 @@ class SurrogatePilot(Pilot):
     Every step the switch moves first: off -> on with `corruption_prob`, on -> off
     with `restore_prob` (each episode starts off); at 0.1 / 0.1 (IDA's) about half
     the steps are corrupted at stationarity, in runs of 10 steps on average. While
-    on, `noise` proposes a uniform random action of the 6 and `lag` repeats the
-    pilot's previous proposal (the base pilot's on an episode's first step). The
-    base pilot is asked every step, so its own stream does not depend on the switch.
+    on, `noise` proposes a uniform random action of the task's space (one of the 6,
+    or a command uniform in [-1, 1]^2) and `lag` repeats the pilot's previous
+    proposal (the base pilot's on an episode's first step). The base pilot is
+    asked every step, so its own stream does not depend on the switch.
     """
+
+    tasks = EVERY_TASK
 
     def __init__(self, base: Pilot, corruption: str = "noise", corruption_prob: float = 0.1, restore_prob: float = 0.1):
         super().__init__()
@@ -39,15 +39,15 @@ class SurrogatePilot(Pilot):
     @classmethod
     def act_batch(cls, pilots, observations):
         actions = type(pilots[0].base).act_batch([p.base for p in pilots], observations)
-        return np.array([p._proposal(int(a)) for p, a in zip(pilots, actions.tolist())], dtype=np.int64)
+        return as_actions(pilots, [p._proposal(a) for p, a in zip(pilots, actions.tolist())])
 
-    def _proposal(self, base_action: int) -> int:
-        """Move the switch, then the action: one coin a step, and one draw of 6 while `noise` is on."""
+    def _proposal(self, base_action):
+        """Move the switch, then the action: one coin a step, and one random action while `noise` is on."""
         flip = self.restore_prob if self.corrupted else self.corruption_prob
         self.corrupted = self.corrupted != (self.rng.random() < flip)
         action = base_action
         if self.corrupted and self.corruption == "noise":
-            action = int(self.rng.integers(N_ACTIONS))
+            action = random_action(self.rng, self.task)
         elif self.corrupted and self._last is not None:
             action = self._last
         self._last = action
