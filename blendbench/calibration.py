@@ -53,7 +53,7 @@ def fly_alone(pilot_config: Mapping, seeds: Sequence[int], lanes: int = 25, thro
     """The pilot's mean crash, success and on-pad rates and reward over the episodes of `seeds` (seeded as the CLI seeds them)."""
     lanes = min(lanes, len(seeds))
     core = SharedControlCore([make_arbitrator("bl") for _ in range(lanes)], throttle=throttle)
-    pilots = [make_pilot(dict(pilot_config)) for _ in range(lanes)]
+    pilots = [make_pilot(dict(pilot_config), core.task) for _ in range(lanes)]
     pending, active, totals, ended = list(seeds)[::-1], list(range(lanes)), [0.0] * lanes, []
 
     def start(lane: int) -> None:

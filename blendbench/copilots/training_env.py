@@ -80,7 +80,7 @@ class TrainingLanes(EnvBase):
         self.view, self.seed = view, seed
         core_view = "paper" if view == FULL else view  # the core's own copilot view is not read here
         self.core = SharedControlCore([make_arbitrator(training_arbitrator(alpha)) for _ in range(n)], core_view, flat=flat)
-        self.pilots = [make_pilot(pilot) for _ in range(n)] if pilot is not None else None
+        self.pilots = [make_pilot(pilot, self.core.task) for _ in range(n)] if pilot is not None else None
         self.rng = np.random.default_rng(seed)  # the pilots' episode seeds
         self.started = False
         self.pilot_actions = np.full(n, NO_INPUT, dtype=np.int64)

@@ -106,7 +106,7 @@ def evaluate_condition(
     check_episode_counts(episodes, last_n)
     if not isinstance(lanes, int) or lanes < 1:
         raise BlendbenchError(f"lanes={lanes!r} is not allowed: it must be a whole number >= 1")
-    pilot = make_pilot(pilot_config)
+    pilot = make_pilot(pilot_config, env_config.get("name", "lunarlander"))
 
     def make_env() -> SharedLunarLander:
         return SharedLunarLander.from_config(env_config, arbitrator_config, copilot.view, "rgb_array" if pilot.needs_window else None)
@@ -115,7 +115,7 @@ def evaluate_condition(
     env = make_env()
     start = time.perf_counter()
     if lanes > 1 and not pilot.needs_window:
-        log = run_episodes_batched(make_env, lambda: make_pilot(pilot_config), copilot, seeds, lanes, on_episode)
+        log = run_episodes_batched(make_env, lambda: make_pilot(pilot_config, pilot.task), copilot, seeds, lanes, on_episode)
     else:
         log = _one_at_a_time(env, pilot, copilot, seeds, on_episode)
     arbitrator = env.arbitrator

@@ -24,6 +24,7 @@ from importlib.resources import files
 from typing import Any
 
 from omegaconf import OmegaConf
+from omegaconf.errors import OmegaConfBaseException
 
 RUN_DEFAULTS = {"episodes": 100, "last_n": None, "bootstrap": 10_000}  # conf/config.yaml's
 NOT_SETTINGS = ("name", "id")  # a config's name is its own key; the env's gymnasium id follows from its name
@@ -57,13 +58,32 @@ def canonical(value: Any) -> str:
 
 
 @functools.cache
-def _config_defaults(group: str, name: str) -> dict[str, Any]:
-    """The settings of `conf/<group>/<name>.yaml` (interpolations left out: they have no fixed default); {} if none."""
+def _config_file(group: str, name: str) -> dict[str, Any] | None:
+    """`conf/<group>/<name>.yaml` as written (interpolations unresolved); None if there is none."""
     path = files("blendbench.conf").joinpath(f"{group}/{name}.yaml")
-    if not path.is_file():
+    return OmegaConf.to_container(OmegaConf.load(str(path)), resolve=False) if path.is_file() else None
+
+
+def _config_defaults(group: str, name: str, env: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """The settings of `conf/<group>/<name>.yaml`; {} if none.
+
+    An interpolation is resolved as the run resolves it, against the run's `env`
+    config over its file's (a pilot's `${oc.select:env.pilot_settings.lag_prob,0.8}`
+    is 0.85 on a task that publishes 0.85); one that does not resolve here has no fixed default and is left out.
+    """
+    written = _config_file(group, name)
+    if written is None:
         return {}
-    config = OmegaConf.load(str(path))
-    return {k: OmegaConf.to_container(config, resolve=False)[k] for k in config if not OmegaConf.is_interpolation(config, k)}
+    env = {**(_config_file("env", str(env.get("name", "lunarlander"))) or {}), **env} if env is not None else {}
+    root = OmegaConf.create({"env": env, group: written})
+    defaults = {}
+    for key in written:
+        try:
+            value = OmegaConf.select(root, f"{group}.{key}", throw_on_resolution_failure=True)
+        except OmegaConfBaseException:  # an interpolation of a setting outside the env
+            continue
+        defaults[key] = OmegaConf.to_container(value, resolve=True) if OmegaConf.is_config(value) else value
+    return defaults
 
 
 def _differing(prefix: str, settings: Mapping[str, Any], defaults: Mapping[str, Any]) -> dict[str, str]:
@@ -94,7 +114,7 @@ def condition_identity(
     arbitrator_name = arbitrator.get("name", arbitrator.get("_target_", "arbitrator"))  # a Hydra `_target_` one may have no name
     terms = {"env": env_name, "pilot": canonical(pilot["name"]), "copilot": copilot_name, "arbitrator": arbitrator_name}
     terms |= _differing("env", env, _config_defaults("env", env_name))
-    terms |= _differing("pilot", pilot, _config_defaults("pilot", str(pilot["name"])))
+    terms |= _differing("pilot", pilot, _config_defaults("pilot", str(pilot["name"]), env))
     terms |= {f"arbitrator.{k}": canonical(v) for k, v in arbitrator.items() if k != "name"}
     if copilot_seed:
         terms["copilot.seed"] = str(copilot_seed)

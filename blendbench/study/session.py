@@ -72,7 +72,7 @@ class Session:
         if not todo:
             print(f"{self.cfg.participant} has done every trial: nothing to do")
             return
-        pilot = make_pilot(self.pilot_config)
+        pilot = make_pilot(self.pilot_config, self.env_config.get("name", "lunarlander"))
         physio = self._physio(todo)
         try:
             for trial in todo:
@@ -101,7 +101,7 @@ class Session:
                 take_break(self.cfg.break_s)
             if trial.human and self.cfg.confirm_start:
                 self._ask_or_stop(trial, f"{label} ({trial.episodes} episodes): press Enter to start ", self.ask or terminal)
-            self._fly(trial, pilot if trial.human else make_pilot("noop"), physio if trial.human else None)
+            self._fly(trial, pilot if trial.human else make_pilot("noop", pilot.task), physio if trial.human else None)
             self.flown_this_session = True
         if trial.tlx and not self.state.done(trial):
             print(f"NASA-TLX for {label}:")
