@@ -1,4 +1,7 @@
-"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; IDA's surrogate; a novice; a trained one) and real ones."""
+"""Pilots: simulated people (Reddy et al.'s optimal, noisy, laggy, noop, sensor; IDA's surrogate; a novice; a trained one) and real ones.
+
+Each flies a task (`make_pilot(config, task)`); a class lists the tasks it flies in `tasks`.
+"""
 
 from blendbench.pilots.base import Pilot, pilot_registry, register_pilot
 from blendbench.pilots.factory import make_pilot

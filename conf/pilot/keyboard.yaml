@@ -1,4 +1,5 @@
 # A person at the keyboard (blendbench-study run): UP main engine, LEFT/RIGHT steer, no key = no input (action 0).
+# On a continuous task: UP main +1 (else 0), LEFT lateral -1, RIGHT +1; no key = (0, 0).
 # A pygame window shows the lander in real time; Esc or closing the window stops the session.
 name: keyboard
 fps: 50        # frames (= env steps) per second: the env's 50 FPS is real time
