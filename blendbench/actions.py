@@ -66,3 +66,13 @@ def check_space(space: str) -> str:
     if space not in ACTION_SPACES:
         raise BlendbenchError(f"unknown action space {space!r}: allowed are {', '.join(ACTION_SPACES)}")
     return space
+
+
+def engine_pattern(actions: np.ndarray) -> np.ndarray:
+    """The 6-way action whose engines each action fires: itself for 6-way actions, for (N, 2) commands
+    3*(main > 0) + (1 left if lateral < -0.5, 2 right if lateral > 0.5, else 0). Metrics compare and count changes on it."""
+    actions = np.asarray(actions)
+    if actions.ndim == 1:
+        return actions
+    steer = np.where(actions[:, 1] < -0.5, 1, np.where(actions[:, 1] > 0.5, 2, 0))
+    return 3 * (actions[:, 0] > 0.0) + steer

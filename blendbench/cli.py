@@ -64,7 +64,7 @@ def _evaluate(cfg: DictConfig) -> None:
 
     from blendbench.arbitrators import make_arbitrator
     from blendbench.console import print_whole
-    from blendbench.copilots.copilot import Copilot
+    from blendbench.copilots.loading import load_copilot
     from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
     from blendbench.evaluation.episode_store import store_path, write_run
     from blendbench.evaluation.leaderboard import upsert
@@ -78,7 +78,7 @@ def _evaluate(cfg: DictConfig) -> None:
     check_episode_counts(cfg.episodes, cfg.last_n)
     for condition in conditions:
         make_arbitrator(condition)  # every condition's parameters are checked before any episode runs
-    copilot = Copilot.from_config(cfg.copilot)
+    copilot = load_copilot(cfg.copilot, cfg.env.name)
     board = _in_launch_dir(cfg.leaderboard.path) if cfg.leaderboard.write else None
     store = store_path(board) if board and cfg.leaderboard.episodes else None
     check_run_outputs(board, store, _recording_path(cfg), Path(hydra.core.hydra_config.HydraConfig.get().runtime.output_dir))

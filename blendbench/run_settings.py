@@ -51,10 +51,14 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
     from omegaconf import OmegaConf
 
     from blendbench.arbitrators import make_arbitrator  # numpy and the env's constants: no torch
+    from blendbench.arbitrators.base import check_supports
+    from blendbench.tasks import get_task
 
+    task = get_task(cfg["env"]["name"])
     for condition in conditions_of(cfg):
         _check_condition_numbers(condition)
-        make_arbitrator(OmegaConf.to_container(condition, resolve=True))  # its parameters, before any episode
+        arbitrator = make_arbitrator(OmegaConf.to_container(condition, resolve=True))  # its parameters, before any episode
+        check_supports(type(arbitrator), task)
 
 
 def check_train(cfg: Mapping[str, Any]) -> None:

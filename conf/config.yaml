@@ -6,25 +6,26 @@
 #   blendbench +arbitrator=abeta logger=rerun          record every episode (blendbench-view PATH opens it)
 #   blendbench -m +arbitrator=abeta beta=0.1,0.5,0.9 pilot=noisy,laggy seed=0,1,2   a sweep
 #   blendbench -m ... hydra/launcher=joblib            the sweep's jobs in parallel (the sweep extra)
+#   blendbench env=lunarlander_continuous +arbitrator=blend beta=0.5 pilot=laggy   another task (docs/tasks.md)
 defaults:
-  - env: lunarlander
+  - env: lunarlander      # the task: lunarlander, lunarlander_continuous, lunarreacher, lunarreacher_continuous
   - pilot: laggy
-  - copilot: paper
-  - comparison: default   # the conditions run when no +arbitrator= is given
+  - copilot: ${env}       # the task's own copilot (conf/copilot/<task>.yaml); or copilot=paper, reddy_laggy, ...
+  - comparison: ${env}    # the conditions run when no +arbitrator= is given: the task's (conf/comparison/<task>.yaml)
   - logger: none     # logger=rerun records every episode for the Rerun viewer (docs/viewer.md)
   - _self_
 
 seed: 0            # fixes every number: episode seeds, pilot noise, arbitrator coins, bootstrap
 episodes: 100      # episodes per condition
 last_n: null       # average only the last N episodes (the paper's protocol: episodes=100 last_n=30)
-beta: 0.5          # Aβ: probability that the copilot's action is executed (used by +arbitrator=abeta)
+beta: 0.5          # Aβ: probability that the copilot's action is executed (+arbitrator=abeta); blend's weight on it (+arbitrator=blend)
 alpha: 0.5         # qblend: Reddy's tolerance α (used by +arbitrator=qblend and the default comparison)
 bootstrap: 10000   # resamples for the 95% bootstrap intervals
 progress: true     # show a progress bar
 lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, which flies them one at a time)
 
 leaderboard:
-  path: leaderboards/lunarlander.csv   # relative to where the command runs
+  path: leaderboards/${env.name}.csv   # one board a task; relative to where the command runs
   write: true
   episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)
 

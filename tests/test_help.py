@@ -5,7 +5,7 @@ import pytest
 from cli_helpers import run_plain
 
 COMMANDS = {
-    ("blendbench", "--help"): ["Evaluate shared control", "blendbench +arbitrator=abeta beta=0.5 pilot=laggy", "+arbitrator  abeta, adaptive, ai, bl, hoai, ida, qblend",
+    ("blendbench", "--help"): ["Evaluate shared control", "blendbench +arbitrator=abeta beta=0.5 pilot=laggy", "+arbitrator  abeta, adaptive, ai, bl, blend, hoai, ida, qblend",
                                "pilot        cloned, keyboard, laggy", "comparison   default, paper, published", "seed=0", "lanes=16",
                                "hydra/launcher=joblib", "/state/blendbench/runs/"],
     ("blendbench-train", "-h"): ["Train a DDQN agent", "blendbench-train agent=reddy_laggy", "agent        paper_copilot",

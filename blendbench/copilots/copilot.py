@@ -33,6 +33,8 @@ def shipped_checkpoint(name: str, seed: int = 0) -> Path:
 class Copilot:
     """A DDQN copilot: `view` names what it observes, `metadata` how it was trained."""
 
+    continuous = False  # it proposes the 6 discrete actions
+
     def __init__(self, state_dict: StateDict, view: str, metadata: dict, name: str):
         self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
         self.view = view
@@ -86,6 +88,11 @@ class Copilot:
         if obs.ndim != 2 or obs.shape[1] != self.in_features:
             raise BlendbenchError(f"copilot '{self.name}' got observations of shape {obs.shape}: expected (N, {self.in_features})")
         return self._forward(obs)
+
+    def propose_batch(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The greedy actions (N,) and the Q-values (N, 6) of N observations: what evaluation asks each step."""
+        q = self.q_values_batch(obs)
+        return q.argmax(axis=1), q
 
     def act(self, obs: np.ndarray) -> int:
         """The greedy action: the argmax of the Q-values."""

@@ -1,8 +1,8 @@
 """Many episodes in lockstep: one shared-control core, one batched copilot forward pass per step for all lanes.
 
 A lane is one env's lander and arbitrator, with its own pilot. Every step the
-lanes' pilots are asked together (`Pilot.act_batch`), the copilot's Q-values
-come from one `q_values_batch` call, and the core arbitrates and steps every
+lanes' pilots are asked together (`Pilot.act_batch`), the copilot's proposals
+(and a DDQN copilot's Q-values) come from one `propose_batch` call, and the core arbitrates and steps every
 lane (`SharedControlCore.step`). When a lane's episode ends it starts the next seed.
 
 Each episode is reset exactly as `run_episode` resets it and its pilot and
@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 
 from blendbench.envs.core import SharedControlCore
 from blendbench.envs.shared_control import SharedLunarLander
-from blendbench.evaluation.episode import Episode, EpisodeRecorder
+from blendbench.evaluation.episode import NO_Q, Episode, EpisodeRecorder, proposals
 from blendbench.pilots import Pilot
 from blendbench.seeding import PILOT_STREAM, child_seed
 
@@ -58,9 +58,10 @@ def run_episodes_batched(
         stepped = None if everyone else active
         states = core.states if everyone else core.states[active]
         a_h = rule.act_batch(pilots if everyone else [pilots[i] for i in active], states)
-        q = copilot.q_values_batch(core.copilot_observations(a_h, stepped))
-        a_r = q.argmax(axis=1)
+        a_r, q = proposals(copilot, core.copilot_observations(a_h, stepped))
         out = core.step(a_h, a_r, q, stepped)
+        if q is None:
+            q = [NO_Q] * len(active)
         ended = []
         # numpy rows, not lists: kept until the episode ends, lists would be containers for Python's GC to walk
         rows = zip(active, a_h.tolist(), a_r.tolist(), out.executed, out.sources, out.rewards, q, out.observations, out.terminated, out.truncated, out.infos)

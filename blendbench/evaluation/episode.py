@@ -1,4 +1,4 @@
-"""Flying one episode: the pilot proposes, the copilot proposes, the arbitrator decides."""
+"""Flying one episode: the pilot proposes, the copilot proposes, the arbitrator decides (any task, `tasks.py`)."""
 
 from __future__ import annotations
 
@@ -13,14 +13,28 @@ from blendbench.pilots import Pilot
 from blendbench.seeding import PILOT_STREAM, child_seed
 
 FPS = SharedLunarLander.metadata["render_fps"]
+NO_Q = np.zeros(0, dtype=np.float32)  # a step's Q-values from a copilot that has none
 
 
 class QCopilot(Protocol):
-    """What evaluation needs of a copilot: its Q-values for one observation of its view."""
+    """What evaluation needs of a copilot: its proposals for a batch of observations of its view.
+
+    `propose_batch(obs)` gives `(actions, q_values)`: a DDQN copilot's greedy
+    actions (N,) and Q-values (N, 6); a continuous copilot's commands (N, 2) and
+    None. A copilot with only `q_values_batch` (N, 6) proposes their argmax.
+    """
 
     view: str
 
-    def q_values(self, observation: np.ndarray) -> np.ndarray: ...
+    def propose_batch(self, observations: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]: ...
+
+
+def proposals(copilot, observations: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+    """The copilot's actions and Q-values (None without) for a batch of its observations (`QCopilot`)."""
+    if hasattr(copilot, "propose_batch"):
+        return copilot.propose_batch(observations)
+    q = copilot.q_values_batch(observations)
+    return q.argmax(axis=1), q
 
 
 @dataclass
@@ -28,18 +42,19 @@ class Episode:
     """Everything that happened in one episode, one entry per step (states: one more, from reset)."""
 
     seed: int
-    states: np.ndarray  # (T + 1, 9) the pilot's observations
-    pilot_actions: np.ndarray  # (T,)
-    copilot_actions: np.ndarray  # (T,)
-    executed_actions: np.ndarray  # (T,)
+    states: np.ndarray  # (T + 1, obs size) the pilot's observations (the goal in the last columns)
+    pilot_actions: np.ndarray  # (T,) int8 6-way actions, or (T, 2) float32 commands on a continuous task
+    copilot_actions: np.ndarray  # as pilot_actions
+    executed_actions: np.ndarray  # as pilot_actions
     sources: np.ndarray  # (T,) index into arbitrators.SOURCES
     rewards: np.ndarray  # (T,)
-    q_values: np.ndarray  # (T, 6)
+    q_values: np.ndarray  # (T, 6); (T, 0) for a copilot without Q-values (continuous)
     outcome: str  # crash, success or timeout
     on_pad: bool
     terrain: np.ndarray  # (11, 2) the ground polyline, normalised coordinates
-    pad_bounds: tuple[float, float]
+    pad_bounds: tuple[float, float]  # (nan, nan) on the reacher
     params: dict[str, float] = field(default_factory=dict)  # the arbitrator's beta / alpha
+    task: str = "lunarlander"  # tasks.py
 
     @property
     def steps(self) -> int:
@@ -71,20 +86,22 @@ class EpisodeRecorder:
 
     def finish(self, env: SharedLunarLander, final_info: dict) -> Episode:
         a_h, a_r, a_x, src, rew = zip(*self.steps)  # an episode has at least one step
+        kind = np.float32 if env.task.continuous else np.int8
         return Episode(
             seed=self.seed,
             states=np.array(self.states, dtype=np.float32),
-            pilot_actions=np.array(a_h, dtype=np.int8),
-            copilot_actions=np.array(a_r, dtype=np.int8),
-            executed_actions=np.array(a_x, dtype=np.int8),
+            pilot_actions=np.array(a_h, dtype=kind),
+            copilot_actions=np.array(a_r, dtype=kind),
+            executed_actions=np.array(a_x, dtype=kind),
             sources=np.array(src, dtype=np.int8),
             rewards=np.array(rew, dtype=np.float64),
-            q_values=np.array(self.qs, dtype=np.float32),
+            q_values=np.array(self.qs, dtype=np.float32).reshape(len(self.qs), -1),
             outcome=final_info["outcome"],
             on_pad=bool(final_info["on_pad"]),
             terrain=env.lander.terrain(),
             pad_bounds=env.lander.pad_bounds(),
             params=env.arbitrator.params(),
+            task=env.task.name,
         )
 
 
@@ -101,10 +118,10 @@ def run_episode(env: SharedLunarLander, pilot: Pilot, copilot: QCopilot, seed: i
     state = recorder.states[0]
     while True:
         pilot_action = pilot.act(state)
-        q = copilot.q_values(env.copilot_observation(pilot_action))
-        copilot_action = int(np.argmax(q))
-        obs, rewards, terms, truncs, infos = env.step({PILOT: pilot_action, COPILOT: copilot_action}, q_values=q)
+        actions, q = proposals(copilot, env.copilot_observation(pilot_action)[None])
+        copilot_action, q = actions[0], NO_Q if q is None else q[0]
+        obs, rewards, terms, truncs, infos = env.step({PILOT: pilot_action, COPILOT: copilot_action}, q_values=None if q is NO_Q else q)
         info, state = infos[PILOT], obs[PILOT]
-        recorder.record(pilot_action, copilot_action, info["executed_action"], info["source"], rewards[PILOT], q, state)
+        recorder.record(info["pilot_action"], info["copilot_action"], info["executed_action"], info["source"], rewards[PILOT], q, state)
         if terms[PILOT] or truncs[PILOT]:
             return recorder.finish(env, info)

@@ -4,12 +4,12 @@
 |---|---|
 | `reward` | the episode's return |
 | `time_per_episode_s` | steps / 50 (the env's FPS) |
-| `crash_rate`, `success_rate`, `pad_rate` | 1 if the episode crashed / came to rest / came to rest between the flags |
+| `crash_rate`, `success_rate`, `pad_rate` | 1 if the episode crashed / succeeded (the lander: came to rest; the reacher: reached the target) / came to rest between the flags (0 on the reacher) |
 | `timeout_rate` | 1 if the episode reached `max_steps` without crashing or coming to rest |
 | `hover_rate` | 1 if it timed out with the lander between the flags (over the pad, not resting) |
-| `delta_actions_per_min` | changes of the executed action, per minute of flight |
+| `delta_actions_per_min` | changes of the executed action, per minute of flight (continuous: of the engines it fires) |
 | `copilot_share` | fraction of steps whose executed action is the copilot's proposal as chosen by the arbitrator (for Aβ the coin's choice, whether or not the two agreed) |
-| `agreement` | fraction of steps on which pilot and copilot proposed the same action |
+| `agreement` | fraction of steps on which pilot and copilot proposed the same action (continuous: commands that fire the same engines, `actions.engine_pattern`) |
 
 A condition's value of each metric is the mean over its episodes, with the
 standard deviation across episodes and a 95% interval of the mean: Wilson's
@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from blendbench.actions import engine_pattern
 from blendbench.arbitrators import COPILOT, SOURCES
 from blendbench.evaluation.episode import Episode
 from blendbench.evaluation.intervals import bootstrap_mean, wilson
@@ -52,7 +53,7 @@ def hovering_over_pad(ep: Episode) -> bool:
 
 
 def episode_metrics(ep: Episode) -> dict[str, float]:
-    changes = int(np.count_nonzero(np.diff(ep.executed_actions)))
+    changes = int(np.count_nonzero(np.diff(engine_pattern(ep.executed_actions))))
     return {
         "reward": ep.total_reward,
         "time_per_episode_s": ep.duration_s,
@@ -63,7 +64,7 @@ def episode_metrics(ep: Episode) -> dict[str, float]:
         "hover_rate": float(hovering_over_pad(ep)),
         "delta_actions_per_min": changes / (ep.duration_s / 60.0),
         "copilot_share": float(np.mean(ep.sources == _COPILOT)),
-        "agreement": float(np.mean(ep.pilot_actions == ep.copilot_actions)),
+        "agreement": float(np.mean(engine_pattern(ep.pilot_actions) == engine_pattern(ep.copilot_actions))),
     }
 
 

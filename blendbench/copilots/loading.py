@@ -1,0 +1,41 @@
+"""The copilot a run flies with: the task's kind of copilot, from its config (`conf/copilot/*.yaml`)."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from pathlib import Path
+
+from blendbench.copilots.copilot import Copilot, shipped_checkpoint
+from blendbench.errors import BlendbenchError
+from blendbench.tasks import Task, get_task
+
+CONTINUOUS_ALGORITHMS = ("sac",)  # a checkpoint's metadata `algorithm` that proposes continuous commands
+
+
+def load_copilot(cfg: Mapping, task: str | Task):
+    """A DDQN `Copilot` for a discrete task, a `ContinuousCopilot` for a continuous one; a mismatch is one line."""
+    task = get_task(task)
+    continuous = _is_continuous(cfg)
+    if continuous != task.continuous:
+        kind, needed = ("continuous", "discrete") if continuous else ("discrete", "continuous")
+        raise BlendbenchError(
+            f"copilot '{cfg['name']}' proposes {kind} actions, and env {task.name} has {needed} ones: "
+            f"leave copilot= out (the task's own, conf/copilot/{task.name}.yaml) or pick a {needed} copilot"
+        )
+    if continuous:
+        from blendbench.copilots.actor import ContinuousCopilot
+
+        return ContinuousCopilot.from_config(cfg)
+    return Copilot.from_config(cfg)
+
+
+def _is_continuous(cfg: Mapping) -> bool:
+    """Whether the copilot's checkpoint metadata names a continuous algorithm (no readable metadata: a DDQN one;
+    the loader then says what is wrong with the file)."""
+    path = Path(cfg.get("checkpoint") or shipped_checkpoint(cfg["name"], cfg.get("seed", 0) or 0)).with_suffix(".json")
+    try:
+        metadata = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return False
+    return isinstance(metadata, dict) and metadata.get("algorithm") in CONTINUOUS_ALGORITHMS

@@ -1,0 +1,4 @@
+# env=lunarreacher_continuous's comparison: the continuous one (conf/comparison/continuous.yaml).
+defaults:
+  - continuous
+  - _self_

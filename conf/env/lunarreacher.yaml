@@ -1,0 +1,10 @@
+# The Lunar Reacher (blendbench/LunarReacher-v0): reach a hidden target in the sky, the lander's 6 actions (docs/tasks.md).
+id: blendbench/LunarReacher-v0
+name: lunarreacher   # the task (blendbench/tasks.py): the leaderboard's env column and file
+throttle: 0.75       # engine throttle magnitude of the discrete actions, as the lander's
+max_steps: 1000      # truncation (timeout): the target not reached
+scoring: blendbench  # end rewards: blendbench (-100 crash, +100 reached) or yoneda (+1000 reached)
+pilot_settings:      # the task's published pilot settings (Yoneda et al. 2023's code; pilot.lag_prob=... overrides)
+  lag_prob: 0.85     # laggy
+  noise: uniform     # noisy: a uniform random action ...
+  noise_prob: 0.6    # ... with this probability
