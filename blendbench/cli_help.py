@@ -33,10 +33,11 @@ class Command:
 COMMANDS = {
     "blendbench": Command(
         "blendbench [-m] [GROUP=OPTION | KEY=VALUE ...]",
-        "Evaluate shared control between a pilot (simulated, or a person at the keyboard) and an AI copilot on the "
-        "Lunar Lander. Each condition (an arbitrator with its settings) flies `episodes` episodes; the run prints a "
+        "Evaluate shared control between a pilot (simulated, or a person at the keyboard) and an AI copilot on a "
+        "Lunar Lander task (env=: the lander or the reacher, discrete or continuous). Each condition (an arbitrator with its "
+        "settings) flies `episodes` episodes; the run prints a "
         "table of metrics and writes one leaderboard row per condition. Without +arbitrator= it runs the comparison "
-        "(every built-in arbitrator); pick one condition with +arbitrator=NAME.",
+        "(every built-in arbitrator of the task's actions); pick one condition with +arbitrator=NAME.",
         "config",
         ("+arbitrator", "pilot", "copilot", "comparison", "env", "logger"),
     ),
@@ -73,12 +74,22 @@ def help_text(command: str) -> str:
     lines += [f"  {example}" for example in _examples(text)]
     lines += ["", "Config groups (GROUP=OPTION):"]
     options = _group_options([g.lstrip("+") for g in spec.groups])
-    lines += [f"  {group:<12} {', '.join(options.get(group.lstrip('+'), [])) or '(none)'}" for group in spec.groups]
+    lines += [f"  {group:<12} {_listed(group, options.get(group.lstrip('+'), []))}" for group in spec.groups]
     lines += ["", f"Settings (KEY=VALUE; the defaults of conf/{spec.config}.yaml):"]
     lines += [f"  {key + '=' + value:<24} {comment}" for key, value, comment in _settings(text)]
     logs = spec.logs or f"Hydra keeps each run's log and config under {_runs_hint()} (docs/quickstart.md)."
     lines += ["", *_wrap(f"{logs} `--cfg job` prints the composed config; `--hydra-help` lists Hydra's own flags."), ""]
     return "\n".join(lines)
+
+
+def _listed(group: str, options: Sequence[str]) -> str:
+    """A group's options; the per-task defaults (an option named after a task) are summed up as one entry."""
+    from blendbench.tasks import TASKS
+
+    own = [o for o in options if o not in TASKS]
+    if len(own) == len(options) or group == "env":
+        return ", ".join(options) or "(none)"
+    return ", ".join(own) + ", and <task> (the default: each task's own)"
 
 
 def _examples(config_text: str) -> list[str]:
