@@ -12,7 +12,8 @@ episode's numbers do not depend on the ones before):
   the copilot gets more say while the team loses ground and less while it gains.
 - workload: W_t in [0, 1]. `workload: input_rate` is the pilot's own input rate,
   the share of the last `window` steps in which it proposed anything but "no
-  input" (the paper's workload went with its Δ actions / min). Any other name
+  input" (the paper's workload went with its Δ actions / min; on continuous
+  commands, any that fires an engine). Any other name
   reads that live signal (an LSL stream's channel bound to the core, e.g. a chest
   strap's heart rate), mapped linearly from `workload_range` onto [0, 1].
   The executed β_t = clip(b_t + workload_gain * (W_t - 0.5), beta_min, beta_max):
@@ -28,8 +29,8 @@ from collections import deque
 
 import numpy as np
 
-from blendbench.actions import NO_INPUT
-from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval
+from blendbench.actions import ACTION_SPACES, NO_INPUT, engine_pattern
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval, select
 from blendbench.arbitrators.registry import register_arbitrator
 from blendbench.errors import BlendbenchError
 
@@ -51,6 +52,8 @@ def workload_share(value: float | None, low: float, high: float) -> float:
 @register_arbitrator("adaptive")
 class AdaptiveBlending(Arbitrator):
     """Aβ with β from the team's recent progress and the pilot's workload (module docstring: the rule)."""
+
+    action_spaces = ACTION_SPACES
 
     def __init__(self, beta0: float = 0.5, rate: float = 0.005, window: int = 50, progress_scale: float = 10.0,
                  workload: str = INPUT_RATE, workload_gain: float = 0.3, workload_range: tuple[float, float] = (0.0, 1.0),
@@ -86,10 +89,10 @@ class AdaptiveBlending(Arbitrator):
             return sum(self.inputs) / len(self.inputs) if self.inputs else 0.5
         return workload_share(self.signal_value, *self.workload_range)
 
-    def observe(self, pilot_action: int, reward: float, signals: dict[str, float | None]) -> None:
+    def observe(self, gave_input: bool, reward: float, signals: dict[str, float | None]) -> None:
         """One step's evidence: update the performance term, the workload, and the β of the next step."""
         self.rewards.append(float(reward))
-        self.inputs.append(int(pilot_action) != NO_INPUT)
+        self.inputs.append(bool(gave_input))
         if self.workload != INPUT_RATE:
             self.signal_value = signals.get(self.workload)
         self.b = performance_step(self.b, sum(self.rewards), self.rate, self.progress_scale, self.beta_min, self.beta_max)
@@ -98,13 +101,14 @@ class AdaptiveBlending(Arbitrator):
 
     @classmethod
     def observe_batch(cls, arbitrators, pilot_actions, rewards, infos, signals):
-        for arbitrator, a_h, reward in zip(arbitrators, np.asarray(pilot_actions).tolist(), rewards):
-            arbitrator.observe(a_h, reward, signals)
+        gave_input = (engine_pattern(pilot_actions) != NO_INPUT).tolist()  # a command counts when it fires an engine
+        for arbitrator, given, reward in zip(arbitrators, gave_input, rewards):
+            arbitrator.observe(given, reward, signals)
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
         coins = [a.rng.random() < a.beta for a in arbitrators]  # each episode's own coin stream, as Aβ
-        return np.where(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
+        return select(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
 
     def params(self):
         return {"beta0": self.beta0, "rate": self.rate, "window": self.window, "progress_scale": self.progress_scale,
