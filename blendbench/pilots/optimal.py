@@ -6,15 +6,6 @@ from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, register_pilot
 from blendbench.tasks import PAD
 
 
-def _clip(value: float) -> float:
-    return min(max(value, -1.0), 1.0)
-
-
-def _angle_todo(x, vx, angle, spin) -> float:
-    angle_targ = min(max(x * 0.5 + vx * 1.0, -0.4), 0.4)  # tilt towards the goal, at most 0.4 rad
-    return (angle_targ - angle) * 0.5 - spin * 1.0
-
-
 def heuristic_command(x, y, vx, vy, angle, spin, leg_l, leg_r) -> tuple[float, float]:
     """gymnasium's `heuristic` in continuous mode, `[main, lateral]` in [-1, 1], on Python floats.
 
@@ -22,18 +13,21 @@ def heuristic_command(x, y, vx, vy, angle, spin, leg_l, leg_r) -> tuple[float, f
     values come out (`tests/test_batched.py` checks it against gymnasium's); on
     floats it takes about 1 µs, against about 5 µs for gymnasium's numpy version.
     """
-    angle_todo = _angle_todo(x, vx, angle, spin)
+    angle_targ = min(max(x * 0.5 + vx * 1.0, -0.4), 0.4)  # tilt towards the pad, at most 0.4 rad
+    angle_todo = (angle_targ - angle) * 0.5 - spin * 1.0
     hover_todo = (0.55 * abs(x) - y) * 0.5 - vy * 0.5  # hold a height that shrinks as the pad comes under
     if leg_l or leg_r:  # a leg is down: stop steering, only brake the fall
         angle_todo = 0.0
         hover_todo = -vy * 0.5
-    return _clip(hover_todo * 20 - 1), _clip(-angle_todo * 20)
+    return min(max(hover_todo * 20 - 1, -1.0), 1.0), min(max(-angle_todo * 20, -1.0), 1.0)
 
 
 def reach_command(x, y, vx, vy, angle, spin) -> tuple[float, float]:
-    """The heuristic aimed at a point: `x`, `y` relative to it; it hovers at the point's height, legs never matter."""
+    """The heuristic aimed at a point (`x`, `y` relative to it): it tilts as towards the pad, holds the point's height, and has no leg branch."""
+    angle_targ = min(max(x * 0.5 + vx * 1.0, -0.4), 0.4)
+    angle_todo = (angle_targ - angle) * 0.5 - spin * 1.0
     hover_todo = -y * 0.5 - vy * 0.5
-    return _clip(hover_todo * 20 - 1), _clip(-_angle_todo(x, vx, angle, spin) * 20)
+    return min(max(hover_todo * 20 - 1, -1.0), 1.0), min(max(-angle_todo * 20, -1.0), 1.0)
 
 
 @register_pilot("optimal")
@@ -77,7 +71,7 @@ class OptimalPilot(Pilot):
         """The action for the observation values, as floats."""
         main_cmd, lateral_cmd = self.command(state)
         if self.task.continuous:
-            return _clip(main_cmd - self.main_threshold), lateral_cmd
+            return min(max(main_cmd - self.main_threshold, -1.0), 1.0), lateral_cmd
         main = 1 if main_cmd > self.main_threshold else 0
         steer = 1 if lateral_cmd < -self.steer_deadband else 2 if lateral_cmd > self.steer_deadband else 0
         return 3 * main + steer
