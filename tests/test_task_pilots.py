@@ -16,10 +16,11 @@ from blendbench.pilots.keyboard import keys_action
 from blendbench.tasks import TASKS
 
 CONTINUOUS = [t for t in TASKS if TASKS[t].continuous]
-# every pilot that flies every task, with settings that fit each (noisy's reddy is the discrete tasks' alone)
+# every simulated pilot that flies every task (the keyboard needs a window), with settings of each kind
 EVERYWHERE = {
     "optimal": {"name": "optimal"},
     "noisy": {"name": "noisy", "base": "optimal", "noise": "uniform", "noise_prob": 0.5},
+    "noisy_reddy": {"name": "noisy", "base": "optimal", "noise": "reddy", "noise_prob": 0.3},  # discrete tasks only
     "laggy": {"name": "laggy", "base": "optimal", "lag_prob": 0.7},
     "surrogate_noise": {"name": "surrogate", "base": "optimal", "corruption": "noise", "corruption_prob": 0.3},
     "surrogate_lag": {"name": "surrogate", "base": "optimal", "corruption": "lag", "corruption_prob": 0.3},
@@ -55,8 +56,7 @@ def test_the_continuous_landers_optimal_pilot_sends_the_shifted_command():
     assert make_pilot({"name": "optimal", "main_threshold": 0.0}, "lunarlander_continuous").act(state).tolist() == [main, lateral]
 
 
-@pytest.mark.parametrize("task", TASKS)
-@pytest.mark.parametrize("which", EVERYWHERE)
+@pytest.mark.parametrize("task, which", [(t, w) for t in TASKS for w in EVERYWHERE if not (w == "noisy_reddy" and TASKS[t].continuous)])
 def test_a_batch_equals_one_pilot_at_a_time_with_the_tasks_actions(task, which):
     lanes, steps = 4, 40
     observations = np.random.default_rng(3).uniform(-1, 1, (steps, lanes, TASKS[task].obs_size)).astype(np.float32)
