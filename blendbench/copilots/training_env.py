@@ -88,7 +88,7 @@ class TrainingLanes(EnvBase):
         core_view = "paper" if view == FULL else view  # the core's own copilot view is not read here
         arbitrators = [make_arbitrator(training_arbitrator(alpha)) for _ in range(n)]
         self.core = SharedControlCore(arbitrators, core_view, task=task, flat=flat)
-        self.pilots = [make_pilot(pilot) for _ in range(n)] if pilot is not None else None
+        self.pilots = [make_pilot(pilot, self.core.task) for _ in range(n)] if pilot is not None else None
         self.rng = np.random.default_rng(seed)  # the pilots' episode seeds
         self.started = False
         self.pilot_actions = np.full(n, NO_INPUT, dtype=np.int64)
