@@ -1,5 +1,5 @@
 # env=lunarreacher's copilot: DDQN, goal-blind (the paper view: no lander x, no target), trained on the discrete
-# reacher with random hidden targets (blendbench-train agent=reacher_copilot; docs/copilot.md).
+# reacher with random hidden targets (blendbench-train agent=reacher_copilot preset=fast; docs/copilot.md). copilot=reacher is the same.
 name: reacher
 observation: paper
 seed: 0
