@@ -4,7 +4,7 @@
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
 #   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
-#   blendbench-train agent=reacher_copilot       the goal-blind copilot of the discrete Lunar Reacher: blendbench/assets/reacher_copilot.*
+#   blendbench-train agent=reacher_copilot preset=fast   the discrete Lunar Reacher's goal-blind copilot, as shipped: blendbench/assets/reacher_copilot.*
 #   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained faster (conf/preset/fast.yaml, benchmarks/README.md)
 #   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
 #   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
