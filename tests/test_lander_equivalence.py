@@ -1,13 +1,14 @@
 """blendbench's own lander step against gymnasium's, the reference: bit-identical on seeded flights.
 
-The reference lander is a `BlendLunarLander` (same terrain, pad and reset) stepped by
-gymnasium's own `LunarLander.step` in continuous mode with the fixed-throttle
-command of each action; its reward and outcome are the paper's, computed here
-from gymnasium's observation. The owned step must give the same observation
-bytes, the same reward floats and the same terminations: bit-identical, not
-within a tolerance, because both do the same IEEE double arithmetic in the same
-order before Box2D's float32 world step, which is deterministic given the same
-bodies made in the same order.
+The reference lander is a lander of the same task (same terrain, goal and reset) stepped
+by gymnasium's own `LunarLander.step` in continuous mode: with the fixed-throttle command
+of each action on a discrete task, with the command itself on a continuous one. Its
+reward and outcome are the task's, computed here from gymnasium's observation (the
+paper's Eq. 2 on the lander, the reacher's doubled distance term and its target). The
+owned step must give the same observation bytes, the same reward floats and the same
+terminations: bit-identical, not within a tolerance, because both do the same IEEE double
+arithmetic in the same order before Box2D's float32 world step, which is deterministic
+given the same bodies made in the same order.
 """
 
 import math
@@ -17,21 +18,40 @@ import pytest
 from gymnasium.envs.box2d.lunar_lander import LunarLander
 
 from blendbench.envs.lander_step import step_landers
+from blendbench.envs.landers import make_lander
 from blendbench.envs.lunar_lander import BlendLunarLander
+from blendbench.envs.lunar_reacher import TARGET_RADIUS, BlendLunarReacher
 from blendbench.pilots import OptimalPilot
+from blendbench.pilots.optimal import heuristic_command
 
 FLIGHTS = 100  # per terrain: 200 in all
 STEPS = 120
 
 
-def reference_step(env: BlendLunarLander, action: int):
-    """gymnasium's continuous-mode step on `env`, then the paper's reward and outcome."""
-    state, _, terminated, _, _ = LunarLander.step(env, env.continuous_command(action))
-    obs = np.append(state, np.float32(env.pad_x))
+def gymnasium_powers(command) -> tuple[float, float]:
+    """(main power, side power) of a continuous command, by gymnasium's continuous-mode formulas (0 when off)."""
+    main, lateral = np.clip(np.asarray(command, dtype=np.float64), -1.0, 1.0)
+    m_power = (np.clip(main, 0.0, 1.0) + 1.0) * 0.5 if main > 0.0 else 0.0
+    s_power = np.clip(np.abs(lateral), 0.5, 1.0) if np.abs(lateral) > 0.5 else 0.0
+    return float(m_power), float(s_power)
+
+
+def reference_step(env: BlendLunarLander, action):
+    """gymnasium's continuous-mode step on `env`, then the task's reward and outcome."""
+    if env.continuous_actions:
+        command = np.asarray(action, dtype=np.float64)
+        m_power, s_power = gymnasium_powers(command)
+        fuel = 0.30 * m_power + 0.03 * s_power
+    else:
+        command, fuel = env.continuous_command(action), env.fuel_cost[action]
+    state, _, terminated, _, _ = LunarLander.step(env, command)
+    obs = np.append(state, np.array(env.goal_obs, dtype=np.float32))
+    if isinstance(env, BlendLunarReacher):
+        return _reacher_end(env, obs, fuel)
     x, y, vx, vy, angle, _, leg_l, leg_r, pad_x = obs.tolist()
     distance = abs(y) if env.flat else math.hypot(x - pad_x, y)
     potential = -100 * distance - 100 * math.hypot(vx, vy) - 100 * abs(angle) + 10 * leg_l + 10 * leg_r
-    reward = potential - env.last_shaping - env.fuel_cost[action]
+    reward = potential - env.last_shaping - fuel
     env.last_shaping = potential
     env.steps += 1
     crashed = env.game_over or abs(x) >= 1.0
@@ -42,10 +62,30 @@ def reference_step(env: BlendLunarLander, action: int):
     return obs, reward, False, False, {}
 
 
-def fly_both(seed: int, flat: bool, choose, render_mode=None, max_steps=STEPS) -> int:
-    """Fly the owned and the reference lander side by side; assert every step is the same; the steps flown."""
-    owned = BlendLunarLander(flat=flat, max_steps=max_steps, render_mode=render_mode)
-    reference = BlendLunarLander(flat=flat, max_steps=max_steps)
+def _reacher_end(env: BlendLunarReacher, obs: np.ndarray, fuel: float):
+    """The reacher's reward and outcome (lunar-reacher.md): coming to rest ends nothing; reaching the target is success."""
+    x, y, vx, vy, angle, _, leg_l, leg_r, target_x, target_y = obs.tolist()
+    potential = -200 * math.hypot(x - target_x, y - target_y) - 100 * math.hypot(vx, vy) - 100 * abs(angle) + 10 * leg_l + 10 * leg_r
+    reward = potential - env.last_shaping - fuel
+    env.last_shaping = potential
+    env.steps += 1
+    position = env.lander.position
+    if env.game_over or abs(x) >= 1.0:
+        return obs, -100.0, True, False, {"outcome": "crash", "on_pad": False}
+    if math.hypot(position.x - env.target[0], position.y - env.target[1]) <= TARGET_RADIUS:
+        return obs, 100.0, True, False, {"outcome": "success", "on_pad": False}
+    if env.steps >= env.max_steps:
+        return obs, reward, False, True, {"outcome": "timeout", "on_pad": False}
+    return obs, reward, False, False, {}
+
+
+def fly_both(seed: int, choose, render_mode=None, max_steps=STEPS, task="lunarlander", outcomes: list | None = None, **settings) -> int:
+    """Fly the owned and the reference lander of `task` side by side; assert every step is the same; the steps flown.
+
+    `outcomes`, if given, gets the flight's outcome appended.
+    """
+    owned = make_lander(task, max_steps=max_steps, render_mode=render_mode, **settings)
+    reference = make_lander(task, max_steps=max_steps, **settings)
     obs, _ = owned.reset(seed=seed)
     ref_obs, _ = reference.reset(seed=seed)
     assert obs.tobytes() == ref_obs.tobytes()
@@ -57,6 +97,8 @@ def fly_both(seed: int, flat: bool, choose, render_mode=None, max_steps=STEPS) -
         assert got[1:] == want[1:], f"seed {seed} step {t}: reward / terminated / truncated / info"
         obs = got[0]
         if got[2] or got[3]:
+            if outcomes is not None:
+                outcomes.append(got[4]["outcome"])
             return t + 1
     return max_steps
 
@@ -68,7 +110,7 @@ def test_owned_step_is_gymnasiums_on_seeded_random_flights(flat):
         rng = np.random.default_rng([seed, flat])
         p_main = rng.uniform(0.3, 0.8)  # from falling fast to hovering: crashes, flights off screen, timeouts
         actions = 3 * (rng.random(STEPS) < p_main) + rng.integers(0, 3, STEPS)
-        steps += fly_both(seed, flat, lambda t, obs: int(actions[t]))
+        steps += fly_both(seed, lambda t, obs: int(actions[t]), flat=flat)
     assert steps > 40 * FLIGHTS
 
 
@@ -77,7 +119,91 @@ def test_owned_step_is_gymnasiums_on_landings(flat):
     """The optimal pilot's flights: legs in contact for many steps, and the lander coming to rest."""
     pilot = OptimalPilot()
     for seed in range(4):
-        assert fly_both(seed, flat, lambda t, obs: pilot.act(obs), max_steps=1000) < 1000
+        assert fly_both(seed, lambda t, obs: pilot.act(obs), max_steps=1000, flat=flat) < 1000
+
+
+# -- continuous commands, and the reacher ---------------------------------------------
+
+EDGE_MAIN = np.array([0.0, np.nextafter(np.float32(0), np.float32(1)), -1.0, 1.0], dtype=np.float32)  # off, barely on, the ends
+EDGE_LATERAL = np.array([0.5, np.nextafter(np.float32(0.5), np.float32(1)), 1.0, 0.0], dtype=np.float32)  # off, barely on, full, none
+
+
+def random_commands(rng: np.random.Generator, steps: int) -> np.ndarray:
+    """(steps, 2) float32 [main, lateral] commands that cross both engines' thresholds often.
+
+    Main is on (> 0) in a share of the steps that ranges from falling fast to hovering,
+    |lateral| is spread over [0.3, 1] around the side engines' 0.5, and about one value in
+    eight is exactly on a threshold, just past it, or at an end of the range.
+    """
+    on = rng.random(steps) < rng.uniform(0.3, 0.8)
+    main = np.where(on, rng.uniform(0.0, 1.0, steps), rng.uniform(-1.0, 0.0, steps))
+    lateral = rng.choice([-1.0, 1.0], steps) * rng.uniform(0.3, 1.0, steps)
+    edge_main, edge_lateral = rng.random(steps) < 0.125, rng.random(steps) < 0.125
+    main[edge_main] = rng.choice(EDGE_MAIN, edge_main.sum())
+    lateral[edge_lateral] = rng.choice([-1.0, 1.0], edge_lateral.sum()) * rng.choice(EDGE_LATERAL, edge_lateral.sum())
+    return np.stack([main, lateral], axis=1).astype(np.float32)
+
+
+@pytest.mark.parametrize("flat", [False, True])
+def test_owned_continuous_step_is_gymnasiums_on_seeded_random_flights(flat):
+    steps = 0
+    for seed in range(FLIGHTS):
+        commands = random_commands(np.random.default_rng([seed, flat, 2]), STEPS)
+        steps += fly_both(seed, lambda t, obs: commands[t], task="lunarlander_continuous", flat=flat)
+    assert steps > 40 * FLIGHTS
+
+
+def test_owned_continuous_step_is_gymnasiums_on_landings():
+    """gymnasium's heuristic in continuous mode, aimed at the pad: legs in contact, and the lander coming to rest."""
+    def choose(t, obs):
+        x, *rest, pad_x = obs.tolist()
+        return heuristic_command(x - pad_x, *rest)
+
+    for seed in range(4):
+        assert fly_both(seed, choose, max_steps=1000, task="lunarlander_continuous") < 1000
+
+
+@pytest.mark.parametrize("task", ["lunarreacher", "lunarreacher_continuous"])
+def test_the_reachers_step_is_gymnasiums_lander_physics_on_seeded_random_flights(task):
+    """The reacher flies the lander's physics (observations[:8] are gymnasium's), with its own goal, reward and end."""
+    outcomes = []
+    for seed in range(FLIGHTS // 2):
+        rng = np.random.default_rng([seed, 3])
+        if task.endswith("continuous"):
+            commands = random_commands(rng, STEPS)
+            outcomes.append(fly_both(seed, lambda t, obs: commands[t], task=task))
+        else:
+            actions = 3 * (rng.random(STEPS) < rng.uniform(0.3, 0.8)) + rng.integers(0, 3, STEPS)
+            outcomes.append(fly_both(seed, lambda t, obs: int(actions[t]), task=task))
+    assert sum(outcomes) > 40 * len(outcomes) and STEPS in outcomes  # crashes, and flights to the time limit
+
+
+@pytest.mark.parametrize("task", ["lunarreacher", "lunarreacher_continuous"])
+def test_the_reachers_step_is_gymnasiums_on_flights_that_reach_the_target(task):
+    """gymnasium's heuristic aimed at the target (the 6-way action as the optimal pilot splits it): each flight succeeds."""
+    def choose(t, obs):
+        x, y, vx, vy, angle, spin, leg_l, leg_r, target_x, target_y = obs.tolist()
+        main, lateral = heuristic_command(x - target_x, y - target_y, vx, vy, angle, spin, leg_l, leg_r)
+        return (main, lateral) if task.endswith("continuous") else 3 * (main > -0.5) + (1 if lateral < -0.5 else 2 if lateral > 0.5 else 0)
+
+    outcomes = []
+    for seed in range(3):
+        assert fly_both(seed, choose, max_steps=1000, task=task, outcomes=outcomes) < 1000
+    assert outcomes.count("success") == 3
+
+
+def test_a_reacher_with_the_landers_generator_flies_the_landers_floats():
+    """Same terrain, same start, same dispersion values: the reacher's first 8 values are the lander's, bit for bit."""
+    lander, reacher = make_lander("lunarlander_continuous"), make_lander("lunarreacher_continuous")
+    lander_obs, _ = lander.reset(seed=5)
+    reacher_obs, _ = reacher.reset(seed=5)
+    reacher.dispersion.rng.bit_generator.state = lander.dispersion.rng.bit_generator.state  # the target's two draws undone
+    assert lander_obs[:8].tobytes() == reacher_obs[:8].tobytes() and reacher_obs[8:].tolist() == list(np.float32(reacher.goal_obs))
+    for command in random_commands(np.random.default_rng(5), 60):
+        a, b = lander.step(command), reacher.step(command)
+        assert a[0][:8].tobytes() == b[0][:8].tobytes()
+        if a[2] or b[2]:
+            break
 
 
 def test_exhaust_particles_do_not_change_the_landers_floats():
@@ -85,7 +211,7 @@ def test_exhaust_particles_do_not_change_the_landers_floats():
     rng = np.random.default_rng(7)
     actions = 3 * (rng.random(STEPS) < 0.6) + rng.integers(0, 3, STEPS)
     for seed in range(5):
-        fly_both(seed, False, lambda t, obs: int(actions[t]), render_mode="rgb_array")
+        fly_both(seed, lambda t, obs: int(actions[t]), render_mode="rgb_array")
 
 
 def test_a_batch_of_landers_steps_as_each_alone():
