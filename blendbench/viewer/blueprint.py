@@ -5,6 +5,8 @@ path so far) above one lane per condition of who was in control. Right: a tab pe
 condition with its pilot's, copilot's and executed actions as lanes, the copilot's
 Q-values for every action (in the lanes' colours) and the episode's summary, a tab
 with the run's config; below them β or α, and the reward with the return so far.
+On a continuous task the actions are a plot of the three [main, lateral] commands,
+and there are no Q-values.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from collections.abc import Sequence
 import rerun.blueprint as rrb
 
 from blendbench.envs.shared_control import SharedLunarLander
+from blendbench.tasks import Task, get_task
 from blendbench.viewer.paths import CONFIG, CONTROL, PARAMS, REWARD, ConditionPaths
 from blendbench.viewer.world import METRES_PER_UNIT
 
@@ -23,8 +26,9 @@ _HALF_W, _HALF_H = METRES_PER_UNIT
 WORLD_BOUNDS = rrb.VisualBounds2D(x_range=[-1.05 * _HALF_W, 1.05 * _HALF_W], y_range=[-1.5 * _HALF_H, 0.4 * _HALF_H])
 
 
-def default_blueprint(condition_keys: Sequence[str], timelines: Sequence[str]) -> rrb.Blueprint:
-    """The layout for a run of these conditions over these episode timelines (paths.episode_timelines)."""
+def default_blueprint(condition_keys: Sequence[str], timelines: Sequence[str], task: str | Task = "lunarlander") -> rrb.Blueprint:
+    """The layout for a run of `task` with these conditions over these episode timelines (paths.episode_timelines)."""
+    task = get_task(task)
     world = rrb.Spatial2DView(
         name="world",
         origin="/",
@@ -33,7 +37,7 @@ def default_blueprint(condition_keys: Sequence[str], timelines: Sequence[str]) -
         overrides={ConditionPaths(key).path: _so_far(timelines) for key in condition_keys},
     )
     control = rrb.StateTimelineView(name="who was in control", origin=CONTROL)
-    details = rrb.Tabs(*[_condition_details(key) for key in condition_keys], rrb.TextDocumentView(name="config", origin=CONFIG))
+    details = rrb.Tabs(*[_condition_details(key, task) for key in condition_keys], rrb.TextDocumentView(name="config", origin=CONFIG))
     plots = rrb.Vertical(
         details,
         rrb.TimeSeriesView(name="β / α", origin=PARAMS),
@@ -47,8 +51,15 @@ def default_blueprint(condition_keys: Sequence[str], timelines: Sequence[str]) -
     )
 
 
-def _condition_details(key: str) -> rrb.Vertical:
+def _condition_details(key: str, task: Task) -> rrb.Vertical:
     paths = ConditionPaths(key)
+    if task.continuous:
+        return rrb.Vertical(
+            rrb.TimeSeriesView(name=f"{key}: commands [main, lateral]", origin=paths.actions),
+            rrb.TextDocumentView(name=f"{key}: episode", origin=paths.episode),
+            name=key,
+            row_shares=[7, 2],
+        )
     return rrb.Vertical(
         rrb.StateTimelineView(name=f"{key}: actions", origin=paths.actions),
         rrb.TimeSeriesView(name=f"{key}: copilot's Q-values", origin=paths.q_values),

@@ -20,7 +20,8 @@ APP_ID = "blendbench"
 CONFIG = "/config"
 WORLD = "/world"
 TERRAIN = "/world/terrain"
-PAD = "/world/pad"
+PAD = "/world/pad"  # the pad's flags (the pad tasks)
+TARGET = "/world/target"  # the target's circle (the reacher tasks)
 CONTROL = "/control"
 ACTIONS = "/actions"
 Q_VALUES = "/q_values"
@@ -74,7 +75,7 @@ class ConditionPaths:
         return f"{ACTIONS}/{self.key}"
 
     def action(self, whose: str) -> str:
-        """The action `whose` (one of ACTION_LANES) as a state lane."""
+        """The action `whose` (one of ACTION_LANES): a state lane of 6-way actions, or two scalars [main, lateral] of commands."""
         return f"{self.actions}/{whose}"
 
     @property

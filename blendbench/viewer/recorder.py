@@ -3,6 +3,10 @@
 An Episode already holds every step as arrays, so each entity gets one `send_columns`
 call per episode, after the episode ends: no per-step logging calls. Where each thing
 goes is in `paths.py`; how it looks, in `style.py`.
+
+A run flies one task (`tasks.py`). The world shows the pad's flags on the pad tasks and the
+target's circle on the reacher's; 6-way actions are state lanes, continuous commands two
+scalars each ([main, lateral]); a copilot without Q-values (a continuous task's) logs none.
 """
 
 from __future__ import annotations
@@ -18,8 +22,11 @@ from blendbench.arbitrators import SOURCES
 from blendbench.evaluation.episode import Episode
 from blendbench.evaluation.metrics import episode_metrics
 from blendbench.viewer import style
+from blendbench.envs.lunar_reacher import BlendLunarReacher
+from blendbench.tasks import TARGET, Task, get_task
 from blendbench.viewer.paths import ACTION_LANES, CONFIG, PAD, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
-from blendbench.viewer.world import TO_METRES, lander_outlines, pad_flags, path_segments
+from blendbench.viewer.paths import TARGET as TARGET_PATH
+from blendbench.viewer.world import TO_METRES, lander_outlines, pad_flags, path_segments, target_circle
 
 
 class RerunRecorder:
@@ -27,12 +34,13 @@ class RerunRecorder:
 
     `conditions` are the arbitrator configs of the run, in order (their order picks
     their colours); `log_episode` takes each Episode with the config it was flown under.
-    `target` says where the stream goes, for messages.
+    `target` says where the stream goes, for messages; `task` is the run's (`env.name`).
     """
 
-    def __init__(self, stream: rr.RecordingStream, conditions: Sequence[Mapping[str, Any]], target: str = "the stream"):
+    def __init__(self, stream: rr.RecordingStream, conditions: Sequence[Mapping[str, Any]], target: str = "the stream", task: str | Task = "lunarlander"):
         self.stream = stream
         self.target = target
+        self.task = get_task(task)
         self._episodes_logged: Counter[str] = Counter()
         self._worlds_logged: set[str] = set()  # timelines whose terrain and flags are in
         stream.log(WORLD, TO_METRES, static=True)
@@ -68,20 +76,34 @@ class RerunRecorder:
         log(paths.lander, rr.LineStrips2D.from_fields(colors=color, radii=rr.Radius.ui_points(1.5)), static=True)
         log(paths.path, rr.LineStrips2D.from_fields(colors=color & 0xFFFFFF99, radii=rr.Radius.ui_points(1.0)), static=True)
         log(paths.control, rr.StateConfiguration(values=list(style.CONTROL_STATES), colors=style.CONTROL_COLORS), static=True)
-        actions = rr.StateConfiguration(
-            values=[str(a) for a in range(len(style.ACTION_NAMES))], labels=list(style.ACTION_NAMES), colors=style.ACTION_COLORS
-        )
-        for whose in ACTION_LANES:
-            log(paths.action(whose), actions, static=True)
-        log(paths.q_values, rr.SeriesLines(names=list(style.ACTION_NAMES), colors=style.ACTION_COLORS), static=True)
+        if self.task.continuous:
+            self._log_command_styles(paths)
+        else:
+            actions = rr.StateConfiguration(
+                values=[str(a) for a in range(len(style.ACTION_NAMES))], labels=list(style.ACTION_NAMES), colors=style.ACTION_COLORS
+            )
+            for whose in ACTION_LANES:
+                log(paths.action(whose), actions, static=True)
+            log(paths.q_values, rr.SeriesLines(names=list(style.ACTION_NAMES), colors=style.ACTION_COLORS), static=True)
         log(paths.reward, rr.SeriesLines(names=f"{paths.key} reward", colors=color, widths=1.0), static=True)
         log(paths.episode_return, rr.SeriesLines(names=f"{paths.key} return", colors=color, widths=2.5), static=True)
 
+    def _log_command_styles(self, paths: ConditionPaths) -> None:
+        """Each command lane's two series, main and lateral, in its owner's colours (main the darker)."""
+        for whose in ACTION_LANES:
+            names = [f"{whose} {name}" for name in style.COMMAND_NAMES]
+            self.stream.log(paths.action(whose), rr.SeriesLines(names=names, colors=style.COMMAND_COLORS[whose]), static=True)
+
     def _log_world(self, episode: Episode, timeline: str) -> None:
-        """The terrain and the flags, which every condition's flight of this episode shares."""
+        """The terrain and the goal (the pad's flags, or the target), which every condition's flight of this episode shares."""
         start = [rr.TimeColumn(timeline, sequence=[0])]
         ground = rr.LineStrips2D.columns(strips=[episode.terrain], colors=[style.TERRAIN_COLOR], radii=[rr.Radius.ui_points(2.0)])
         self.stream.send_columns(TERRAIN, indexes=start, columns=ground)
+        if self.task.goal == TARGET:
+            circle = target_circle(episode.states[0, 8:10], BlendLunarReacher.radius_in_obs())
+            strips = rr.LineStrips2D.columns(strips=[circle], colors=[style.TARGET_COLOR], radii=[rr.Radius.ui_points(1.5)])
+            self.stream.send_columns(TARGET_PATH, indexes=start, columns=strips)
+            return
         flags = rr.LineStrips2D.columns(strips=pad_flags(episode.terrain, episode.pad_bounds), colors=[style.PAD_COLOR] * 2)
         self.stream.send_columns(PAD, indexes=start, columns=flags.partition([2]))
 
@@ -93,24 +115,29 @@ class RerunRecorder:
         self.stream.send_columns(paths.path, indexes=[moves], columns=rr.LineStrips2D.columns(strips=path_segments(episode.states)))
 
     def _log_lanes(self, paths: ConditionPaths, episode: Episode, timeline: str) -> None:
-        """Who was in control, and each action, as state lanes that change only where the value does."""
+        """Who was in control, and each action, as state lanes that change only where the value does (commands: scalars)."""
         agreed = episode.pilot_actions == episode.copilot_actions
-        lanes = {
-            paths.control: np.where(agreed, style.AGREED, np.asarray(SOURCES)[episode.sources]),
-            paths.action("pilot"): episode.pilot_actions.astype(str),
-            paths.action("copilot"): episode.copilot_actions.astype(str),
-            paths.action("executed"): episode.executed_actions.astype(str),
-        }
+        if agreed.ndim == 2:  # commands: the same pair
+            agreed = agreed.all(axis=1)
+        lanes = {paths.control: np.where(agreed, style.AGREED, np.asarray(SOURCES)[episode.sources])}
+        actions = {"pilot": episode.pilot_actions, "copilot": episode.copilot_actions, "executed": episode.executed_actions}
+        if self.task.continuous:
+            steps = [rr.TimeColumn(timeline, sequence=np.arange(episode.steps))]
+            for whose, commands in actions.items():
+                self.stream.send_columns(paths.action(whose), indexes=steps, columns=rr.Scalars.columns(scalars=commands))
+        else:
+            lanes.update({paths.action(whose): values.astype(str) for whose, values in actions.items()})
         for entity, values in lanes.items():
             steps, states = _state_changes(values)
             changes = [rr.TimeColumn(timeline, sequence=steps)]
             self.stream.send_columns(entity, indexes=changes, columns=rr.StateChange.columns(state=states))
 
     def _log_series(self, paths: ConditionPaths, episode: Episode, timeline: str) -> None:
-        """Per step: the copilot's Q-value of every action, β or α, the reward and the return so far."""
+        """Per step: the copilot's Q-value of every action (if it has them), β or α, the reward and the return so far."""
         steps = [rr.TimeColumn(timeline, sequence=np.arange(episode.steps))]
         send = self.stream.send_columns
-        send(paths.q_values, indexes=steps, columns=rr.Scalars.columns(scalars=episode.q_values))
+        if episode.q_values.shape[1]:  # a continuous task's copilot has none
+            send(paths.q_values, indexes=steps, columns=rr.Scalars.columns(scalars=episode.q_values))
         for name, value in episode.params.items():
             send(paths.param(name), indexes=steps, columns=rr.Scalars.columns(scalars=np.full(episode.steps, value)))
         send(paths.reward, indexes=steps, columns=rr.Scalars.columns(scalars=episode.rewards))

@@ -73,7 +73,8 @@ def _start(cfg: DictConfig, conditions: Sequence[Mapping[str, Any]], path: Path 
     from blendbench.viewer.recorder import RerunRecorder
 
     keys = [condition_key(c) for c in conditions]
-    blueprint = default_blueprint(keys, episode_timelines(cfg.seed, cfg.episodes))
+    task = OmegaConf.select(cfg, "env.name", default="lunarlander")
+    blueprint = default_blueprint(keys, episode_timelines(cfg.seed, cfg.episodes), task)
     stream = rr.RecordingStream(APP_ID)
     if path:
         part = _save_to_part(stream, path, blueprint)
@@ -81,7 +82,7 @@ def _start(cfg: DictConfig, conditions: Sequence[Mapping[str, Any]], path: Path 
         part = None
         _stream_to_viewer(stream, cfg.logger, blueprint)
     stream.send_recording_name(f"{cfg.pilot.name} pilot, seed {cfg.seed}: {', '.join(keys)}")
-    recorder = RerunRecorder(stream, conditions, target=str(path) if path else f"the viewer ({cfg.logger.sink})")
+    recorder = RerunRecorder(stream, conditions, target=str(path) if path else f"the viewer ({cfg.logger.sink})", task=task)
     recorder.log_config(f"```yaml\n{OmegaConf.to_yaml(cfg, resolve=True)}```\n")
     return recorder, part
 

@@ -14,6 +14,9 @@ CONTROL_COLORS = np.array([0x1E88E5FF, 0xFB8C00FF, 0x8E24AAFF, 0x9E9E9EFF], dtyp
 CONDITION_COLORS = (0x00BCD4FF, 0xFF7043FF, 0x9CCC65FF, 0xF06292FF, 0xFFEE58FF, 0x7E57C2FF, 0x26A69AFF, 0xBDBDBDFF)
 TERRAIN_COLOR = 0xD7CCC8FF
 PAD_COLOR = 0xFFD600FF
+TARGET_COLOR = 0x66BB6AFF
+COMMAND_NAMES = ("main", "lateral")  # a continuous command's two values
+COMMAND_COLORS = {"pilot": (0x1E88E5FF, 0x90CAF9FF), "copilot": (0xFB8C00FF, 0xFFCC80FF), "executed": (0x212121FF, 0x9E9E9EFF)}  # main, lateral
 
 
 def condition_color(index: int) -> int:

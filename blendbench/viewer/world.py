@@ -1,4 +1,4 @@
-"""The 2D world as a recording draws it: gymnasium's lander hull and legs, the pad's flags, the path.
+"""The 2D world as a recording draws it: gymnasium's lander hull and legs, the pad's flags or the target, the path.
 
 Every shape is in the observation's normalised coordinates (x from -1 to 1 across the screen,
 y = 0 at landing height), like `Episode.states`, `.terrain` and `.pad_bounds`, so hovering in
@@ -45,3 +45,13 @@ def pad_flags(terrain: np.ndarray, pad_bounds: tuple[float, float]) -> np.ndarra
         top = ground + _FLAG_POLE_M / METRES_PER_UNIT[1]
         flags.append([(x, ground), (x, top), (x + w, top - h / 2), (x, top - h)])
     return np.array(flags)
+
+
+def target_circle(center, radius, points: int = 64) -> np.ndarray:
+    """(points + 1, 2): the reacher's target, a closed polyline around `center` (normalised x, y).
+
+    `radius` is (in x units, in y units) (`BlendLunarReacher.radius_in_obs`): the axes are scaled
+    differently, so this ellipse in normalised coordinates is a circle in metres.
+    """
+    theta = np.linspace(0.0, 2.0 * np.pi, points + 1)
+    return np.stack([center[0] + radius[0] * np.cos(theta), center[1] + radius[1] * np.sin(theta)], axis=1)
