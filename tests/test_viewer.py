@@ -11,12 +11,17 @@ from omegaconf import OmegaConf
 from rerun.chunk import RrdReader
 
 from blendbench.arbitrators import SOURCES
+from blendbench.envs.lunar_reacher import TARGET_RADIUS, BlendLunarReacher
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import evaluate_condition
 from blendbench.evaluation.metrics import episode_metrics
+from blendbench.pilots import Pilot
+from blendbench.pilots.base import register_pilot
+from blendbench.pilots.optimal import heuristic_command
 from blendbench.viewer import recording
-from blendbench.viewer.paths import CONFIG, PAD, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
+from blendbench.viewer.paths import CONFIG, PAD, TARGET, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
 from blendbench.viewer.view import viewer_executable
+from blendbench.viewer.world import METRES_PER_UNIT
 from cli_helpers import run_cli
 
 ENV = {"name": "lunarlander", "max_steps": 120}
@@ -207,3 +212,118 @@ def test_the_command_line_records_every_episode(tmp_path):
     assert sorted(t[:5] for t in timelines) == ["ep000", "ep001"]
     config = read(path, CONFIG)["TextDocument:text"][0][0]
     assert "beta: 0.5" in config and "name: rerun" in config
+
+
+# -- the other tasks: the reacher's target, continuous commands ----------------------
+
+@register_pilot("test_aiming")
+class AimingPilot(Pilot):
+    """gymnasium's heuristic aimed at the goal (the pad, or the target): commands, or the optimal pilot's 6-way split."""
+
+    def __init__(self, continuous: bool = False):
+        super().__init__()
+        self.continuous = continuous
+
+    @classmethod
+    def act_batch(cls, pilots, observations):
+        commands = np.array([_aim(row) for row in np.asarray(observations).tolist()])
+        if pilots[0].continuous:
+            return commands
+        return 3 * (commands[:, 0] > -0.5) + np.where(commands[:, 1] < -0.5, 1, np.where(commands[:, 1] > 0.5, 2, 0))
+
+
+def _aim(row):
+    x, y, vx, vy, angle, spin, leg_l, leg_r, *goal = row
+    goal_y = goal[1] if len(goal) == 2 else 0.0
+    return heuristic_command(x - goal[0], y - goal_y, vx, vy, angle, spin, leg_l, leg_r)
+
+
+class CommandCopilot:
+    """A stand-in continuous copilot: commands from a fixed random linear map of its 7-value view, squashed into [-1, 1]."""
+
+    view = "paper"
+    name = "linear_commands"
+    continuous = True
+
+    def __init__(self, seed=0):
+        self.weights = np.random.default_rng(seed).normal(size=(2, 7))
+
+    def propose_batch(self, observations):
+        return np.tanh(observations @ self.weights.T), None
+
+
+TASK_RUNS = {  # task: (the pilot, the copilot, the conditions)
+    "lunarreacher": ({"name": "test_aiming"}, LinearCopilot, [{"name": "hoai"}, {"name": "abeta", "beta": 0.5}]),
+    "lunarlander_continuous": ({"name": "test_aiming", "continuous": True}, CommandCopilot, [{"name": "blend", "beta": 0.5}, {"name": "abeta", "beta": 0.5}]),
+}
+
+
+@pytest.fixture(scope="module", params=list(TASK_RUNS))
+def task_recorded(request, tmp_path_factory):
+    """A run of another task, recorded: (path, task, {condition key: episodes})."""
+    task = request.param
+    pilot, copilot, conditions = TASK_RUNS[task]
+    env = {"name": task, "max_steps": 300}
+    path = tmp_path_factory.mktemp(task) / "run.rrd"
+    cfg = OmegaConf.create({"seed": 0, "episodes": 2, "pilot": pilot, "env": env, "logger": {"name": "rerun", "sink": "file", "path": str(path)}})
+    episodes = {}
+    with recording(cfg, conditions) as recorder:
+        for condition in conditions:
+            log = functools.partial(recorder.log_episode, condition=condition)
+            result = evaluate_condition(env, pilot, copilot(), condition, episodes=2, resamples=10, on_episode=log)
+            episodes[condition_key(condition)] = result.episode_log
+    return path, task, episodes
+
+
+def test_the_reacher_shows_its_target_and_no_flags(task_recorded):
+    path, task, episodes = task_recorded
+    entities = set(RrdReader(path).store().schema().entity_paths())
+    if task != "lunarreacher":
+        assert PAD in entities and TARGET not in entities
+        return
+    assert TARGET in entities and PAD not in entities
+    rx, ry = BlendLunarReacher.radius_in_obs()
+    for index, episode in enumerate(next(iter(episodes.values()))):
+        timeline = episode_timeline(index, episode.seed)
+        [circle] = read(path, TARGET, timeline)["LineStrips2D:strips"]
+        circle = np.array(circle)
+        centre = episode.states[0, 8:10]
+        assert np.allclose(((circle - centre) / [rx, ry]) ** 2 @ [1, 1], 1.0, atol=1e-5)  # on the circle of the target's radius
+        metres = (circle - centre) * METRES_PER_UNIT
+        assert np.allclose(np.hypot(*metres.T), TARGET_RADIUS, rtol=1e-5)  # a circle in metres
+
+
+def test_continuous_commands_are_two_scalars_and_discrete_actions_a_lane(task_recorded):
+    path, task, episodes = task_recorded
+    for key, flown in episodes.items():
+        paths = ConditionPaths(key)
+        for index, episode in enumerate(flown):
+            timeline = episode_timeline(index, episode.seed)
+            for whose, actions in (("pilot", episode.pilot_actions), ("copilot", episode.copilot_actions), ("executed", episode.executed_actions)):
+                if task == "lunarlander_continuous":
+                    rows = read(path, paths.action(whose), timeline)
+                    assert rows[timeline] == list(range(episode.steps))
+                    np.testing.assert_allclose(rows["Scalars:scalars"], actions, rtol=1e-6)
+                else:
+                    assert per_step(path, paths.action(whose), timeline, episode.steps) == [str(a) for a in actions]
+            control = per_step(path, paths.control, timeline, episode.steps)
+            agreed = (episode.pilot_actions == episode.copilot_actions).reshape(episode.steps, -1).all(axis=1)
+            assert control == [("agreed" if same else SOURCES[s]) for same, s in zip(agreed, episode.sources)]
+            has_q = read(path, paths.q_values, timeline)
+            assert (len(has_q.get(timeline, [])) == episode.steps) == (task == "lunarreacher")
+
+
+def test_a_continuous_commands_lanes_are_named_main_and_lateral(task_recorded):
+    path, task, episodes = task_recorded
+    paths = ConditionPaths(next(iter(episodes)))
+    style_rows = read(path, paths.action("executed"))
+    if task == "lunarlander_continuous":
+        assert style_rows["SeriesLines:names"] == [["executed main", "executed lateral"]]
+        assert not read(path, paths.q_values)  # no Q-values to name
+    else:
+        assert "StateConfiguration:values" in style_rows
+
+
+def test_rerun_itself_can_load_another_tasks_file(task_recorded):
+    verify = subprocess.run([viewer_executable(), "rrd", "verify", str(task_recorded[0])], capture_output=True, text=True, timeout=60)
+    assert verify.returncode == 0, verify.stderr
