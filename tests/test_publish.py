@@ -171,3 +171,51 @@ def test_render_shows_the_cross_evaluation_as_copilot_by_pilot_matrices(tmp_path
 def test_render_without_reddy_csvs_has_no_reddy_sections(tmp_path):
     readme = render_boards(tmp_path, plot=True)
     assert "Reddy" not in readme and "qblend.png" not in readme
+
+
+# -- a board a task ------------------------------------------------------------------
+
+def _tiny_board(tmp_path, *overrides):
+    from cli_helpers import run_cli
+
+    done = run_cli("-m", "pilot=noop", "episodes=2", "bootstrap=10", *overrides, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+
+
+def test_render_gives_every_task_board_its_section_and_leaves_the_landers_as_it_was(tmp_path):
+    out = tmp_path / "boards"
+    _tiny_board(tmp_path, "comparison=paper", "alpha=0.5", "seed=0", f"leaderboard.path={out / 'lunarlander.csv'}")
+    assert subprocess.run([PUBLISH, "--out", str(out), "--render-only"], capture_output=True, text=True, timeout=300).returncode == 0
+    lander_alone, lander_paired = (out / "README.md").read_text(), (out / "lunarlander-paired.csv").read_text()
+    _tiny_board(tmp_path, "env=lunarreacher", "copilot=paper", "seed=0,1", f"leaderboard.path={out / 'lunarreacher.csv'}")
+    done = subprocess.run([PUBLISH, "--out", str(out), "--render-only"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    readme = (out / "README.md").read_text()
+    assert readme.startswith(lander_alone.rstrip("\n") + "\n\n# lunarreacher\n") and (out / "lunarlander-paired.csv").read_text() == lander_paired
+    reacher = readme.split("\n# lunarreacher\n")[1]
+    assert "[`lunarreacher.csv`](lunarreacher.csv)" in reacher and "[`lunarreacher-episodes/`](lunarreacher-episodes)" in reacher
+    assert "2 episodes for each of the seeds 0, 1" in reacher
+    paired_table, by_pilot = reacher.split("## Paired comparisons\n")[1].split("## By pilot\n")
+    assert "| pilot | condition | reward vs BL | reward vs AI | success vs BL | success vs AI |" in paired_table  # no pad on the reacher
+    assert "| noop | abeta beta=0.5 | " in paired_table and "| noop | ai | " in paired_table
+    assert "### pilot = noop" in by_pilot and "![noop: metrics against β](lunarreacher-noop.png)" in by_pilot
+    assert "| condition | reward | crash | success | timeout | time s |" in by_pilot and "on pad" not in by_pilot
+    assert (out / "lunarreacher-noop.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    import pandas as pd
+
+    paired = pd.read_csv(out / "lunarreacher-paired.csv")
+    assert set(paired["pilot"]) == {"noop"} and set(paired["baseline"]) == {"bl", "ai"} and "qblend alpha=0.5" in set(paired["condition"])
+
+
+def test_render_only_with_another_tasks_board_alone(tmp_path):
+    out = tmp_path / "boards"
+    _tiny_board(tmp_path, "env=lunarreacher", "copilot=paper", "+arbitrator=bl,ai", f"leaderboard.path={out / 'lunarreacher.csv'}")
+    done = subprocess.run([PUBLISH, "--out", str(out), "--render-only"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    readme = (out / "README.md").read_text()
+    assert readme.startswith("# Leaderboards\n") and "\n# lunarreacher\n" in readme and "\n## pilot = " not in readme
+
+
+def test_an_unknown_task_is_one_line(tmp_path):
+    done = subprocess.run([PUBLISH, "--out", str(tmp_path), "--env", "lunarlander,mars"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and "unknown task env.name='mars'" in done.stderr

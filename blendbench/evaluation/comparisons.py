@@ -91,3 +91,32 @@ def h1_section(rows: Sequence[dict], pilots: Sequence[str], paired_name: str) ->
     if not body:
         return []
     return text + ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(r) + " |" for r in body]
+
+
+_SHOWN = {"reward": "reward", "success": "success", "on_pad": "on pad"}
+
+
+def task_paired_section(rows: Sequence[dict], pilots: Sequence[str], paired_name: str, with_pad: bool) -> list[str]:
+    """A task's paired table: every condition against the pilot alone (BL) and the copilot alone (AI), on reward and
+    success (and the on-pad rate on a task with a pad), as the H1 table's cells."""
+    metrics = ("reward", "success") + (("on_pad",) if with_pad else ())
+    at = {(r["pilot"], r["condition"], r["baseline"], r["metric"]): r for r in rows}
+    body = []
+    for pilot in pilots:
+        for condition in dict.fromkeys(r["condition"] for r in rows if r["pilot"] == pilot):
+            cells = [at.get((pilot, condition, b, m)) for m in metrics for b in ("bl", "ai")]
+            body.append([pilot, condition] + [_cell(c, 1 if c["metric"] == "reward" else 2) if c else "—" for c in cells])
+    if not body:
+        return []
+    header = ["pilot", "condition"] + [f"{_SHOWN[m]} vs {b.upper()}" for m in metrics for b in ("bl", "ai")]
+    return [
+        "",
+        "## Paired comparisons",
+        "",
+        "Each condition against the pilot alone (BL) and the copilot alone (AI) over the same episode seeds: the paired",
+        "difference (condition − baseline), its 95% interval and its p-value after Holm's correction within the pilot ×",
+        f"metric family, as in the lander's H1 table. [`{paired_name}`]({paired_name}) has every comparison (also the crash rate).",
+        "",
+        "| " + " | ".join(header) + " |",
+        "|---" * len(header) + "|",
+    ] + ["| " + " | ".join(r) + " |" for r in body]

@@ -11,16 +11,16 @@ PANELS = (("reward", "reward"), ("success_rate", "success rate"), ("crash_rate",
 
 
 def plot_beta_sweep(pilot: str, abeta: Sequence[tuple[float, Mapping[str, Pooled]]], solo_pilot: Mapping[str, Pooled],
-                    solo_ai: Mapping[str, Pooled], path: Path, subtitle: str) -> Path:
-    """Aβ's metrics against β (95% intervals shaded), with the solo pilot (BL) and solo AI as reference lines."""
+                    solo_ai: Mapping[str, Pooled], path: Path, subtitle: str, panels: Sequence[tuple[str, str]] = PANELS) -> Path:
+    """Aβ's metrics against β (95% intervals shaded), with the solo pilot (BL) and solo AI as reference lines; a panel a metric of `panels`."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     betas = [b for b, _ in abeta]
-    fig, axes = plt.subplots(1, len(PANELS), figsize=(4.2 * len(PANELS), 3.6), constrained_layout=True)
-    for ax, (metric, label) in zip(axes, PANELS):
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), constrained_layout=True)
+    for ax, (metric, label) in zip(axes, panels):
         means = [p[metric].mean for _, p in abeta]
         ax.plot(betas, means, "o-", color="tab:purple", label="Aβ")
         ax.fill_between(betas, [p[metric].ci_low for _, p in abeta], [p[metric].ci_high for _, p in abeta], color="tab:purple", alpha=0.2)

@@ -1,9 +1,17 @@
-"""`blendbench-publish`: regenerate the published leaderboard, its per-episode dataset, tables, comparisons and plots.
+"""`blendbench-publish`: regenerate the published leaderboards, their per-episode datasets, tables, comparisons and plots.
 
-    blendbench-publish                   # the full sweeps, then README.md, the paired CSV and the plots
-    blendbench-publish --render-only     # only the tables and plots, re-aggregated from the per-episode dataset
+    blendbench-publish                        # the discrete lander's full sweeps, then README.md, the paired CSVs and the plots
+    blendbench-publish --env lunarreacher     # another task's sweep (`--env` takes a comma-separated list of tasks)
+    blendbench-publish --render-only          # only the tables and plots, re-aggregated from the per-episode datasets
 
-The sweeps are Hydra multiruns of `blendbench` on the joblib launcher, each job
+Each task has its board, `leaderboards/<task>.csv`, its per-episode records in
+`<task>-episodes/` and its paired comparisons in `<task>-paired.csv`. README.md
+has the discrete lander's sections first (below), then a section for every other
+task whose board has records (`task_section`): its paired table and its table by
+pilot, from the one sweep of its own comparison (`conf/comparison/<task>.yaml`).
+
+The discrete lander's sweeps:
+Hydra multiruns of `blendbench` on the joblib launcher, each job
 upserting its rows into `leaderboards/lunarlander.csv` and writing its episodes
 to `leaderboards/lunarlander-episodes/`:
 
@@ -35,15 +43,16 @@ from pathlib import Path
 from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.evaluation.anchor import anchor_section
-from blendbench.evaluation.comparisons import h1_section, paired_rows, write_paired
+from blendbench.evaluation.comparisons import h1_section, paired_rows, task_paired_section, write_paired
 from blendbench.evaluation.copilot_spread import copilot_section
 from blendbench.evaluation.episode_store import read_store, store_path
 from blendbench.evaluation.leaderboard import read_leaderboard
 from blendbench.evaluation.novice_table1 import novice_section
-from blendbench.evaluation.plots import plot_beta_sweep
+from blendbench.evaluation.plots import PANELS, plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
 from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, paper_labels
 from blendbench.provenance import git_commit
+from blendbench.tasks import LANDER, PAD, TASKS, Task, get_task
 
 COLUMNS = (
     ("reward", "reward", "{p.mean:.1f} [{p.ci_low:.1f}, {p.ci_high:.1f}]"),
@@ -61,6 +70,7 @@ QBLEND_BOARD, QBLEND_PLOT, CROSS_BOARD = "lunarlander-qblend.csv", "lunarlander-
 PAIRED_BOARD = "lunarlander-paired.csv"
 SWEEP_METRICS = (("reward", "reward"), ("success_rate", "success"), ("pad_rate", "on pad"), ("crash_rate", "crash"))
 ANCHOR_PILOT = ("laggy", ["pilot.lag_prob=0.85"])
+PAD_ONLY = ("pad_rate", "hover_rate")  # columns that mean nothing on a task without a pad (always 0)
 _UNBOOTSTRAPPED = 1  # table cells that show only a mean need no bootstrap
 
 
@@ -94,9 +104,19 @@ def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jo
             _run_sweep(board, episodes, seeds, jobs, [*paper, *ANCHOR_PILOT[1]])
 
 
+def run_task_sweep(board: Path, task: Task, episodes: int, seeds: str, pilots: Sequence[str], jobs: int) -> None:
+    """Another task's sweep: its own comparison (`conf/comparison/<task>.yaml`) × `pilots` × the seeds, with its own copilot."""
+    _run_sweep(board, episodes, seeds, jobs, [f"env={task.name}", f"pilot={','.join(pilots)}"])
+
+
 def _label(row: dict[str, str]) -> str:
     params = " ".join(f"{k}={row[k]}" for k in ("beta", "alpha") if row[k])
     return f"{row['arbitrator']} {params}".strip()
+
+
+def _columns(task: Task) -> tuple:
+    """The tables' columns on `task`: all of them on a pad task, none about the pad on the reacher."""
+    return COLUMNS if task.goal == PAD else tuple(c for c in COLUMNS if c[0] not in PAD_ONLY)
 
 
 def _pooled(conditions: dict[str, Records], metrics=tuple(m for m, _, _ in COLUMNS)) -> list[tuple[str, dict[str, Pooled]]]:
@@ -111,9 +131,9 @@ def _markdown(header: list[str], body: list[list[str]]) -> list[str]:
     return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(cells) + " |" for cells in body]
 
 
-def _table(conditions: list[tuple[str, dict[str, Pooled]]]) -> list[str]:
-    header = ["condition"] + [name for _, name, _ in COLUMNS]
-    return _markdown(header, [[label] + [fmt.format(p=pooled[m]) for m, _, fmt in COLUMNS] for label, pooled in conditions])
+def _table(conditions: list[tuple[str, dict[str, Pooled]]], columns=COLUMNS) -> list[str]:
+    header = ["condition"] + [name for _, name, _ in columns]
+    return _markdown(header, [[label] + [fmt.format(p=pooled[m]) for m, _, fmt in columns] for label, pooled in conditions])
 
 
 def _interval(p: Pooled, metric: str) -> str:
@@ -235,22 +255,46 @@ def _intro(links: str, episodes: str, seeds: str, reddy: bool) -> list[str]:
     ]
 
 
-def _pilot_tables(records: Records, pilots: Sequence[str], out_dir: Path, subtitle: str) -> list[str]:
-    text = []
+def _pilot_tables(records: Records, pilots: Sequence[str], out_dir: Path, subtitle: str, task: Task = LANDER, copilot: str = "paper",
+                  level: str = "##") -> list[str]:
+    """A table a pilot (its β plot above it, `<task>-<pilot>.png`), of `copilot`'s conditions, under `level` headings."""
+    columns, text = _columns(task), []
     for pilot in pilots:
-        pooled = _pooled(conditions_of(records, pilot))
-        text += ["", f"## pilot = {pilot}", ""]
+        pooled = _pooled(conditions_of(records, pilot, copilot), tuple(m for m, _, _ in columns))
+        text += ["", f"{level} pilot = {pilot}", ""]
         by_name = dict(pooled)
         abeta = [(float(label.split("=")[1]), p) for label, p in pooled if label.startswith("abeta beta=")]
         if abeta and "bl" in by_name and "ai" in by_name:
-            png = plot_beta_sweep(pilot, abeta, by_name["bl"], by_name["ai"], out_dir / f"lunarlander-{pilot}.png", subtitle)
+            panels = PANELS if task.goal == PAD else tuple(p for p in PANELS if p[0] not in PAD_ONLY)
+            png = plot_beta_sweep(pilot, abeta, by_name["bl"], by_name["ai"], out_dir / f"{task.name}-{pilot}.png", subtitle, panels)
             text += [f"![{pilot}: metrics against β]({png.name})", ""]
-        text += _table(pooled)
+        text += _table(pooled, columns)
     return text
 
 
-def render(board: Path, out_dir: Path) -> Path:
-    """Write README.md, the paired CSV and the plots into `out_dir`, all from the per-episode records of `board`."""
+def task_boards(out_dir: Path) -> list[Path]:
+    """The task boards in `out_dir` with per-episode records (`<task>-episodes/`), in `tasks.TASKS` order."""
+    boards = [out_dir / f"{name}.csv" for name in TASKS]
+    return [b for b in boards if any(store_path(b).glob("*.parquet"))]
+
+
+def render(out_dir: Path) -> Path:
+    """Write README.md, every task's paired CSV and the plots into `out_dir`, from the per-episode records of its task boards."""
+    lander = out_dir / f"{LANDER.name}.csv"
+    others = [b for b in task_boards(out_dir) if b != lander]
+    if read_store(store_path(lander)) or not others:
+        text = _lander_text(lander, out_dir)
+    else:
+        text = ["# Leaderboards", "", f"Generated by `blendbench-publish` (commit {git_commit()}): do not edit by hand."]
+    for board in others:
+        text += task_section(board, out_dir)
+    readme = out_dir / "README.md"
+    atomic_write(readme, lambda file: file.write("\n".join(text) + "\n"), mode="w")
+    return readme
+
+
+def _lander_text(board: Path, out_dir: Path) -> list[str]:
+    """The discrete lander's part of README.md; writes its paired CSV and plots."""
     records = read_store(store_path(board))
     pilots = [p for p in PILOTS if conditions_of(records, p)]
     if not pilots:
@@ -270,25 +314,66 @@ def render(board: Path, out_dir: Path) -> Path:
         text += anchor_section(conditions_of(records, "laggy", extra=ANCHOR_PILOT[1]), labels_of["laggy"])
     text += [line for lines in reddy.values() for line in lines]
     text += novice_section(out_dir)
-    readme = out_dir / "README.md"
-    atomic_write(readme, lambda file: file.write("\n".join(text) + "\n"), mode="w")
-    return readme
+    return text
+
+
+def _main_copilot(records: Records) -> str:
+    """The copilot most of a board's records flew with (the task's own; ties: the first by name)."""
+    counts: dict[str, int] = {}
+    for record in records:
+        counts[record["copilot"]] = counts.get(record["copilot"], 0) + 1
+    return min(counts, key=lambda name: (-counts[name], name))
+
+
+def task_section(board: Path, out_dir: Path) -> list[str]:
+    """Another task's part of README.md, from its board's records: its paired table and a table a pilot; writes `<task>-paired.csv`."""
+    task, records = get_task(board.stem), read_store(store_path(board))
+    copilot = _main_copilot(records)
+    pilots = sorted({r["pilot"] for r in records if conditions_of(records, r["pilot"], copilot)}, key=_pilot_order)
+    conditions = {p: conditions_of(records, p, copilot) for p in pilots}
+    episodes, seeds = _records_scope([r for g in conditions.values() for c in g.values() for r in c])
+    paired = f"{task.name}-paired.csv"
+    rows = [row for p in pilots for row in paired_rows(p, conditions[p], list(conditions[p]))]
+    write_paired(out_dir / paired, rows)
+    store = store_path(board).name
+    text = [
+        "",
+        f"# {task.name}",
+        "",
+        f"`env={task.name}` ({task.action_space} actions, the goal: {'the pad' if task.goal == PAD else 'a target in the sky'}), from"
+        f" [`{board.name}`]({board.name}) and [`{paired}`]({paired}); per-episode records in [`{store}/`]({store}).",
+        f"The {copilot} copilot, {episodes} episodes for each of the seeds {seeds}. Each value is the mean over a condition's episodes",
+        "and its 95% interval (Wilson's for rates, the percentile bootstrap of the pooled episodes for reward).",
+    ]
+    text += task_paired_section(rows, pilots, paired, with_pad=task.goal == PAD)
+    text += ["", "## By pilot"]
+    return text + _pilot_tables(records, pilots, out_dir, f"{task.name}, copilot={copilot}, {episodes} episodes × seeds {seeds}", task, copilot, "###")
 
 
 @one_line_errors("blendbench-publish")
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(prog="blendbench-publish", description="Regenerate the published leaderboard, tables and plots.")
-    parser.add_argument("--out", type=Path, default=Path("leaderboards"), help="folder of lunarlander.csv (default: leaderboards)")
+    parser.add_argument("--out", type=Path, default=Path("leaderboards"), help="folder of the task boards, <task>.csv (default: leaderboards)")
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default: 0,1,2)")
     parser.add_argument("--pilots", default=",".join(PILOTS), help=f"comma-separated pilots (default: {','.join(PILOTS)})")
     parser.add_argument("--copilot-seeds", default="0,1,2,3,4", help="the paper copilot's training seeds (default: 0,1,2,3,4)")
     parser.add_argument("--copilot-eval-seeds", help="the seeds the other copilot training seeds fly (default: --seeds)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel joblib jobs (default: 2)")
-    parser.add_argument("--render-only", action="store_true", help="skip the sweeps; re-aggregate the tables and plots from the per-episode records")
+    parser.add_argument("--env", default=LANDER.name, help=f"comma-separated tasks to sweep (default: {LANDER.name}; allowed: {', '.join(TASKS)})")
+    parser.add_argument("--render-only", action="store_true", help="skip the sweeps; re-aggregate every task's tables and plots from the per-episode records")
     args = parser.parse_args(argv)
-    board = args.out / "lunarlander.csv"
+    tasks = [get_task(name) for name in args.env.split(",")]
     if not args.render_only:
-        copilots = [int(k) for k in args.copilot_seeds.split(",")]
-        run_sweeps(board, args.episodes, args.seeds, args.pilots.split(","), args.jobs, copilots, args.copilot_eval_seeds or args.seeds)
-    print(f"wrote {render(board, args.out)}")
+        for task in tasks:
+            _sweep_task(task, args)
+    print(f"wrote {render(args.out)}")
+
+
+def _sweep_task(task: Task, args: argparse.Namespace) -> None:
+    board, pilots = args.out / f"{task.name}.csv", args.pilots.split(",")
+    if task != LANDER:
+        run_task_sweep(board, task, args.episodes, args.seeds, pilots, args.jobs)
+        return
+    copilots = [int(k) for k in args.copilot_seeds.split(",")]
+    run_sweeps(board, args.episodes, args.seeds, pilots, args.jobs, copilots, args.copilot_eval_seeds or args.seeds)
