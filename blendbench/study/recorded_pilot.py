@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.actions import NO_INPUT
+from blendbench.actions import NO_COMMAND, NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
 from blendbench.study.recording import read_dataset
@@ -29,7 +29,8 @@ class RecordedPilot(Pilot):
     another seed is an error that names the right one. The replay is open loop:
     under another arbitrator the lander goes elsewhere, but the person's inputs
     come at the same steps. When the recorded episode's actions run out (the
-    replayed one lasts longer), the pilot gives no input (action 0).
+    replayed one lasts longer), the pilot gives no input (action 0, or the
+    command (0, 0) on a continuous task).
     """
 
     def __init__(self, dataset: str | None = None):
@@ -38,6 +39,8 @@ class RecordedPilot(Pilot):
             raise BlendbenchError("pilot=recorded needs pilot.dataset=PATH: a trial folder written by blendbench-study run (e.g. study/P01/BL1-v0)")
         self.path = Path(dataset)
         self.trial_seed, self.actions = _pilot_actions(self.path.resolve())
+        self.continuous = any(a.ndim == 2 for a in self.actions.values())  # a continuous task's commands
+        self.no_input = list(NO_COMMAND) if self.continuous else NO_INPUT
         self._queue = iter(())
 
     def reset(self, seed=None):
@@ -51,7 +54,13 @@ class RecordedPilot(Pilot):
         self._queue = iter(self.actions[episode_seed].tolist())
 
     def act(self, observation):
-        return next(self._queue, NO_INPUT)
+        return next(self._queue, self.no_input)
+
+    @classmethod
+    def act_batch(cls, pilots, observations):
+        """Each lane's next recorded action: (N,) int64, or (N, 2) commands."""
+        actions = [p.act(o) for p, o in zip(pilots, observations)]
+        return np.array(actions, dtype=np.float64 if pilots[0].continuous else np.int64)
 
 
 @functools.lru_cache(maxsize=8)

@@ -11,22 +11,23 @@ One episode of T steps holds Minari's arrays:
 
 | array | shape | content |
 |---|---|---|
-| `observations` | (T+1, 9) | the pilot's observations, the reset one first |
-| `actions` | (T,) | the executed action (what the lander got) |
+| `observations` | (T+1, obs size) | the pilot's observations, the reset one first (9 values, 10 on the reacher: `tasks.py`) |
+| `actions` | (T,) or (T, 2) | the executed action (what the lander got): a 6-way action, or a [main, lateral] command |
 | `rewards`, `terminations`, `truncations` | (T,) | as the lander returned them |
 | `infos[key]` | (T+1, ...) | Minari's convention: entry 0 comes from the reset, entry t+1 from step t |
 
-The infos keys: `pilot_action`, `copilot_action` (-1 at the reset), `source`
-(`pilot`, `copilot` or `blend`; '' at the reset), `q_values` (the copilot's 6;
-NaN at the reset), `outcome` ('' until the last entry: crash, success or
+The infos keys: `pilot_action`, `copilot_action` (-1 at the reset; a command's
+two values, NaN at the reset), `source` (`pilot`, `copilot` or `blend`; '' at
+the reset), `q_values` (the copilot's 6, NaN at the reset; left out for a copilot without them), `outcome` ('' until the last entry: crash, success or
 timeout), `wall_time` (`time.time()`, s) and `lsl_time` (`pylsl.local_clock()`,
 s: the clock the physiology is stamped in). The times of entry t+1 are taken
 when the pilot's action for step t is known, just before the step runs; entry
 0's at the reset.
 
 Each episode's Minari metadata adds `outcome`, `on_pad`, the `terrain`, the
-`pad_bounds` and the arbitrator's `params`; the dataset's metadata adds
-`source` (`human` or `simulated`) and `blendbench`: the trial's record.
+`pad_bounds` (NaN on the reacher) and the arbitrator's `params`; the dataset's metadata adds
+`source` (`human` or `simulated`) and `blendbench`: the trial's record, whose
+`env` names the task the trial flew (`env.name`; the environment Minari recovers is that task's lander).
 """
 
 from __future__ import annotations
@@ -45,11 +46,12 @@ import numpy as np
 
 from blendbench import __version__
 from blendbench.arbitrators import SOURCES
-from blendbench.envs import LANDER_ID
+from blendbench.envs.landers import LANDER_KEYS
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.episode import Episode
 from blendbench.provenance import git_commit
 from blendbench.pilots import Pilot
+from blendbench.tasks import Task, get_task
 
 RESET = -1  # the action entries of the reset
 
@@ -103,10 +105,16 @@ class RecordedEpisode:
         return cls(episode, times[:, 0], times[:, 1])
 
 
+def task_of(env_config: Mapping[str, Any]) -> Task:
+    """The task of a trial's env config (a recording from before tasks flew the discrete lander)."""
+    return get_task(env_config.get("name", "lunarlander"))
+
+
 def lander_spec(env_config: Mapping[str, Any]) -> gymnasium.envs.registration.EnvSpec:
-    """The gymnasium spec that rebuilds the lander the trial flew (`dataset.recover_environment()`)."""
-    kwargs = {key: env_config[key] for key in ("flat", "throttle", "max_steps") if key in env_config}
-    return dataclasses.replace(gymnasium.spec(LANDER_ID), kwargs=kwargs)
+    """The gymnasium spec that rebuilds the lander the trial flew (`dataset.recover_environment()`): its task's, with its settings."""
+    spec = gymnasium.spec(task_of(env_config).lander_id)
+    kwargs = {**spec.kwargs, **{key: env_config[key] for key in LANDER_KEYS if key in env_config}}  # the id's own (continuous) kept
+    return dataclasses.replace(spec, kwargs=kwargs)
 
 
 def write_dataset(root: Path, dataset_id: str, episodes: Sequence[RecordedEpisode], env_config: Mapping[str, Any],
@@ -145,7 +153,8 @@ def read_dataset(path: Path) -> tuple[dict[str, Any], list[RecordedEpisode]]:
     if "blendbench" not in metadata:
         raise BlendbenchError(f"{path} is a Minari dataset, but not a blendbench trial recording (no 'blendbench' metadata)")
     episode_meta = dataset.storage.get_episode_metadata(dataset.episode_indices)
-    return metadata, [_recorded(ep, meta) for ep, meta in zip(dataset.iterate_episodes(), episode_meta)]
+    task = task_of(metadata["blendbench"].get("env", {}))
+    return metadata, [_recorded(ep, meta, task) for ep, meta in zip(dataset.iterate_episodes(), episode_meta)]
 
 
 @contextlib.contextmanager
@@ -171,20 +180,34 @@ def _buffer(index: int, rec: RecordedEpisode):
         id=index,
         seed=ep.seed,
         observations=ep.states,
-        actions=ep.executed_actions.astype(np.int64),
+        actions=ep.executed_actions.astype(np.float32 if ep.executed_actions.ndim == 2 else np.int64),
         rewards=ep.rewards.tolist(),
         terminations=[False] * (steps - 1) + [ended],
         truncations=[False] * (steps - 1) + [not ended],
         infos={
-            "pilot_action": [RESET, *ep.pilot_actions.tolist()],
-            "copilot_action": [RESET, *ep.copilot_actions.tolist()],
+            "pilot_action": _with_reset(ep.pilot_actions),
+            "copilot_action": _with_reset(ep.copilot_actions),
             "source": ["", *(SOURCES[s] for s in ep.sources)],
-            "q_values": np.vstack([np.full((1, ep.q_values.shape[1]), np.nan, np.float32), ep.q_values]),
+            **_q_values_info(ep.q_values),
             "outcome": [""] * steps + [ep.outcome],
             "wall_time": rec.wall_time.tolist(),
             "lsl_time": rec.lsl_time.tolist(),
         },
     )
+
+
+def _q_values_info(q_values: np.ndarray) -> dict[str, np.ndarray]:
+    """The `q_values` info (NaN at the reset); none for a copilot without Q-values (zero-width columns crash Arrow's writer)."""
+    if not q_values.shape[1]:
+        return {}
+    return {"q_values": np.vstack([np.full((1, q_values.shape[1]), np.nan, np.float32), q_values])}
+
+
+def _with_reset(actions: np.ndarray):
+    """A proposal info's entries: the reset's (-1, or a NaN command) first, then each step's."""
+    if actions.ndim == 1:
+        return [RESET, *actions.tolist()]
+    return np.vstack([np.full((1, actions.shape[1]), np.nan, np.float32), actions])
 
 
 def _episode_metadata(ep: Episode) -> dict[str, Any]:
@@ -197,21 +220,24 @@ def _episode_metadata(ep: Episode) -> dict[str, Any]:
     }
 
 
-def _recorded(data, meta: Mapping[str, Any]) -> RecordedEpisode:
+def _recorded(data, meta: Mapping[str, Any], task: Task) -> RecordedEpisode:
     infos = data.infos
+    kind = np.float32 if task.continuous else np.int8
+    steps = len(data.actions)
     episode = Episode(
         seed=int(meta["seed"]),
         states=np.asarray(data.observations, dtype=np.float32),
-        pilot_actions=np.asarray(infos["pilot_action"][1:], dtype=np.int8),
-        copilot_actions=np.asarray(infos["copilot_action"][1:], dtype=np.int8),
-        executed_actions=np.asarray(data.actions, dtype=np.int8),
+        pilot_actions=np.asarray(infos["pilot_action"][1:], dtype=kind),
+        copilot_actions=np.asarray(infos["copilot_action"][1:], dtype=kind),
+        executed_actions=np.asarray(data.actions, dtype=kind),
         sources=np.array([SOURCES.index(s) for s in infos["source"][1:]], dtype=np.int8),
         rewards=np.asarray(data.rewards, dtype=np.float64),
-        q_values=np.asarray(infos["q_values"][1:], dtype=np.float32),
+        q_values=np.asarray(infos["q_values"][1:], dtype=np.float32) if "q_values" in infos else np.zeros((steps, 0), np.float32),
         outcome=meta["outcome"],
         on_pad=bool(meta["on_pad"]),
         terrain=np.asarray(meta["terrain"]),
         pad_bounds=tuple(meta["pad_bounds"]),
         params=dict(meta["params"]),
+        task=task.name,
     )
     return RecordedEpisode(episode, np.asarray(infos["wall_time"]), np.asarray(infos["lsl_time"]))
