@@ -218,6 +218,14 @@ def main() -> None:
         "h_over_f": medians["h_continuous_lander_alone"] / medians["f_gymnasium_continuous"],
         "i_over_f": medians["i_gymnasium_continuous_step_alone"] / medians["f_gymnasium_continuous"],
     }
+    # each repetition's own ratio, then their median: a repetition's cases run minutes apart at most, so load shared by
+    # neighbours cancels (the continuous cases f..i run back to back)
+    per_rep = {name: statistics.median(x / y for x, y in zip(rates[top], rates[bottom])) for name, (top, bottom) in {
+        "c_over_a": ("c_batched", "a_gymnasium"),
+        "g_over_f": ("g_continuous_core", "f_gymnasium_continuous"),
+        "h_over_f": ("h_continuous_lander_alone", "f_gymnasium_continuous"),
+        "i_over_f": ("i_gymnasium_continuous_step_alone", "f_gymnasium_continuous"),
+    }.items()}
     result = {
         "what": "env steps/s, resets included; medians of interleaved repetitions on one core",
         "condition": {"arbitrator": ARBITRATOR, "pilot": PILOT, "copilot": "shipped paper copilot", "episodes": args.episodes, "lanes": args.lanes},
@@ -227,6 +235,7 @@ def main() -> None:
         "steps_per_s": rates,
         "median_steps_per_s": medians,
         "ratios": ratios,
+        "median_of_rep_ratios": per_rep,
         "goal": "c_over_a >= 1.0 (resolved at 0.85)",
         "goal_continuous": "g_over_f >= 1.0",
         "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(), "cores": os.cpu_count()},
@@ -235,6 +244,7 @@ def main() -> None:
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(result, indent=2) + "\n")
     print(" ".join(f"{k}={v:.2f}" for k, v in ratios.items()))
+    print("median of each repetition's ratio: " + " ".join(f"{k}={v:.2f}" for k, v in per_rep.items()))
 
 
 if __name__ == "__main__":
