@@ -10,8 +10,7 @@ has the discrete lander's sections first (below), then a section for every other
 task whose board has records (`task_section`): its paired table and its table by
 pilot, from the one sweep of its own comparison (`conf/comparison/<task>.yaml`).
 
-The discrete lander's sweeps:
-Hydra multiruns of `blendbench` on the joblib launcher, each job
+The discrete lander's sweeps are Hydra multiruns of `blendbench` on the joblib launcher, each job
 upserting its rows into `leaderboards/lunarlander.csv` and writing its episodes
 to `leaderboards/lunarlander-episodes/`:
 

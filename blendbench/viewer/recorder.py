@@ -18,14 +18,14 @@ from typing import Any
 import numpy as np
 import rerun as rr
 
+from blendbench import tasks
 from blendbench.arbitrators import SOURCES
+from blendbench.envs.lunar_reacher import BlendLunarReacher
 from blendbench.evaluation.episode import Episode
 from blendbench.evaluation.metrics import episode_metrics
+from blendbench.tasks import Task, get_task
 from blendbench.viewer import style
-from blendbench.envs.lunar_reacher import BlendLunarReacher
-from blendbench.tasks import TARGET, Task, get_task
-from blendbench.viewer.paths import ACTION_LANES, CONFIG, PAD, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
-from blendbench.viewer.paths import TARGET as TARGET_PATH
+from blendbench.viewer.paths import ACTION_LANES, CONFIG, PAD, TARGET, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
 from blendbench.viewer.world import TO_METRES, lander_outlines, pad_flags, path_segments, target_circle
 
 
@@ -99,10 +99,10 @@ class RerunRecorder:
         start = [rr.TimeColumn(timeline, sequence=[0])]
         ground = rr.LineStrips2D.columns(strips=[episode.terrain], colors=[style.TERRAIN_COLOR], radii=[rr.Radius.ui_points(2.0)])
         self.stream.send_columns(TERRAIN, indexes=start, columns=ground)
-        if self.task.goal == TARGET:
+        if self.task.goal == tasks.TARGET:
             circle = target_circle(episode.states[0, 8:10], BlendLunarReacher.radius_in_obs())
             strips = rr.LineStrips2D.columns(strips=[circle], colors=[style.TARGET_COLOR], radii=[rr.Radius.ui_points(1.5)])
-            self.stream.send_columns(TARGET_PATH, indexes=start, columns=strips)
+            self.stream.send_columns(TARGET, indexes=start, columns=strips)
             return
         flags = rr.LineStrips2D.columns(strips=pad_flags(episode.terrain, episode.pad_bounds), colors=[style.PAD_COLOR] * 2)
         self.stream.send_columns(PAD, indexes=start, columns=flags.partition([2]))
