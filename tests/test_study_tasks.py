@@ -13,7 +13,7 @@ from blendbench.pilots.base import register_pilot
 from blendbench.study.recorded_pilot import RecordedPilot
 from blendbench.study.recording import RecordedEpisode, read_dataset, write_dataset
 from blendbench.study.session import run_session
-from test_study_support import LinearCopilot, answers, study_config
+from test_study_support import NO_PAUSES, LinearCopilot, answers, study_config
 
 
 @pytest.fixture(scope="module")
@@ -89,3 +89,13 @@ def test_a_continuous_trial_writes_and_reads_back_its_commands_and_replays(tmp_p
     commands = RecordedPilot.act_batch([replay], np.zeros((1, 9)))
     assert commands.dtype == np.float64 and commands.shape == (1, 2)
     np.testing.assert_array_equal(commands[0], result.episode_log[0].pilot_actions[0])
+
+
+def test_a_keyboard_session_flies_the_reacher(tmp_path, monkeypatch):
+    """The keyboard pilot's window on env=lunarreacher (no key held: a script, so `simulated`), each trial recorded."""
+    cfg = study_config("participant=K02", "env=lunarreacher", "pilot=keyboard", "source=simulated", "episodes=1",
+                       "training_episodes=1", "env.max_steps=12", *NO_PAUSES)
+    run_session(cfg, tmp_path, LinearCopilot(), ask=answers())
+    monkeypatch.setenv("MINARI_DATASETS_PATH", str(tmp_path))
+    [episode] = minari.load_dataset("K02/BL1-v0").iterate_episodes()
+    assert episode.observations.shape == (13, 10) and set(episode.infos["pilot_action"][1:]) == {0}
