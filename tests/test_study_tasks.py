@@ -8,7 +8,8 @@ import pytest
 
 from blendbench.envs.lunar_reacher import BlendLunarReacher
 from blendbench.evaluation.condition import evaluate_condition
-from blendbench.pilots import Pilot
+from blendbench.errors import BlendbenchError
+from blendbench.pilots import Pilot, make_pilot
 from blendbench.pilots.base import register_pilot
 from blendbench.study.recorded_pilot import RecordedPilot
 from blendbench.study.recording import RecordedEpisode, read_dataset, write_dataset
@@ -50,6 +51,8 @@ def test_a_reacher_trial_reads_back_as_reacher_episodes(reacher_study):
 class CommandPilot(Pilot):
     """A seeded random continuous pilot: uniform [main, lateral] commands, float32 values (as an Episode keeps them, so they replay exactly)."""
 
+    tasks = ("lunarlander_continuous",)
+
     @classmethod
     def act_batch(cls, pilots, observations):
         return np.array([p.rng.uniform(-1.0, 1.0, 2).astype(np.float32) for p in pilots], dtype=np.float64)
@@ -84,11 +87,13 @@ def test_a_continuous_trial_writes_and_reads_back_its_commands_and_replays(tmp_p
         obs, _ = lander.reset(seed=flown.seed)
         replayed = [obs] + [lander.step(a)[0] for a in episode.actions]
         np.testing.assert_array_equal(np.array(replayed), episode.observations)
-    replay = RecordedPilot(str(path))
+    replay = make_pilot({"name": "recorded", "dataset": str(path)}, "lunarlander_continuous")
     replay.start_episode(np.random.SeedSequence(result.episode_log[0].seed))
     commands = RecordedPilot.act_batch([replay], np.zeros((1, 9)))
     assert commands.dtype == np.float64 and commands.shape == (1, 2)
     np.testing.assert_array_equal(commands[0], result.episode_log[0].pilot_actions[0])
+    with pytest.raises(BlendbenchError, match="flew env=lunarlander_continuous: replay it with env=lunarlander_continuous, not env=lunarlander"):
+        make_pilot({"name": "recorded", "dataset": str(path)}, "lunarlander")
 
 
 def test_a_keyboard_session_flies_the_reacher(tmp_path, monkeypatch):

@@ -220,6 +220,8 @@ def test_the_command_line_records_every_episode(tmp_path):
 class AimingPilot(Pilot):
     """gymnasium's heuristic aimed at the goal (the pad, or the target): commands, or the optimal pilot's 6-way split."""
 
+    tasks = ("lunarreacher", "lunarlander_continuous")
+
     def __init__(self, continuous: bool = False):
         super().__init__()
         self.continuous = continuous

@@ -11,10 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.actions import NO_COMMAND, NO_INPUT
 from blendbench.errors import BlendbenchError
-from blendbench.pilots.base import Pilot, register_pilot
-from blendbench.study.recording import read_dataset
+from blendbench.pilots.base import EVERY_TASK, Pilot, no_input, register_pilot
+from blendbench.study.recording import read_dataset, task_of
 
 
 @register_pilot("recorded")
@@ -30,18 +29,23 @@ class RecordedPilot(Pilot):
     under another arbitrator the lander goes elsewhere, but the person's inputs
     come at the same steps. When the recorded episode's actions run out (the
     replayed one lasts longer), the pilot gives no input (action 0, or the
-    command (0, 0) on a continuous task).
+    command (0, 0) on a continuous task). It flies the task the trial flew, and
+    only that one.
     """
+
+    tasks = EVERY_TASK
 
     def __init__(self, dataset: str | None = None):
         super().__init__()
         if dataset is None:
             raise BlendbenchError("pilot=recorded needs pilot.dataset=PATH: a trial folder written by blendbench-study run (e.g. study/P01/BL1-v0)")
         self.path = Path(dataset)
-        self.trial_seed, self.actions = _pilot_actions(self.path.resolve())
-        self.continuous = any(a.ndim == 2 for a in self.actions.values())  # a continuous task's commands
-        self.no_input = list(NO_COMMAND) if self.continuous else NO_INPUT
+        self.recorded_task, self.trial_seed, self.actions = _pilot_actions(self.path.resolve())
         self._queue = iter(())
+
+    def check_task(self) -> None:
+        if self.task.name != self.recorded_task:
+            raise BlendbenchError(f"the recording {self.path} flew env={self.recorded_task}: replay it with env={self.recorded_task}, not env={self.task.name}")
 
     def reset(self, seed=None):
         super().reset(seed)
@@ -54,17 +58,13 @@ class RecordedPilot(Pilot):
         self._queue = iter(self.actions[episode_seed].tolist())
 
     def act(self, observation):
-        return next(self._queue, self.no_input)
-
-    @classmethod
-    def act_batch(cls, pilots, observations):
-        """Each lane's next recorded action: (N,) int64, or (N, 2) commands."""
-        actions = [p.act(o) for p, o in zip(pilots, observations)]
-        return np.array(actions, dtype=np.float64 if pilots[0].continuous else np.int64)
+        action = next(self._queue, None)
+        return no_input(self.task) if action is None else action
 
 
 @functools.lru_cache(maxsize=8)
-def _pilot_actions(path: Path) -> tuple[int, dict[int, np.ndarray]]:
-    """The trial's seed and each episode's pilot actions by episode seed (read once: a recording never changes)."""
+def _pilot_actions(path: Path) -> tuple[str, int, dict[int, np.ndarray]]:
+    """The trial's task and seed, and each episode's pilot actions by episode seed (read once: a recording never changes)."""
     metadata, episodes = read_dataset(path)
-    return metadata["blendbench"]["trial"]["seed"], {rec.episode.seed: rec.episode.pilot_actions for rec in episodes}
+    trial = metadata["blendbench"]
+    return task_of(trial.get("env", {})).name, trial["trial"]["seed"], {rec.episode.seed: rec.episode.pilot_actions for rec in episodes}
