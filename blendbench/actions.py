@@ -49,7 +49,8 @@ def check_actions(who: str, actions, space: str = DISCRETE) -> np.ndarray:
 
 
 def check_commands(who: str, commands) -> np.ndarray:
-    """`commands` as an (N, 2) float64 array if each is a finite [main, lateral] in [-1, 1], else a one-line error."""
+    """`commands` as an (N, 2) float64 array of float32 values (the action space's) if each is a finite
+    [main, lateral] in [-1, 1], else a one-line error."""
     try:
         array = np.asarray(commands, dtype=np.float64)
     except (TypeError, ValueError):
@@ -59,7 +60,7 @@ def check_commands(who: str, commands) -> np.ndarray:
     bad = ~(np.abs(array) <= 1.0).all(axis=1)  # NaN fails the comparison too
     if bad.any():
         raise BlendbenchError(f"{who} action {array[bad][0].tolist()} is not allowed: continuous actions are [main, lateral] pairs in [-1, 1]")
-    return array
+    return array.astype(np.float32).astype(np.float64)  # the Box's float32 values: what an episode records, replayed exactly
 
 
 def check_space(space: str) -> str:

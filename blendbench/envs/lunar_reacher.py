@@ -32,11 +32,13 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from gymnasium.envs.box2d.lunar_lander import SCALE, VIEWPORT_H, VIEWPORT_W
 
 from blendbench.envs.lunar_lander import BlendLunarLander
 
 TARGET_RADIUS = 25 / SCALE  # world units
+TARGET_COLOUR = (80, 220, 120)
 _W = VIEWPORT_W / SCALE
 _H = VIEWPORT_H / SCALE
 
@@ -58,6 +60,18 @@ class BlendLunarReacher(BlendLunarLander):
 
     def goal_info(self) -> dict:
         return {"target": self.goal_obs}
+
+    def render(self):
+        """gymnasium's picture with the target drawn on it (a ring; `rgb_array` mode, the one the keyboard pilot shows)."""
+        frame = super().render()
+        if self.render_mode != "rgb_array" or frame is None:
+            return frame
+        height, width = frame.shape[:2]
+        rows, cols = np.ogrid[:height, :width]
+        cx, cy = self.target[0] * SCALE, VIEWPORT_H - self.target[1] * SCALE  # pixels, y down
+        distance = np.hypot(cols - cx, rows - cy)
+        frame[(distance <= TARGET_RADIUS * SCALE) & (distance >= TARGET_RADIUS * SCALE - 3)] = TARGET_COLOUR
+        return frame
 
     def pad_bounds(self) -> tuple[float, float]:
         """The reacher has no pad goal: (nan, nan)."""
