@@ -4,9 +4,9 @@
 #   blendbench-study run participant=S01 pilot=laggy break_s=0 confirm_start=false   a simulated participant (try-out)
 # Running it again resumes at the participant's first unfinished trial.
 defaults:
-  - env: lunarlander
+  - env: lunarlander      # the task (docs/tasks.md); env=lunarreacher flies the study on the reacher
   - pilot: keyboard
-  - copilot: paper
+  - copilot: ${env}       # the task's own copilot (conf/copilot/<task>.yaml)
   - _self_
 
 participant: ???          # P01, P02, ...: the number picks the participant's row of the Latin square

@@ -229,9 +229,9 @@ def run_session(cfg: DictConfig, study_dir: Path, copilot: QCopilot | None = Non
     terminal, or for a simulated participant the seeded TLX model.
     """
     if copilot is None:
-        from blendbench.copilots.copilot import Copilot
+        from blendbench.copilots.loading import load_copilot
 
-        copilot = Copilot.from_config(cfg.copilot)
+        copilot = load_copilot(cfg.copilot, cfg.env.name)
     session = Session(cfg, study_dir, copilot, ask)
     session.run()
     return session.state
