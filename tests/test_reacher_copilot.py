@@ -57,3 +57,10 @@ def test_the_shipped_reacher_copilot_loads_and_says_how_it_was_made():
     assert meta["command"].startswith("blendbench-train agent=reacher_copilot") and meta["weights"] == "best eval"
     assert TrainSettings.from_mapping(meta["settings"]).task == "lunarreacher"
     assert copilot.q_values(np.zeros(7)).shape == (6,)
+
+
+def test_resuming_a_run_of_another_task_is_a_one_line_error(tmp_path):
+    train_copilot(tiny_settings(max_env_steps=64), out=tmp_path / "l.pt", save_training_state=True)
+    with pytest.raises(BlendbenchError, match="trained on task lunarlander: this run's is task=lunarreacher") as err:
+        train_copilot(tiny_settings(task="lunarreacher", flat=False), resume=tmp_path / "l.pt")
+    assert "\n" not in str(err.value)

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import json
 import math
 import os
 import shlex
@@ -58,6 +59,7 @@ from blendbench.copilots.training_log import WINDOW, TrainingLog
 from blendbench.copilots.training_state import load_state, restore, save_state
 from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import LANDER
 
 
 WARMUP_CALLS = 3  # compiled calls before dynamo's guards are skipped: the 2nd recompiles once (DQNLoss sets its keys lazily)
@@ -117,7 +119,7 @@ def train_copilot(
     settings = settings or TrainSettings.defaults()
     check_pilot_in_the_loop(view, pilot, settings.alpha)
     layers = layer_sizes(observation_size(view, settings.task), settings.hidden)
-    state = load_state(resume, layers) if resume is not None else None
+    state = _resumed_state(resume, layers, settings.task) if resume is not None else None
     run_seed = settings.seed + (state["log"]["env_steps"] if state else 0)  # a resumed run draws new streams
     torch.set_num_threads(1)
     torch.manual_seed(run_seed)  # network init, replay sampling
@@ -173,6 +175,18 @@ def train_copilot(
         if save_training_state:
             save_state(out, layers, loss, optimizer, log, best, [*earlier, command or _this_command()])
     return result
+
+
+def _resumed_state(resume: str | Path, layers: list[int], task: str) -> dict:
+    """The training state `resume` continues, if its run flew `task` (its metadata's; none: the lander), else a one-line error."""
+    state = load_state(resume, layers)
+    try:
+        flown = json.loads(Path(resume).with_suffix(".json").read_text()).get("task", LANDER.name)
+    except (OSError, ValueError, AttributeError):
+        flown = task  # no readable metadata: the state alone says what it can (its layers)
+    if flown != task:
+        raise BlendbenchError(f"resume={resume} trained on task {flown}: this run's is task={task} (same task needed)")
+    return state
 
 
 def _kept(settings: TrainSettings, stopped: str, best: tuple | None, evaluations: EvalKeeper | None) -> tuple | None:
