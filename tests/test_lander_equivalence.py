@@ -157,7 +157,7 @@ def test_owned_continuous_step_is_gymnasiums_on_landings():
     """gymnasium's heuristic in continuous mode, aimed at the pad: legs in contact, and the lander coming to rest."""
     def choose(t, obs):
         x, *rest, pad_x = obs.tolist()
-        return heuristic_command(x - pad_x, *rest)
+        return np.array(heuristic_command(x - pad_x, *rest), dtype=np.float32)  # the action space's float32, as an agent gives it
 
     for seed in range(4):
         assert fly_both(seed, choose, max_steps=1000, task="lunarlander_continuous") < 1000
@@ -184,7 +184,7 @@ def test_the_reachers_step_is_gymnasiums_on_flights_that_reach_the_target(task):
     def choose(t, obs):
         x, y, vx, vy, angle, spin, leg_l, leg_r, target_x, target_y = obs.tolist()
         main, lateral = heuristic_command(x - target_x, y - target_y, vx, vy, angle, spin, leg_l, leg_r)
-        return (main, lateral) if task.endswith("continuous") else 3 * (main > -0.5) + (1 if lateral < -0.5 else 2 if lateral > 0.5 else 0)
+        return np.array((main, lateral), dtype=np.float32) if task.endswith("continuous") else 3 * (main > -0.5) + (1 if lateral < -0.5 else 2 if lateral > 0.5 else 0)
 
     outcomes = []
     for seed in range(3):
