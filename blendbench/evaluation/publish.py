@@ -355,7 +355,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--out", type=Path, default=Path("leaderboards"), help="folder of the task boards, <task>.csv (default: leaderboards)")
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default: 0,1,2)")
-    parser.add_argument("--pilots", default=",".join(PILOTS), help=f"comma-separated pilots (default: {','.join(PILOTS)})")
+    parser.add_argument("--pilots", help=f"comma-separated pilots (default: those of {','.join(PILOTS)} that fly the task)")
     parser.add_argument("--copilot-seeds", default="0,1,2,3,4", help="the paper copilot's training seeds (default: 0,1,2,3,4)")
     parser.add_argument("--copilot-eval-seeds", help="the seeds the other copilot training seeds fly (default: --seeds)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel joblib jobs (default: 2)")
@@ -369,8 +369,15 @@ def main(argv: list[str] | None = None) -> None:
     print(f"wrote {render(args.out)}")
 
 
+def task_pilots(task: Task) -> list[str]:
+    """The published pilots that fly `task` (`Pilot.tasks`): all of them on the lander; optimal, noisy, laggy, noop, surrogate elsewhere."""
+    from blendbench.pilots import pilot_registry
+
+    return [p for p in PILOTS if task.name in pilot_registry.get(p).tasks]
+
+
 def _sweep_task(task: Task, args: argparse.Namespace) -> None:
-    board, pilots = args.out / f"{task.name}.csv", args.pilots.split(",")
+    board, pilots = args.out / f"{task.name}.csv", args.pilots.split(",") if args.pilots else task_pilots(task)
     if task != LANDER:
         run_task_sweep(board, task, args.episodes, args.seeds, pilots, args.jobs)
         return
