@@ -1,26 +1,12 @@
 """The simulated pilots of Reddy et al., flown in the real env."""
 
-import collections
 
 import numpy as np
 import pytest
 
-from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import Pilot, make_pilot, pilot_registry
-
-
-def fly(pilot, seeds):
-    env, outcomes = BlendLunarLander(), collections.Counter()
-    for seed in seeds:
-        obs, _ = env.reset(seed=seed)
-        pilot.reset(seed)
-        while True:
-            obs, _, terminated, truncated, info = env.step(pilot.act(obs))
-            if terminated or truncated:
-                break
-        outcomes["pad" if info["on_pad"] else info["outcome"]] += 1
-    return outcomes
+from pilot_helpers import fly
 
 
 def test_registry_lists_the_simulated_pilots():
@@ -28,17 +14,17 @@ def test_registry_lists_the_simulated_pilots():
 
 
 def test_optimal_pilot_lands_on_the_pad_in_most_episodes():
-    outcomes = fly(make_pilot("optimal"), range(100, 160))
+    outcomes = fly("lunarlander", make_pilot("optimal"), range(100, 160))
     assert outcomes["pad"] >= 54, outcomes  # 90%; 197 of 200 over seeds 100-299
 
 
 def test_laggy_and_noisy_pilots_are_worse_than_optimal_but_seeded():
     laggy = make_pilot({"name": "laggy", "base": "optimal", "lag_prob": 0.8})
     noisy = make_pilot({"name": "noisy", "base": "optimal", "noise_prob": 0.15})
-    optimal = fly(make_pilot("optimal"), range(30))["pad"]
-    assert fly(laggy, range(30))["pad"] < optimal
-    assert fly(noisy, range(30))["pad"] < optimal
-    assert fly(laggy, range(10)) == fly(make_pilot({"name": "laggy", "base": "optimal"}), range(10))
+    optimal = fly("lunarlander", make_pilot("optimal"), range(30))["pad"]
+    assert fly("lunarlander", laggy, range(30))["pad"] < optimal
+    assert fly("lunarlander", noisy, range(30))["pad"] < optimal
+    assert fly("lunarlander", laggy, range(10)) == fly("lunarlander", make_pilot({"name": "laggy", "base": "optimal"}), range(10))
 
 
 def test_laggy_repeats_its_previous_action_at_the_lag_rate():

@@ -1,6 +1,5 @@
 """Pilots on every task: the optimal pilot succeeds, the corruptions act on the task's actions, the settings follow the task."""
 
-import collections
 
 import numpy as np
 import pygame
@@ -8,12 +7,12 @@ import pytest
 from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
-from blendbench.envs.landers import make_lander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.identity import condition_identity
 from blendbench.pilots import Pilot, make_pilot
 from blendbench.pilots.keyboard import keys_action
 from blendbench.tasks import TASKS
+from pilot_helpers import fly
 
 CONTINUOUS = [t for t in TASKS if TASKS[t].continuous]
 # every simulated pilot that flies every task (the keyboard needs a window), with settings of each kind
@@ -26,19 +25,6 @@ EVERYWHERE = {
     "surrogate_lag": {"name": "surrogate", "base": "optimal", "corruption": "lag", "corruption_prob": 0.3},
     "noop": {"name": "noop"},
 }
-
-
-def fly(task, pilot, seeds):
-    env, outcomes = make_lander(task), collections.Counter()
-    for seed in seeds:
-        obs, _ = env.reset(seed=seed)
-        pilot.start_episode(seed)
-        while True:
-            obs, _, terminated, truncated, info = env.step(pilot.act(obs))
-            if terminated or truncated:
-                break
-        outcomes["pad" if info["on_pad"] else info["outcome"]] += 1
-    return outcomes
 
 
 @pytest.mark.parametrize("task", TASKS)
