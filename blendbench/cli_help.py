@@ -43,7 +43,8 @@ COMMANDS = {
     "blendbench-train": Command(
         "blendbench-train [GROUP=OPTION | KEY=VALUE ...]",
         "Train a DDQN agent with torchrl (the paper's copilot, Reddy's pilot-conditioned copilots, the trained pilot) "
-        "and write its checkpoint, metadata, training log and resume state.",
+        "and write its checkpoint, metadata, training log and resume state; or, with agent=lander_continuous_copilot "
+        "or reacher_continuous_copilot, a goal-blind continuous copilot with SAC.",
         "train",
         ("agent", "copilot"),
     ),

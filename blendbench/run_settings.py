@@ -13,6 +13,8 @@ from typing import Any
 
 from blendbench.errors import BlendbenchError
 
+ALGORITHMS = ("ddqn", "sac")  # blendbench-train's: DDQN (copilots/ddqn.py), SAC for the continuous copilots (copilots/sac.py)
+
 
 def whole_number(key: str, value: Any, minimum: int) -> int:
     """`value` if it is an int (not a bool) >= `minimum`, else a one-line error naming `key`."""
@@ -60,6 +62,9 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
 def check_train(cfg: Mapping[str, Any]) -> None:
     """The settings of `blendbench-train` (conf/train.yaml) checked before anything is built."""
     whole_number("seed", cfg["seed"], 0)
+    algorithm = cfg.get("algorithm", "ddqn")
+    if algorithm not in ALGORITHMS:
+        raise BlendbenchError(f"algorithm={_shown(algorithm)} is not allowed: algorithm must be one of {', '.join(ALGORITHMS)}")
     flag("progress", cfg["progress"])
     flag("compile", cfg["compile"])
     flag("flat", cfg["flat"])

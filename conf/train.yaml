@@ -7,6 +7,7 @@
 #   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained faster (conf/preset/fast.yaml, benchmarks/README.md)
 #   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
 #   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
+#   blendbench-train agent=lander_continuous_copilot    a goal-blind continuous copilot, trained with SAC (also reacher_continuous_copilot)
 # The values below are the paper copilot's; an `agent` (conf/agent/) overrides the ones its recipe changes.
 # Sources: [paper] Singh & Heard 2023, Sec. III-B-1; [zoo] rl-baselines3-zoo hyperparams/dqn.yml, LunarLander;
 # [reddy] Reddy et al. 2018's code (reference/reddy-and-peers.md, section 4); [probe] reference/torchrl-ddqn-probe.md;
@@ -14,9 +15,11 @@
 defaults:
   - copilot: paper    # the copilot's name and observation view (its `checkpoint` is not read by training)
   - _self_
-  - agent: paper_copilot   # what to train: paper_copilot, trained_pilot, reddy_laggy, reddy_noisy, reddy_noop, reddy_sensor
+  - agent: paper_copilot   # what to train: paper_copilot, trained_pilot, reddy_laggy, reddy_noisy, reddy_noop, reddy_sensor,
+                           # lander_continuous_copilot, reacher_continuous_copilot (SAC: blendbench/copilots/sac.py)
   - preset: paper          # how fast it learns: paper (these values, which made the shipped copilots) or fast (conf/preset/)
 
+algorithm: ddqn                          # ddqn (blendbench/copilots/ddqn.py) or sac (continuous copilots, set by their agent: sac.py)
 seed: 0                                  # fixes torch (init, replay sampling), numpy (ε-greedy, pilots) and the env resets
 name: ${copilot.name}                    # the agent's name (in its metadata)
 observation: ${copilot.observation}      # what it sees: paper (7 values), reddy (15, needs a pilot), full (9, the pilot's view)

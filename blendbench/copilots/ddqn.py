@@ -327,8 +327,15 @@ def _this_command() -> str:
 
 
 def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
-    """Train as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`."""
+    """Train as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`.
+
+    An agent with `algorithm: sac` (the continuous copilots) is trained by `sac.py` instead.
+    """
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
+    if values.get("algorithm", "ddqn") == "sac":
+        from blendbench.copilots.sac import train_from_config as train_sac_from_config
+
+        return train_sac_from_config(values)
     settings = TrainSettings.from_mapping(values)
     resume = values.get("resume")
     if resume is not None and not isinstance(resume, str):

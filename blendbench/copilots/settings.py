@@ -15,7 +15,7 @@ from omegaconf import OmegaConf
 from blendbench.errors import BlendbenchError
 
 # the train.yaml keys that train_from_config reads itself
-NOT_SETTINGS = ("defaults", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
+NOT_SETTINGS = ("defaults", "algorithm", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 KEEP = ("best", "last", "eval")  # the weights kept: the best 100-episode mean's, the last, or the best greedy evaluation's
 REPLAYS = ("uniform", "prioritized")  # replay.py

@@ -15,7 +15,12 @@ COLUMNS = ("episode", "env_steps", "return", "mean100", "epsilon", "wall_s")
 
 
 class TrainingLog:
-    """Episodes in the order they ended; `previous` continues a resumed run's log (`TrainingLog.state`)."""
+    """Episodes in the order they ended; `previous` continues a resumed run's log (`TrainingLog.state`).
+
+    `columns` names the CSV's columns; the fifth is the exploration value `add` is given (SAC's log calls it alpha).
+    """
+
+    columns = COLUMNS
 
     def __init__(self, previous: dict | None = None):
         previous = previous or {"returns": [], "rows": [], "env_steps": 0, "wall_s": 0.0}
@@ -65,7 +70,7 @@ class TrainingLog:
 
         def write(file):
             writer = csv.writer(file)
-            writer.writerow(COLUMNS)
+            writer.writerow(self.columns)
             writer.writerows(self.rows)
 
         atomic_write(path, write, mode="w")

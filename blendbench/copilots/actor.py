@@ -1,0 +1,96 @@
+"""A trained continuous copilot (SAC, `sac.py`): deterministic actions and critic values, computed in numpy.
+
+Evaluation asks the copilot once per step, so its forward passes are numpy on
+the checkpoint's weights (float64: a row's values do not depend on its batch),
+as the DDQN `Copilot`'s are. Its action is the actor's deterministic one,
+tanh(loc), in [-1, 1]^2; its critic value of an (observation, action) pair is
+the smaller of its two Q heads' (the clipped double-Q value SAC learns with),
+which a continuous arbitrator may compare candidate actions by.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from blendbench.copilots.continuous_lanes import ACTION_SIZE, OBSERVATION_SIZE, check_task
+from blendbench.copilots.sac_networks import Q_HEADS, deterministic_actions, expected_shapes, mlp, numpy_layers
+from blendbench.errors import BlendbenchError
+from blendbench.networks.checkpoint import _load_metadata, _load_weights
+
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+KIND = "continuous copilot"
+WRITER = "blendbench-train agent=<task>_continuous_copilot"
+
+
+def shipped_continuous_checkpoint(task: str) -> Path:
+    """The shipped continuous copilot of `task` (lander, reacher): `blendbench/assets/<task>_continuous_copilot.pt`."""
+    return ASSETS / f"{check_task(task)}_continuous_copilot.pt"
+
+
+class ContinuousCopilot:
+    """A goal-blind SAC copilot: `view` (paper, 7 values) is what it observes, `metadata` how it was trained."""
+
+    view = "paper"
+    in_features = OBSERVATION_SIZE
+
+    def __init__(self, state_dict, metadata: dict, name: str):
+        self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
+        self.metadata = metadata
+        self.name = name
+        self._actor = numpy_layers(state_dict, "actor")
+        self._q = [numpy_layers(state_dict, f"q{k}") for k in range(Q_HEADS)]
+
+    @classmethod
+    def load(cls, path: str | os.PathLike, name: str | None = None) -> ContinuousCopilot:
+        """The copilot at `path` (see `shipped_continuous_checkpoint`); `name` defaults to the metadata's."""
+        path = Path(path)
+        state_dict = _load_weights(path, KIND, WRITER)
+        metadata = _load_metadata(path.with_suffix(".json"), KIND, WRITER)
+        if metadata.get("algorithm") != "sac":
+            raise BlendbenchError(
+                f"{KIND} checkpoint {path} was not trained by SAC (its metadata's algorithm is {metadata.get('algorithm')!r}): "
+                "expected one written by blendbench-train agent=lander_continuous_copilot or reacher_continuous_copilot"
+            )
+        hidden = metadata.get("hidden")
+        if not (isinstance(hidden, list) and hidden and all(type(n) is int and n > 0 for n in hidden)):
+            raise BlendbenchError(f"{KIND} metadata {path.with_suffix('.json')} has hidden={hidden!r}: expected a list of layer widths")
+        expected = expected_shapes(hidden)
+        found = {key: tuple(value.shape) for key, value in state_dict.items()}
+        if found != expected:
+            widths = "-".join(map(str, hidden))
+            raise BlendbenchError(f"{KIND} checkpoint {path} does not hold the {widths} actor and Q heads its metadata names: expected shapes {expected}")
+        copilot = cls(state_dict, metadata, name or metadata.get("name", path.stem))
+        copilot.checkpoint = path
+        return copilot
+
+    def actions_batch(self, obs: np.ndarray) -> np.ndarray:
+        """The deterministic actions, (N, 2) float64 in [-1, 1], for N observations of the paper view, (N, 7)."""
+        return deterministic_actions(self._actor, self._checked(obs, 2))
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        """The deterministic action, (2,), for one observation, (7,)."""
+        obs = np.asarray(obs, dtype=np.float64)
+        if obs.shape != (self.in_features,):
+            raise BlendbenchError(f"copilot '{self.name}' got an observation of shape {obs.shape}: expected ({self.in_features},)")
+        return self.actions_batch(obs[None])[0]
+
+    def critic_batch(self, obs: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """min(Q0, Q1), (N,), of N observations (N, 7) and actions (N, 2)."""
+        obs = self._checked(obs, 2)
+        actions = np.asarray(actions, dtype=np.float64)
+        if actions.shape != (len(obs), ACTION_SIZE):
+            raise BlendbenchError(f"copilot '{self.name}' got actions of shape {actions.shape}: expected ({len(obs)}, {ACTION_SIZE})")
+        x = np.concatenate([obs, actions], axis=1)
+        return np.minimum(*(mlp(q, x)[:, 0] for q in self._q))
+
+    def _checked(self, obs: np.ndarray, ndim: int) -> np.ndarray:
+        obs = np.asarray(obs, dtype=np.float64)
+        if obs.ndim != ndim or obs.shape[1] != self.in_features:
+            raise BlendbenchError(f"copilot '{self.name}' got observations of shape {obs.shape}: expected (N, {self.in_features})")
+        return obs
+
+    def __repr__(self) -> str:
+        return f"ContinuousCopilot(name={self.name!r}, task={self.metadata.get('task')!r})"

@@ -1,0 +1,131 @@
+"""What a continuous copilot trains on: `num_envs` landers of one task stepped in lockstep, as one batched torchrl env.
+
+| task | env | the copilot trains on |
+|---|---|---|
+| `lander` | `BlendLunarLander(continuous=True)` | its flat training variant (`flat=True`): flat ground, distance term -100|y| |
+| `reacher` | `BlendLunarReacher(continuous=True)` | the reacher itself: a hidden random target each episode |
+
+The copilot is goal-blind: it sees the `paper` view, the state's values 1..7
+(y, vx, vy, angle, spin, the two leg contacts: no lander x, no pad, no target).
+`ContinuousLanes` is a torchrl `EnvBase` of batch size `num_envs`, so torchrl's
+`Collector` runs it (`sac.py`); the landers are stepped here, in one batched
+call (`step_landers`), not in subprocesses: a Box2D step (~35 µs) is far
+cheaper than passing data between processes. Its keys:
+
+| key | shape | what |
+|---|---|---|
+| `observation` | (N, 7) float32 | the paper view |
+| `action` | (N, 2) float32 | in [-1, 1]: main engine, side engines (gymnasium's continuous semantics) |
+| `episode_return` | (N, 1) float64 | the episode's return so far: at a done step, the finished episode's |
+| `outcome` | (N,) int64 | at a done step its outcome (`OUTCOMES`: 1 crash, 2 success, 3 timeout), else 0 |
+| `reward`, `done`, `terminated` | (N, 1) | as torchrl has them; `done` is terminated or timed out |
+
+The first reset seeds lane i with `seed + i`; later resets (torchrl's
+auto-reset of a done lane) continue that lane's own RNG.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from tensordict import TensorDict, TensorDictBase
+from torchrl.data import Bounded, Categorical, Composite, Unbounded
+from torchrl.envs import EnvBase
+
+from blendbench.envs.lander_step import step_landers
+from blendbench.errors import BlendbenchError
+
+TASKS = ("lander", "reacher")
+OUTCOMES = ("none", "crash", "success", "timeout")  # the `outcome` key's codes
+OUTCOME_CODE = {name: code for code, name in enumerate(OUTCOMES)}
+VIEW = slice(1, 8)  # the paper view: the state without the lander's x, and without the goal (pad or target)
+OBSERVATION_SIZE = 7
+ACTION_SIZE = 2
+
+
+def check_task(task: str) -> str:
+    if task not in TASKS:
+        raise BlendbenchError(f"task={task!r} is not allowed: a continuous copilot trains on one of {', '.join(TASKS)}")
+    return task
+
+
+def make_env(task: str, flat: bool, max_steps: int = 1000):
+    """One continuous env of `task`; `flat` (the lander's training variant) only for the lander."""
+    from blendbench.envs.lunar_lander import BlendLunarLander
+
+    if check_task(task) == "lander":
+        return BlendLunarLander(continuous=True, flat=flat, max_steps=max_steps)
+    if flat:
+        raise BlendbenchError("flat=true is not allowed for the reacher: it has no flat training variant (flat is the lander's)")
+    from blendbench.envs.lunar_reacher import BlendLunarReacher
+
+    return BlendLunarReacher(continuous=True, max_steps=max_steps)
+
+
+class ContinuousLanes(EnvBase):
+    """`num_envs` continuous landers of `task`, seen through the paper view."""
+
+    def __init__(self, task: str, num_envs: int, seed: int, flat: bool, max_steps: int = 1000):
+        super().__init__(batch_size=torch.Size([num_envs]))
+        n = num_envs
+        self.task, self.seed = check_task(task), seed
+        self.envs = [make_env(task, flat, max_steps) for _ in range(n)]
+        self.started = False
+        self.returns = np.zeros(n)
+        self.observation_spec = Composite(
+            observation=Unbounded(shape=(n, OBSERVATION_SIZE)),
+            episode_return=Unbounded(shape=(n, 1), dtype=torch.float64),
+            outcome=Categorical(len(OUTCOMES), shape=(n,)),
+            shape=(n,),
+        )
+        self.action_spec = Bounded(-1.0, 1.0, shape=(n, ACTION_SIZE))
+        self.reward_spec = Unbounded(shape=(n, 1))
+        self._states = np.zeros((n, self.envs[0].observation_space.shape[0]), dtype=np.float32)
+
+    @property
+    def states(self) -> np.ndarray:
+        """(N, d): the landers' full states (the pilot's observation, goal included)."""
+        return self._states
+
+    def _reset(self, tensordict: TensorDictBase | None, **kwargs) -> TensorDict:
+        """Reset the lanes flagged by `_reset` (all without it: seeded the first time); the others report their current state."""
+        everyone = np.arange(len(self.envs))
+        if not self.started:
+            self.started, lanes = True, everyone
+            seeds = [self.seed + int(i) for i in lanes]
+        else:
+            flagged = tensordict is not None and "_reset" in tensordict.keys()
+            lanes = np.flatnonzero(tensordict["_reset"].reshape(-1).numpy()) if flagged else everyone
+            seeds = [None] * len(lanes)
+        for i, seed in zip(lanes.tolist(), seeds):
+            self._states[i] = self.envs[i].reset(seed=seed)[0]
+        self.returns[lanes] = 0.0
+        not_done = torch.zeros(len(self.envs), 1, dtype=torch.bool)
+        return self._output(not_done, not_done, np.zeros(len(self.envs), dtype=np.int64))
+
+    def _step(self, tensordict: TensorDictBase) -> TensorDict:
+        actions = tensordict["action"].numpy().astype(np.float64)
+        obs, rewards, terminated, truncated, infos = step_landers(self.envs, actions)
+        self._states[:] = obs
+        rewards, terminated = np.array(rewards), np.array(terminated)
+        done = terminated | np.array(truncated)
+        outcomes = np.array([OUTCOME_CODE[info["outcome"]] if "outcome" in info else 0 for info in infos], dtype=np.int64)
+        self.returns += rewards
+        result = self._output(torch.from_numpy(done).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1), outcomes)
+        result["reward"] = torch.from_numpy(rewards).float().unsqueeze(-1)
+        return result
+
+    def _set_seed(self, seed: int | None) -> None:
+        """The lanes are seeded at construction (`seed`); torchrl's seed is not used."""
+
+    def _output(self, done: torch.Tensor, terminated: torch.Tensor, outcomes: np.ndarray) -> TensorDict:
+        return TensorDict(
+            {
+                "observation": torch.from_numpy(np.array(self._states[:, VIEW], dtype=np.float32)),  # a copy: the states change in place
+                "episode_return": torch.from_numpy(self.returns.copy()).unsqueeze(-1),
+                "outcome": torch.from_numpy(outcomes),
+                "done": done,
+                "terminated": terminated,
+            },
+            batch_size=self.batch_size,
+        )

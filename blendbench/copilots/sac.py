@@ -1,0 +1,245 @@
+"""Soft Actor-Critic training with torchrl: the goal-blind continuous copilots (docs/copilot.md, "Continuous copilots").
+
+One loop, read top to bottom, CleanRL-style. It trains a copilot that sees the
+paper view (7 values: no lander x, no goal) and flies alone:
+
+- `task=lander`: the continuous lander's flat training variant (flat ground,
+  distance term -100|y|), so it learns to land anywhere, as the paper copilot;
+- `task=reacher`: the Lunar Reacher with its hidden random targets, where a
+  goal-blind policy learns what it can: fly stably, stay up, don't crash.
+
+torchrl supplies the parts: its `Collector` runs `num_envs` landers, stepped in
+lockstep in this process as one batched env (`continuous_lanes.py`), with the
+stochastic actor (`ProbabilisticActor`, `TanhNormal`) and uniform random actions
+for the first `learning_starts` frames; a `TensorDictReplayBuffer` on
+`LazyTensorStorage` keeps the frames; `SACLoss` (two Q heads, clipped double-Q,
+the entropy coefficient α tuned to a target entropy of -2) and `SoftUpdate`
+(Polyak averaging of the target Q heads) learn, with one Adam over all of it.
+Updates run between batches: `updates_per_batch` of them after each
+`frames_per_batch` frames. Training stops when the last 100 episodes' mean
+return reaches `target_mean` or at `max_env_steps`; `keep=eval` keeps the
+weights of the best greedy evaluation (`continuous_eval.py`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Mapping
+from dataclasses import dataclass
+from datetime import datetime, timezone
+from pathlib import Path
+
+import gymnasium
+import numpy as np
+import torch
+import torchrl
+from omegaconf import DictConfig, OmegaConf
+from tensordict import TensorDict
+from torchrl.collectors import Collector
+from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
+from torchrl.objectives import SACLoss, SoftUpdate
+from tqdm import tqdm
+
+import blendbench
+from blendbench.copilots.continuous_eval import EvalKeeper
+from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes
+from blendbench.copilots.ddqn import _checked_out, _rounded, _this_command
+from blendbench.copilots.sac_networks import (
+    action_spec,
+    checkpoint_state_dict,
+    deterministic_actions,
+    expected_shapes,
+    make_actor,
+    make_qvalue,
+)
+from blendbench.copilots.sac_settings import SACSettings
+from blendbench.copilots.training_log import COLUMNS, WINDOW, TrainingLog
+from blendbench.networks.checkpoint import save_checkpoint
+
+REPLAY_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
+
+
+class SACLog(TrainingLog):
+    """The DDQN training log, whose fifth column is SAC's entropy coefficient α."""
+
+    columns = tuple("alpha" if column == "epsilon" else column for column in COLUMNS)
+
+
+@dataclass
+class SACResult:
+    """What a SAC run did, and the weights it kept (a checkpoint state_dict, `sac_networks.py`)."""
+
+    episodes: int
+    env_steps: int
+    mean100: float  # the last 100 episodes' mean return when training stopped
+    reached_criterion: bool
+    stopped: str  # criterion, max_env_steps or interrupted
+    outcomes100: dict[str, int]  # the last 100 episodes' outcomes
+    wall_s: float
+    state_dict: dict[str, torch.Tensor]
+    weights: str  # best eval, criterion, best mean100 or last
+    weights_env_steps: int
+
+
+def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None, command: str | None = None) -> SACResult:
+    """Train a continuous copilot on `settings.task`; with `out` (.pt), write its checkpoint, metadata (.json) and log (.csv).
+
+    Runs on one CPU thread (these networks are small). Ctrl-C stops it early and
+    still writes the files ("stopped": "interrupted").
+    """
+    s = settings
+    torch.set_num_threads(1)
+    torch.manual_seed(s.seed)  # network init, the first frames' random actions, the actor's noise, replay sampling
+    actor = make_actor(s.hidden)
+    loss = SACLoss(actor, make_qvalue(s.hidden), num_qvalue_nets=2, loss_function="l2", alpha_init=s.alpha_init, action_spec=action_spec())
+    loss.make_value_estimator(gamma=s.gamma)
+    target_update = SoftUpdate(loss, tau=s.tau)
+    optimizer = torch.optim.Adam(loss.parameters(), lr=s.lr)
+    buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(s.buffer_size))
+    collector = Collector(
+        ContinuousLanes(s.task, s.num_envs, s.seed, s.flat),
+        actor,  # shares its parameters with the loss's actor: every update reaches the next batch
+        frames_per_batch=s.frames_per_batch,
+        total_frames=-1,
+        init_random_frames=s.learning_starts,  # uniform random actions until then
+        trust_policy=True,
+        track_traj_ids=False,
+        use_buffers=False,
+        auto_register_policy_transforms=False,
+    )
+    learning_starts = max(s.learning_starts, s.batch_size)
+
+    def act(obs: np.ndarray) -> np.ndarray:  # the current weights' deterministic action, in numpy
+        return deterministic_actions(_actor_layers(loss), obs)
+
+    log, last100 = SACLog(), deque(maxlen=WINDOW)
+    best_mean100, best = -math.inf, None  # best: (state_dict, env_steps) of the best 100-episode mean
+    evaluations = EvalKeeper(s) if s.keep == "eval" else None
+    stopped = None
+    bar = tqdm(total=s.max_env_steps, unit="step", unit_scale=True, mininterval=1.0, disable=not s.progress)
+    try:
+        batches = iter(collector)
+        while stopped is None:
+            batch = next(batches)
+            alpha = float(loss.log_alpha.detach().exp())
+            ended = _record_episodes(batch, log, last100, alpha)
+            buffer.extend(batch.select(*REPLAY_KEYS).transpose(0, 1).reshape(-1))  # time-major: all lanes' first step, then their second, ...
+            bar.update(batch.numel())
+            bar.set_postfix(episodes=log.episodes, mean100=f"{log.mean100:.1f}", alpha=f"{alpha:.3f}", refresh=False)
+
+            # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
+            if ended and log.full_window and log.mean100 > best_mean100:
+                best_mean100, best = log.mean100, (checkpoint_state_dict(loss), log.env_steps)
+            stopped = _stop_reason(s, log, best_mean100)
+            if evaluations and (stopped or evaluations.due(log.env_steps)):
+                evaluations.evaluate(act, lambda: checkpoint_state_dict(loss), log.env_steps)
+
+            if stopped is None and len(buffer) >= learning_starts:
+                for minibatch in buffer.sample(s.updates_per_batch * s.batch_size).split(s.batch_size):
+                    losses = loss(minibatch)
+                    optimizer.zero_grad()
+                    (losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]).backward()
+                    optimizer.step()
+                    target_update.step()
+    except KeyboardInterrupt:
+        stopped = "interrupted"
+    collector.shutdown()
+    bar.close()
+
+    result = _result(s, log, last100, stopped, best, evaluations, checkpoint_state_dict(loss))
+    if out is not None:
+        _write_files(Path(out), result, log, s, name, command or _this_command(), evaluations)
+    return result
+
+
+def _actor_layers(loss: SACLoss):
+    """The actor's Linear layers as float32 numpy views of the loss's parameters (they follow every update)."""
+    params = loss.actor_network_params.flatten_keys(".")
+    keys = sorted({key.rsplit(".", 1)[0] for key in params.keys()}, key=lambda k: int(k.rsplit(".", 1)[1]))
+    return [(params[f"{k}.weight"].detach().numpy().T, params[f"{k}.bias"].detach().numpy()) for k in keys]
+
+
+def _record_episodes(batch: TensorDict, log: TrainingLog, last100: deque, alpha: float) -> int:
+    """Add the batch's steps to the log, one lockstep step at a time; how many episodes ended."""
+    done = batch["next", "done"].squeeze(-1).T.numpy()  # (steps, lanes)
+    returns = batch["next", "episode_return"].squeeze(-1).T.numpy()
+    outcomes = batch["next", "outcome"].T.numpy()
+    last100.extend(OUTCOMES[code] for code in outcomes[done].tolist())
+    return sum(log.add(done_t, returns_t[done_t].tolist(), alpha) for done_t, returns_t in zip(done, returns))
+
+
+def _stop_reason(s: SACSettings, log: TrainingLog, best_mean100: float) -> str | None:
+    """Why training stops after this batch: the criterion, the cap, or not (None)."""
+    if s.target_mean is not None and best_mean100 >= s.target_mean:
+        return "criterion"
+    if log.env_steps >= s.max_env_steps:
+        return "max_env_steps"
+    return None
+
+
+def _result(s: SACSettings, log: TrainingLog, last100: deque, stopped: str, best, evaluations: EvalKeeper | None, last: dict) -> SACResult:
+    reached = stopped == "criterion"
+    if evaluations is not None and evaluations.best is not None:
+        (state_dict, steps), weights = evaluations.best, "best eval"
+    elif best is not None and (reached or s.keep == "best"):
+        (state_dict, steps), weights = best, "criterion" if reached else "best mean100"
+    else:
+        state_dict, steps, weights = last, log.env_steps, "last"
+    return SACResult(
+        episodes=log.episodes,
+        env_steps=log.env_steps,
+        mean100=log.mean100,
+        reached_criterion=reached,
+        stopped=stopped,
+        outcomes100={name: list(last100).count(name) for name in OUTCOMES[1:]},
+        wall_s=log.wall_s,
+        state_dict=state_dict,
+        weights=weights,
+        weights_env_steps=steps,
+    )
+
+
+def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings, name: str, command: str, evaluations) -> None:
+    """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
+    log_path = out.with_suffix(".csv")
+    log.write_csv(log_path)
+    metadata = {
+        "name": name,
+        "algorithm": "sac",
+        "command": command,
+        "task": s.task,
+        "seed": s.seed,
+        "episodes": result.episodes,
+        "env_steps": result.env_steps,
+        "final_mean100": _rounded(result.mean100),
+        "target_mean100": s.target_mean,
+        "reached_criterion": result.reached_criterion,
+        "stopped": result.stopped,
+        "outcomes_last100": result.outcomes100,  # as flown in training: stochastic actions, the training variant
+        "weights": result.weights,
+        "weights_env_steps": result.weights_env_steps,
+        "wall_s": round(result.wall_s, 1),
+        "evaluation": None if evaluations is None else evaluations.metadata(),
+        "observation": "paper",
+        "hidden": s.hidden,
+        "shapes": {key: list(shape) for key, shape in expected_shapes(s.hidden).items()},
+        "env": {"task": s.task, "flat": s.flat, "continuous": True},
+        "versions": {
+            "torch": torch.__version__,
+            "torchrl": torchrl.__version__,
+            "gymnasium": gymnasium.__version__,
+            "blendbench": blendbench.__version__,
+        },
+        "settings": s.as_dict(),
+        "log": log_path.name,
+        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+    }
+    save_checkpoint(out, result.state_dict, metadata)
+
+
+def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
+    """Train as a composed conf/train.yaml with a SAC agent (`algorithm: sac`) says; write the files to `cfg.out`."""
+    values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
+    settings = SACSettings.from_mapping(values)
+    return train_sac(settings, name=values.get("name", f"{settings.task}_continuous"), out=_checked_out(values.get("out")))

@@ -1,0 +1,137 @@
+"""The SAC training settings (`algorithm: sac`): the keys of conf/agent/<task>_continuous_copilot.yaml, typed and checked.
+
+A SAC agent's YAML sets every one of them (on top of conf/train.yaml, whose
+DDQN values it shares the names of where the meaning is the same: seed, lr,
+gamma, batch_size, ...). train.yaml's DDQN-only keys (ε, the target copy,
+n-step and prioritized replay, the preset, ...) mean nothing to SAC: a run that
+changes one of them is refused on one line, rather than run without it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from importlib.resources import files
+
+from omegaconf import OmegaConf
+
+from blendbench.copilots.continuous_lanes import TASKS
+from blendbench.copilots.settings import NOT_SETTINGS, _checked
+from blendbench.errors import BlendbenchError
+
+KEEP = ("eval", "best", "last")  # the weights kept: the best greedy evaluation's, the best 100-episode mean's, or the last
+# train.yaml's keys that only DDQN reads: a SAC run must leave them as train.yaml has them
+DDQN_ONLY = (
+    "max_episodes", "alpha", "eps_init", "eps_min", "eps_decay", "eps_decay_steps", "loss", "grad_clip", "target_update_interval",
+    "n_steps", "replay", "priority_alpha", "priority_beta", "compile", "preset", "pilot", "resume",
+)
+
+# name -> (type, check, what is allowed)
+_RULES = {
+    "task": (str, lambda v: v in TASKS, f"one of {', '.join(TASKS)}"),
+    "seed": (int, lambda v: v >= 0, "an integer >= 0"),
+    "flat": (bool, lambda v: True, "true or false"),
+    "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
+    "target_mean": (float, lambda v: True, "a number, or null for no criterion"),
+    "hidden": (list, lambda v: len(v) > 0 and all(type(n) is int and n > 0 for n in v), "a list of positive integers"),
+    "gamma": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
+    "tau": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
+    "lr": (float, lambda v: v > 0, "a positive number"),
+    "alpha_init": (float, lambda v: v > 0, "a positive number"),
+    "batch_size": (int, lambda v: v > 0, "a positive integer"),
+    "buffer_size": (int, lambda v: v > 0, "a positive integer"),
+    "learning_starts": (int, lambda v: v >= 0, "an integer >= 0"),
+    "num_envs": (int, lambda v: v > 0, "a positive integer"),
+    "frames_per_batch": (int, lambda v: v > 0, "a positive integer"),
+    "updates_per_batch": (int, lambda v: v >= 0, "an integer >= 0"),
+    "keep": (str, lambda v: v in KEEP, f"one of {', '.join(KEEP)}"),
+    "eval_interval": (int, lambda v: v > 0, "a positive integer (env steps)"),
+    "eval_episodes": (int, lambda v: v > 0, "a positive integer"),
+    "eval_seed": (int, lambda v: v >= 0, "an integer >= 0"),
+    "progress": (bool, lambda v: True, "true or false"),
+}
+NULLABLE = ("target_mean",)
+
+
+@dataclasses.dataclass
+class SACSettings:
+    """Task, seed, budget, stopping criterion and SAC hyperparameters (see conf/agent/lander_continuous_copilot.yaml)."""
+
+    task: str
+    seed: int
+    flat: bool
+    max_env_steps: int
+    target_mean: float | None
+    hidden: list[int]
+    gamma: float
+    tau: float
+    lr: float
+    alpha_init: float
+    batch_size: int
+    buffer_size: int
+    learning_starts: int
+    num_envs: int
+    frames_per_batch: int
+    updates_per_batch: int
+    keep: str
+    eval_interval: int
+    eval_episodes: int
+    eval_seed: int
+    progress: bool
+
+    def __post_init__(self):
+        for name, (kind, ok, allowed) in _RULES.items():
+            if getattr(self, name) is not None or name not in NULLABLE:
+                setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
+        if self.buffer_size < self.batch_size:
+            raise BlendbenchError(f"buffer_size={self.buffer_size} is not allowed: it must be >= batch_size={self.batch_size}")
+        if self.frames_per_batch % self.num_envs:
+            raise BlendbenchError(
+                f"frames_per_batch={self.frames_per_batch} is not allowed: it must be a multiple of num_envs={self.num_envs}"
+            )
+        if self.flat and self.task == "reacher":
+            raise BlendbenchError("flat=true is not allowed with task=reacher: the flat training variant is the lander's")
+
+    @classmethod
+    def from_mapping(cls, values: Mapping) -> SACSettings:
+        """Settings from a composed train config: the SAC keys, and train.yaml's DDQN-only keys at train.yaml's values."""
+        ddqn_defaults = _ddqn_defaults()
+        for key in DDQN_ONLY:
+            if key in values and values[key] != ddqn_defaults.get(key):
+                raise BlendbenchError(
+                    f"{key}={_shown(values[key])} is not allowed with algorithm=sac: {key} is a DDQN setting (SAC's are {', '.join(_RULES)})"
+                )
+        given = set(values) - set(NOT_SETTINGS) - set(DDQN_ONLY) - {"algorithm"}
+        unknown, missing = given - set(_RULES), set(_RULES) - given
+        if unknown:
+            raise BlendbenchError(f"unknown SAC training settings {sorted(unknown)}: allowed are {', '.join(_RULES)}")
+        if missing:
+            raise BlendbenchError(f"SAC training settings {sorted(missing)} are missing")
+        return cls(**{name: values[name] for name in _RULES})
+
+    @classmethod
+    def defaults(cls, agent: str = "lander_continuous_copilot") -> SACSettings:
+        """The settings of the packaged conf/agent/<agent>.yaml, on top of conf/train.yaml's."""
+        conf = files("blendbench.conf")
+        cfg = OmegaConf.merge(OmegaConf.load(conf.joinpath("train.yaml")), OmegaConf.load(conf.joinpath("agent", f"{agent}.yaml")))
+        values = OmegaConf.to_container(cfg)
+        return cls.from_mapping({k: v for k, v in values.items() if k in _RULES})
+
+    def replace(self, **changes) -> SACSettings:
+        """A copy with `changes` applied (and checked)."""
+        return dataclasses.replace(self, **changes)
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def _ddqn_defaults() -> dict:
+    """conf/train.yaml's own values (its DDQN-only keys are plain values, never interpolations)."""
+    cfg = OmegaConf.load(files("blendbench.conf").joinpath("train.yaml"))
+    return {key: OmegaConf.to_container(cfg)[key] for key in DDQN_ONLY if key in cfg}
+
+
+def _shown(value) -> str:
+    if isinstance(value, bool):
+        return str(value).lower()
+    return "null" if value is None else str(value)
