@@ -18,6 +18,7 @@ cheaper than passing data between processes. Its keys:
 | `action` | (N, 2) float32 | in [-1, 1]: main engine, side engines (gymnasium's continuous semantics) |
 | `episode_return` | (N, 1) float64 | the episode's return so far: at a done step, the finished episode's |
 | `outcome` | (N,) int64 | at a done step its outcome (`OUTCOMES`: 1 crash, 2 success, 3 timeout), else 0 |
+| `on_pad` | (N,) bool | at a done step, whether the lander came to rest between the flags (the lander's real task) |
 | `reward`, `done`, `terminated` | (N, 1) | as torchrl has them; `done` is terminated or timed out |
 
 The first reset seeds lane i with `seed + i`; later resets (torchrl's
@@ -33,9 +34,11 @@ from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
 from blendbench.envs.lander_step import step_landers
+from blendbench.envs.landers import make_lander
 from blendbench.errors import BlendbenchError
 
-TASKS = ("lander", "reacher")
+TASK_ENVS = {"lander": "lunarlander_continuous", "reacher": "lunarreacher_continuous"}  # blendbench/tasks.py's names
+TASKS = tuple(TASK_ENVS)
 OUTCOMES = ("none", "crash", "success", "timeout")  # the `outcome` key's codes
 OUTCOME_CODE = {name: code for code, name in enumerate(OUTCOMES)}
 VIEW = slice(1, 8)  # the paper view: the state without the lander's x, and without the goal (pad or target)
@@ -50,16 +53,10 @@ def check_task(task: str) -> str:
 
 
 def make_env(task: str, flat: bool, max_steps: int = 1000):
-    """One continuous env of `task`; `flat` (the lander's training variant) only for the lander."""
-    from blendbench.envs.lunar_lander import BlendLunarLander
-
-    if check_task(task) == "lander":
-        return BlendLunarLander(continuous=True, flat=flat, max_steps=max_steps)
-    if flat:
-        raise BlendbenchError("flat=true is not allowed for the reacher: it has no flat training variant (flat is the lander's)")
-    from blendbench.envs.lunar_reacher import BlendLunarReacher
-
-    return BlendLunarReacher(continuous=True, max_steps=max_steps)
+    """One continuous lander of `task` (`TASK_ENVS`); `flat` (the training variant) is the lander's only."""
+    if flat and check_task(task) == "reacher":
+        raise BlendbenchError("flat=true is not allowed for the reacher: the flat training variant is the lander's")
+    return make_lander(TASK_ENVS[check_task(task)], flat=flat, max_steps=max_steps)
 
 
 class ContinuousLanes(EnvBase):
@@ -76,6 +73,7 @@ class ContinuousLanes(EnvBase):
             observation=Unbounded(shape=(n, OBSERVATION_SIZE)),
             episode_return=Unbounded(shape=(n, 1), dtype=torch.float64),
             outcome=Categorical(len(OUTCOMES), shape=(n,)),
+            on_pad=Categorical(2, shape=(n,), dtype=torch.bool),
             shape=(n,),
         )
         self.action_spec = Bounded(-1.0, 1.0, shape=(n, ACTION_SIZE))
@@ -101,29 +99,32 @@ class ContinuousLanes(EnvBase):
             self._states[i] = self.envs[i].reset(seed=seed)[0]
         self.returns[lanes] = 0.0
         not_done = torch.zeros(len(self.envs), 1, dtype=torch.bool)
-        return self._output(not_done, not_done, np.zeros(len(self.envs), dtype=np.int64))
+        nothing = np.zeros(len(self.envs), dtype=np.int64)
+        return self._output(not_done, not_done, nothing, nothing.astype(bool))
 
     def _step(self, tensordict: TensorDictBase) -> TensorDict:
-        actions = tensordict["action"].numpy().astype(np.float64)
+        actions = tensordict["action"].numpy().astype(np.float64).tolist()  # Python floats: the lander's engine map reads them one by one
         obs, rewards, terminated, truncated, infos = step_landers(self.envs, actions)
         self._states[:] = obs
         rewards, terminated = np.array(rewards), np.array(terminated)
         done = terminated | np.array(truncated)
         outcomes = np.array([OUTCOME_CODE[info["outcome"]] if "outcome" in info else 0 for info in infos], dtype=np.int64)
+        on_pad = np.array([info.get("on_pad", False) for info in infos], dtype=bool)
         self.returns += rewards
-        result = self._output(torch.from_numpy(done).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1), outcomes)
+        result = self._output(torch.from_numpy(done).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1), outcomes, on_pad)
         result["reward"] = torch.from_numpy(rewards).float().unsqueeze(-1)
         return result
 
     def _set_seed(self, seed: int | None) -> None:
         """The lanes are seeded at construction (`seed`); torchrl's seed is not used."""
 
-    def _output(self, done: torch.Tensor, terminated: torch.Tensor, outcomes: np.ndarray) -> TensorDict:
+    def _output(self, done: torch.Tensor, terminated: torch.Tensor, outcomes: np.ndarray, on_pad: np.ndarray) -> TensorDict:
         return TensorDict(
             {
                 "observation": torch.from_numpy(np.array(self._states[:, VIEW], dtype=np.float32)),  # a copy: the states change in place
                 "episode_return": torch.from_numpy(self.returns.copy()).unsqueeze(-1),
                 "outcome": torch.from_numpy(outcomes),
+                "on_pad": torch.from_numpy(on_pad),
                 "done": done,
                 "terminated": terminated,
             },

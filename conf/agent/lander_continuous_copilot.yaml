@@ -12,7 +12,7 @@ name: lander_continuous
 observation: paper
 out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt   # the checkpoint; its .json metadata and .csv log go beside it
 flat: true                # the training variant
-max_env_steps: 250000     # [ours] cap: about 15 minutes on one core at these settings
+max_env_steps: 230000     # [ours] cap: about 14 minutes on one core at these settings
 target_mean: 200.0        # [ours] criterion: the last 100 training episodes (stochastic actions, flat variant) average 200
 hidden: [64, 64]          # [ours] actor and each Q head: 2x64 ReLU (2x128 was 25% slower an update here)
 gamma: 0.99               # [cleanrl, zoo]

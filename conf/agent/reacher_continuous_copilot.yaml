@@ -12,7 +12,7 @@ name: reacher_continuous
 observation: paper
 out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt   # the checkpoint; its .json metadata and .csv log go beside it
 flat: false               # the reacher has no flat variant
-max_env_steps: 250000     # [ours] cap: about 15 minutes on one core at these settings
+max_env_steps: 230000     # [ours] cap: about 14 minutes on one core at these settings
 target_mean: null         # [ours] no criterion: train for the budget, keep the best greedy evaluation
 hidden: [64, 64]          # [ours] actor and each Q head: 2x64 ReLU
 gamma: 0.99               # [cleanrl, zoo]
