@@ -2,7 +2,7 @@
 
 `greedy_episodes` flies `episodes` episodes at once, one lane each, episode k
 reset with seed `seed + k`, the copilot's deterministic action tanh(loc) at
-every step; it gives each episode's return and outcome. The benchmark of the
+every step; it gives each episode's return, outcome and whether it came to rest on the pad. The benchmark of the
 shipped copilots (benchmarks/continuous_copilots.py) flies the real tasks with
 it, seeds 0-99.
 
@@ -30,10 +30,11 @@ MAX_STEPS = 1000  # an episode's time limit
 
 def greedy_episodes(
     act: Callable[[np.ndarray], np.ndarray], task: str, flat: bool, episodes: int, seed: int
-) -> tuple[np.ndarray, list[str]]:
-    """The returns (episodes,) and outcomes of `episodes` episodes flown by `act` ((N, 7) -> (N, 2)), episode k seeded `seed + k`."""
+) -> tuple[np.ndarray, list[str], np.ndarray]:
+    """The returns (episodes,), outcomes and on-pad flags (episodes,) of `episodes` episodes flown by `act` ((N, 7) -> (N, 2)),
+    episode k seeded `seed + k`."""
     lanes = ContinuousLanes(task, episodes, seed, flat, max_steps=MAX_STEPS)
-    returns, outcomes = np.full(episodes, math.nan), np.zeros(episodes, dtype=np.int64)
+    returns, outcomes, on_pad = np.full(episodes, math.nan), np.zeros(episodes, dtype=np.int64), np.zeros(episodes, dtype=bool)
     tensordict = lanes.reset()
     for _ in range(MAX_STEPS):
         actions = np.asarray(act(tensordict["observation"].numpy().astype(np.float64)), dtype=np.float32)
@@ -42,9 +43,10 @@ def greedy_episodes(
         ended = stepped["next", "done"].reshape(-1).numpy() & np.isnan(returns)
         returns[ended] = stepped["next", "episode_return"].reshape(-1).numpy()[ended]
         outcomes[ended] = stepped["next", "outcome"].numpy()[ended]
+        on_pad[ended] = stepped["next", "on_pad"].numpy()[ended]
         if not np.isnan(returns).any():
             break
-    return returns, [OUTCOMES[code] for code in outcomes]
+    return returns, [OUTCOMES[code] for code in outcomes], on_pad
 
 
 class EvalKeeper:
@@ -64,7 +66,7 @@ class EvalKeeper:
     def evaluate(self, act: Callable[[np.ndarray], np.ndarray], state_dict: Callable[[], dict], env_steps: int) -> float:
         """Score the current weights (`act`); keep `state_dict()` (a copy) if they are the best so far."""
         s = self.settings
-        returns, outcomes = greedy_episodes(act, s.task, s.flat, s.eval_episodes, s.eval_seed)
+        returns, outcomes, _ = greedy_episodes(act, s.task, s.flat, s.eval_episodes, s.eval_seed)
         score = float(np.mean(returns))
         self.scores.append((env_steps, score, outcomes.count("success") / len(outcomes)))
         if score > self.best_score:
