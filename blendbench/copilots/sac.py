@@ -56,6 +56,7 @@ from blendbench.copilots.sac_networks import (
 from blendbench.copilots.sac_settings import SACSettings
 from blendbench.copilots.training_log import COLUMNS, WINDOW, TrainingLog
 from blendbench.networks.checkpoint import save_checkpoint
+from blendbench.provenance import git_commit
 
 REPLAY_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
 
@@ -208,6 +209,7 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
         "name": name,
         "algorithm": "sac",
         "command": command,
+        "commit": git_commit(),  # the checkout that trained it ('-dirty': with uncommitted changes)
         "task": s.task,
         "seed": s.seed,
         "episodes": result.episodes,
