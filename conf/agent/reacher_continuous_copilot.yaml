@@ -12,7 +12,7 @@ name: reacher_continuous
 observation: paper
 out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt   # the checkpoint; its .json metadata and .csv log go beside it
 flat: false               # the reacher has no flat variant
-max_env_steps: 160000     # [ours] cap: 40k updates, 5-15 minutes on one (shared) core here
+max_env_steps: 100000     # [ours] cap: 25k updates, 5-15 minutes on one (shared) core here
 target_mean: null         # [ours] no criterion: train for the budget, keep the best greedy evaluation
 hidden: [64, 64]          # [ours] actor and each Q head: 2x64 ReLU
 gamma: 0.99               # [cleanrl, zoo]
