@@ -137,6 +137,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
                 evaluations.evaluate(act, lambda: checkpoint_state_dict(loss), log.env_steps)
 
             if stopped is None and len(buffer) >= learning_starts:
+                # one draw of all the round's minibatches (with replacement, as separate draws would be), then one update each
                 for minibatch in buffer.sample(s.updates_per_batch * s.batch_size).split(s.batch_size):
                     losses = loss(minibatch)
                     optimizer.zero_grad()
