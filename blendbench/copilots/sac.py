@@ -90,6 +90,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
     still writes the files ("stopped": "interrupted").
     """
     s = settings
+    commit = git_commit()  # before any file of the run is written (a rewritten shipped checkpoint would read as "-dirty")
     torch.set_num_threads(1)
     torch.manual_seed(s.seed)  # network init, the first frames' random actions, the actor's noise, replay sampling
     actor = make_actor(s.hidden)
@@ -151,7 +152,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
 
     result = _result(s, log, last100, stopped, best, evaluations, checkpoint_state_dict(loss))
     if out is not None:
-        _write_files(Path(out), result, log, s, name, command or _this_command(), evaluations)
+        _write_files(Path(out), result, log, s, name, command or _this_command(), commit, evaluations)
     return result
 
 
@@ -202,7 +203,7 @@ def _result(s: SACSettings, log: TrainingLog, last100: deque, stopped: str, best
     )
 
 
-def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings, name: str, command: str, evaluations) -> None:
+def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings, name: str, command: str, commit: str, evaluations) -> None:
     """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
     log_path = out.with_suffix(".csv")
     log.write_csv(log_path)
@@ -210,7 +211,7 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
         "name": name,
         "algorithm": "sac",
         "command": command,
-        "commit": git_commit(),  # the checkout that trained it ('-dirty': with uncommitted changes)
+        "commit": commit,  # the checkout that trained it ('-dirty': with uncommitted changes)
         "task": s.task,
         "seed": s.seed,
         "episodes": result.episodes,
