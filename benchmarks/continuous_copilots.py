@@ -30,6 +30,7 @@ import numpy as np  # noqa: E402
 from blendbench.copilots.actor import ContinuousCopilot, shipped_continuous_checkpoint  # noqa: E402
 from blendbench.copilots.continuous_eval import greedy_episodes  # noqa: E402
 from blendbench.evaluation.intervals import bootstrap_mean, wilson  # noqa: E402
+from blendbench.provenance import git_commit  # noqa: E402
 
 RESULTS = Path(__file__).parent / "results"
 
@@ -65,6 +66,7 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
+    commit = git_commit()  # before the results file is rewritten
     scores = {}
     for task, env in (("lander", "lunarlander_continuous (random pad and terrain, flat=False)"), ("reacher", "lunarreacher_continuous")):
         scores[task] = {"env": env, **score(task, args.episodes, args.seed)}
@@ -74,6 +76,7 @@ def main() -> None:
         "episodes": args.episodes,
         "seeds": f"{args.seed}..{args.seed + args.episodes - 1}",
         "scores": scores,
+        "commit": commit,
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
     out = RESULTS / "continuous_copilots.json"
