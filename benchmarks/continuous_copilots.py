@@ -54,7 +54,7 @@ def score(task: str, episodes: int, seed: int) -> dict:
         count = outcomes.count(outcome)
         row[f"{outcome}_rate"] = count / episodes
         row[f"{outcome}_rate_ci95"] = [round(v, 3) for v in wilson(count, episodes)]
-    if task == "lander":
+    if task == "lunarlander_continuous":
         row["on_pad_rate"] = int(np.sum(on_pad)) / episodes
         row["on_pad_rate_ci95"] = [round(v, 3) for v in wilson(int(np.sum(on_pad)), episodes)]
     row["wall_s"] = round(wall_s, 1)
@@ -68,8 +68,8 @@ def main() -> None:
     args = parser.parse_args()
     commit = git_commit()  # before the results file is rewritten
     scores = {}
-    for task, env in (("lander", "lunarlander_continuous (random pad and terrain, flat=False)"), ("reacher", "lunarreacher_continuous")):
-        scores[task] = {"env": env, **score(task, args.episodes, args.seed)}
+    for label, task, env in (("lander", "lunarlander_continuous", "random pad and terrain (flat=False)"), ("reacher", "lunarreacher_continuous", "random targets")):
+        scores[label] = {"task": task, "env": env, **score(task, args.episodes, args.seed)}
         print(task, scores[task], flush=True)
     report = {
         "what": "each shipped continuous copilot alone, greedy (tanh of the actor's mean), on its real task",

@@ -49,7 +49,8 @@ def check_actions(who: str, actions, space: str = DISCRETE) -> np.ndarray:
 
 
 def check_commands(who: str, commands) -> np.ndarray:
-    """`commands` as an (N, 2) float64 array if each is a finite [main, lateral] in [-1, 1], else a one-line error."""
+    """`commands` as an (N, 2) float64 array of float32 values (the action space's) if each is a finite
+    [main, lateral] in [-1, 1], else a one-line error."""
     try:
         array = np.asarray(commands, dtype=np.float64)
     except (TypeError, ValueError):
@@ -59,10 +60,20 @@ def check_commands(who: str, commands) -> np.ndarray:
     bad = ~(np.abs(array) <= 1.0).all(axis=1)  # NaN fails the comparison too
     if bad.any():
         raise BlendbenchError(f"{who} action {array[bad][0].tolist()} is not allowed: continuous actions are [main, lateral] pairs in [-1, 1]")
-    return array
+    return array.astype(np.float32).astype(np.float64)  # the Box's float32 values: what an episode records, replayed exactly
 
 
 def check_space(space: str) -> str:
     if space not in ACTION_SPACES:
         raise BlendbenchError(f"unknown action space {space!r}: allowed are {', '.join(ACTION_SPACES)}")
     return space
+
+
+def engine_pattern(actions: np.ndarray) -> np.ndarray:
+    """The 6-way action whose engines each action fires: itself for 6-way actions, for (N, 2) commands
+    3*(main > 0) + (1 left if lateral < -0.5, 2 right if lateral > 0.5, else 0). Metrics compare and count changes on it."""
+    actions = np.asarray(actions)
+    if actions.ndim == 1:
+        return actions
+    steer = np.where(actions[:, 1] < -0.5, 1, np.where(actions[:, 1] > 0.5, 2, 0))
+    return 3 * (actions[:, 0] > 0.0) + steer

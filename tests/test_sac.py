@@ -27,7 +27,10 @@ def tiny(agent="lander_continuous_copilot", **changes) -> SACSettings:
     return SACSettings.defaults(agent).replace(**{**TINY, **changes})
 
 
-@pytest.mark.parametrize("task,flat", [("lander", True), ("lander", False), ("reacher", False)])
+LANDER, REACHER = "lunarlander_continuous", "lunarreacher_continuous"
+
+
+@pytest.mark.parametrize("task,flat", [(LANDER, True), (LANDER, False), (REACHER, False)])
 def test_lanes_are_a_seeded_batched_torchrl_env(task, flat):
     lanes = ContinuousLanes(task, 3, seed=5, flat=flat)
     check_env_specs(lanes)
@@ -43,13 +46,13 @@ def test_lanes_are_a_seeded_batched_torchrl_env(task, flat):
             done = stepped["next", "done"].reshape(-1)
             ended += int(done.sum())
             assert (stepped["next", "outcome"][done] > 0).all() and (stepped["next", "outcome"][~done] == 0).all()
-        assert td["observation"].shape == (3, 7) and lanes.states.shape[1] == (9 if task == "lander" else 10)
+        assert td["observation"].shape == (3, 7) and lanes.states.shape[1] == (9 if task == LANDER else 10)
         runs.append((torch.stack(observations), ended))
     assert torch.equal(runs[0][0], runs[1][0]) and runs[0][1] > 0  # random flights crash within 200 steps: lanes auto-reset
 
 
 def test_the_view_is_goal_blind():
-    lanes = ContinuousLanes("reacher", 2, seed=0, flat=False)
+    lanes = ContinuousLanes(REACHER, 2, seed=0, flat=False)
     td = lanes.reset()
     assert np.array_equal(td["observation"].numpy(), lanes.states[:, 1:8])
 
@@ -85,7 +88,7 @@ def test_tiny_training_writes_a_checkpoint_the_numpy_copilot_flies(tmp_path):
         values.append(q(pair)["state_action_value"].detach().numpy()[:, 0])
     assert np.allclose(copilot.critic_batch(obs, actions), np.minimum(*values), atol=1e-4)
 
-    returns, outcomes, on_pad = greedy_episodes(copilot.actions_batch, "lander", False, 2, seed=0)
+    returns, outcomes, on_pad = greedy_episodes(copilot.actions_batch, LANDER, False, 2, seed=0)
     assert returns.shape == on_pad.shape == (2,) and not np.isnan(returns).any() and set(outcomes) <= set(OUTCOMES[1:])
 
 
@@ -100,7 +103,7 @@ def test_blendbench_train_trains_a_continuous_copilot(tmp_path):
     result = run_cli("agent=reacher_continuous_copilot", f"out={out}", *args, cwd=tmp_path, command="blendbench-train")
     assert result.returncode == 0, result.stderr
     metadata = json.loads(out.with_suffix(".json").read_text())
-    assert metadata["name"] == "reacher_continuous" and metadata["task"] == "reacher" and metadata["env_steps"] == 384
+    assert metadata["name"] == "reacher_continuous" and metadata["task"] == REACHER and metadata["env_steps"] == 384
     assert metadata["command"].startswith("blendbench-train agent=reacher_continuous_copilot")
     assert ContinuousCopilot.load(out).actions_batch(np.zeros((1, 7))).shape == (1, 2)
 
@@ -109,7 +112,7 @@ def test_sac_refuses_ddqn_settings_and_a_flat_reacher():
     values = {**tiny().as_dict(), "algorithm": "sac", "eps_decay": 0.5}
     with pytest.raises(BlendbenchError, match="eps_decay=0.5 is not allowed with algorithm=sac"):
         SACSettings.from_mapping(values)
-    with pytest.raises(BlendbenchError, match="flat=true is not allowed with task=reacher"):
+    with pytest.raises(BlendbenchError, match="flat=true is not allowed with task=lunarreacher_continuous"):
         tiny("reacher_continuous_copilot", flat=True)
     with pytest.raises(BlendbenchError, match=r"tau=0.0 is not allowed: tau must be a number in \(0, 1\]"):
         tiny(tau=0)

@@ -25,9 +25,12 @@ KIND = "continuous copilot"
 WRITER = "blendbench-train agent=<task>_continuous_copilot"
 
 
+SHIPPED_NAMES = {"lunarlander_continuous": "lander_continuous", "lunarreacher_continuous": "reacher_continuous"}  # task -> copilot name
+
+
 def shipped_continuous_checkpoint(task: str) -> Path:
-    """The shipped continuous copilot of `task` (lander, reacher): `blendbench/assets/<task>_continuous_copilot.pt`."""
-    return ASSETS / f"{check_task(task)}_continuous_copilot.pt"
+    """The shipped copilot of continuous `task` (tasks.py): `blendbench/assets/<lander|reacher>_continuous_copilot.pt`."""
+    return ASSETS / f"{SHIPPED_NAMES[check_task(task)]}_copilot.pt"
 
 
 class ContinuousCopilot:

@@ -1,9 +1,9 @@
 """What a continuous copilot trains on: `num_envs` landers of one task stepped in lockstep, as one batched torchrl env.
 
-| task | env | the copilot trains on |
+| task (`blendbench/tasks.py`) | env | the copilot trains on |
 |---|---|---|
-| `lander` | `BlendLunarLander(continuous=True)` | its flat training variant (`flat=True`): flat ground, distance term -100|y| |
-| `reacher` | `BlendLunarReacher(continuous=True)` | the reacher itself: a hidden random target each episode |
+| `lunarlander_continuous` | `BlendLunarLander(continuous=True)` | its flat training variant (`flat=True`): flat ground, distance term -100|y| |
+| `lunarreacher_continuous` | `BlendLunarReacher(continuous=True)` | the reacher itself: a hidden random target each episode |
 
 The copilot is goal-blind: it sees the `paper` view, the state's values 1..7
 (y, vx, vy, angle, spin, the two leg contacts: no lander x, no pad, no target).
@@ -36,9 +36,10 @@ from torchrl.envs import EnvBase
 from blendbench.envs.lander_step import step_landers
 from blendbench.envs.landers import make_lander
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import PAD
+from blendbench.tasks import TASKS as ALL_TASKS
 
-TASK_ENVS = {"lander": "lunarlander_continuous", "reacher": "lunarreacher_continuous"}  # blendbench/tasks.py's names
-TASKS = tuple(TASK_ENVS)
+TASKS = tuple(name for name, task in ALL_TASKS.items() if task.continuous)  # blendbench/tasks.py's continuous ones
 OUTCOMES = ("none", "crash", "success", "timeout")  # the `outcome` key's codes
 OUTCOME_CODE = {name: code for code, name in enumerate(OUTCOMES)}
 VIEW = slice(1, 8)  # the paper view: the state without the lander's x, and without the goal (pad or target)
@@ -48,15 +49,15 @@ ACTION_SIZE = 2
 
 def check_task(task: str) -> str:
     if task not in TASKS:
-        raise BlendbenchError(f"task={task!r} is not allowed: a continuous copilot trains on one of {', '.join(TASKS)}")
+        raise BlendbenchError(f"task={task!r} is not allowed: a continuous copilot trains on a task with continuous actions, one of {', '.join(TASKS)}")
     return task
 
 
 def make_env(task: str, flat: bool, max_steps: int = 1000):
-    """One continuous lander of `task` (`TASK_ENVS`); `flat` (the training variant) is the lander's only."""
-    if flat and check_task(task) == "reacher":
-        raise BlendbenchError("flat=true is not allowed for the reacher: the flat training variant is the lander's")
-    return make_lander(TASK_ENVS[check_task(task)], flat=flat, max_steps=max_steps)
+    """One lander of continuous `task`; `flat` (the training variant) is the pad lander's only."""
+    if flat and ALL_TASKS[check_task(task)].goal != PAD:
+        raise BlendbenchError(f"flat=true is not allowed for {task}: the flat training variant is the pad lander's")
+    return make_lander(task, flat=flat, max_steps=max_steps)
 
 
 class ContinuousLanes(EnvBase):

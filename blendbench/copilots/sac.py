@@ -3,9 +3,9 @@
 One loop, read top to bottom, CleanRL-style. It trains a copilot that sees the
 paper view (7 values: no lander x, no goal) and flies alone:
 
-- `task=lander`: the continuous lander's flat training variant (flat ground,
+- `task=lunarlander_continuous`: the continuous lander's flat training variant (flat ground,
   distance term -100|y|), so it learns to land anywhere, as the paper copilot;
-- `task=reacher`: the Lunar Reacher with its hidden random targets, where a
+- `task=lunarreacher_continuous`: the Lunar Reacher with its hidden random targets, where a
   goal-blind policy learns what it can: fly stably, stay up, don't crash.
 
 torchrl supplies the parts: its `Collector` runs `num_envs` landers, stepped in
@@ -246,4 +246,4 @@ def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
     """Train as a composed conf/train.yaml with a SAC agent (`algorithm: sac`) says; write the files to `cfg.out`."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = SACSettings.from_mapping(values)
-    return train_sac(settings, name=values.get("name", f"{settings.task}_continuous"), out=_checked_out(values.get("out")))
+    return train_sac(settings, name=values.get("name", settings.task), out=_checked_out(values.get("out")))

@@ -28,7 +28,7 @@ DDQN_ONLY = (
 
 # name -> (type, check, what is allowed)
 _RULES = {
-    "task": (str, lambda v: v in TASKS, f"one of {', '.join(TASKS)}"),
+    "task": (str, lambda v: v in TASKS, f"a task with continuous actions, one of {', '.join(TASKS)} (SAC's actions are continuous)"),
     "seed": (int, lambda v: v >= 0, "an integer >= 0"),
     "flat": (bool, lambda v: True, "true or false"),
     "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
@@ -89,8 +89,8 @@ class SACSettings:
             raise BlendbenchError(
                 f"frames_per_batch={self.frames_per_batch} is not allowed: it must be a multiple of num_envs={self.num_envs}"
             )
-        if self.flat and self.task == "reacher":
-            raise BlendbenchError("flat=true is not allowed with task=reacher: the flat training variant is the lander's")
+        if self.flat and self.task != "lunarlander_continuous":
+            raise BlendbenchError(f"flat=true is not allowed with task={self.task}: the flat training variant is the lander's")
 
     @classmethod
     def from_mapping(cls, values: Mapping) -> SACSettings:

@@ -7,7 +7,7 @@
 # Sources: [cleanrl] CleanRL's sac_continuous_action.py defaults; [zoo] rl-baselines3-zoo hyperparams/sac.yml,
 # LunarLanderContinuous; [ours] chosen here (measured on this machine, docs/copilot.md).
 algorithm: sac
-task: lander
+task: lunarlander_continuous   # blendbench/tasks.py: the lander with continuous actions
 name: lander_continuous
 observation: paper
 out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt   # the checkpoint; its .json metadata and .csv log go beside it
