@@ -22,7 +22,7 @@ from blendbench.networks.checkpoint import _load_metadata, _load_weights
 
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 KIND = "continuous copilot"
-WRITER = "blendbench-train agent=<task>_continuous_copilot"
+WRITER = "blendbench-train agent=<lander|reacher>_continuous_copilot"
 
 
 SHIPPED_NAMES = {"lunarlander_continuous": "lander_continuous", "lunarreacher_continuous": "reacher_continuous"}  # task -> copilot name

@@ -1,4 +1,4 @@
-"""The SAC training settings (`algorithm: sac`): the keys of conf/agent/<task>_continuous_copilot.yaml, typed and checked.
+"""The SAC training settings (`algorithm: sac`): the keys of conf/agent/<lander|reacher>_continuous_copilot.yaml, typed and checked.
 
 A SAC agent's YAML sets every one of them (on top of conf/train.yaml, whose
 DDQN values it shares the names of where the meaning is the same: seed, lr,
