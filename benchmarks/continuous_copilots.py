@@ -70,7 +70,7 @@ def main() -> None:
     scores = {}
     for label, task, env in (("lander", "lunarlander_continuous", "random pad and terrain (flat=False)"), ("reacher", "lunarreacher_continuous", "random targets")):
         scores[label] = {"task": task, "env": env, **score(task, args.episodes, args.seed)}
-        print(task, scores[task], flush=True)
+        print(label, scores[label], flush=True)
     report = {
         "what": "each shipped continuous copilot alone, greedy (tanh of the actor's mean), on its real task",
         "episodes": args.episodes,
