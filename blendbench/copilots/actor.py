@@ -11,14 +11,16 @@ which a continuous arbitrator may compare candidate actions by.
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 
+from blendbench.copilots.copilot import shipped_checkpoint
 from blendbench.copilots.continuous_lanes import ACTION_SIZE, OBSERVATION_SIZE, check_task
 from blendbench.copilots.sac_networks import Q_HEADS, deterministic_actions, expected_shapes, mlp, numpy_layers
 from blendbench.errors import BlendbenchError
-from blendbench.networks.checkpoint import _load_metadata, _load_weights
+from blendbench.networks.checkpoint import load_metadata, load_weights
 
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 KIND = "continuous copilot"
@@ -38,6 +40,7 @@ class ContinuousCopilot:
 
     view = "paper"
     in_features = OBSERVATION_SIZE
+    continuous = True  # it proposes [main, lateral] commands
 
     def __init__(self, state_dict, metadata: dict, name: str):
         self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
@@ -50,8 +53,8 @@ class ContinuousCopilot:
     def load(cls, path: str | os.PathLike, name: str | None = None) -> ContinuousCopilot:
         """The copilot at `path` (see `shipped_continuous_checkpoint`); `name` defaults to the metadata's."""
         path = Path(path)
-        state_dict = _load_weights(path, KIND, WRITER)
-        metadata = _load_metadata(path.with_suffix(".json"), KIND, WRITER)
+        state_dict = load_weights(path, KIND, WRITER)
+        metadata = load_metadata(path.with_suffix(".json"), KIND, WRITER)
         if metadata.get("algorithm") != "sac":
             raise BlendbenchError(
                 f"{KIND} checkpoint {path} was not trained by SAC (its metadata's algorithm is {metadata.get('algorithm')!r}): "
@@ -68,6 +71,18 @@ class ContinuousCopilot:
         copilot = cls(state_dict, metadata, name or metadata.get("name", path.stem))
         copilot.checkpoint = path
         return copilot
+
+    @classmethod
+    def from_config(cls, cfg: Mapping) -> ContinuousCopilot:
+        """The copilot a `conf/copilot/*.yaml` group describes (`{name, observation, checkpoint}`, optionally `seed`):
+        a null checkpoint is the shipped one, `blendbench/assets/<name>[_seed<k>]_copilot.pt`."""
+        if cfg.get("observation", "paper") != cls.view:
+            raise BlendbenchError(f"copilot.observation={cfg.get('observation')!r} is not allowed: a continuous copilot sees the '{cls.view}' view")
+        return cls.load(cfg.get("checkpoint") or shipped_checkpoint(cfg["name"], cfg.get("seed", 0) or 0), name=cfg["name"])
+
+    def propose_batch(self, obs: np.ndarray) -> tuple[np.ndarray, None]:
+        """The deterministic commands (N, 2) of N observations, and no Q-values: what evaluation asks each step."""
+        return self.actions_batch(obs), None
 
     def actions_batch(self, obs: np.ndarray) -> np.ndarray:
         """The deterministic actions, (N, 2) float64 in [-1, 1], for N observations of the paper view, (N, 7)."""

@@ -28,9 +28,6 @@ import copy
 import dataclasses
 import json
 import math
-import os
-import shlex
-import sys
 from collections.abc import Mapping
 from datetime import datetime, timezone
 from pathlib import Path
@@ -51,6 +48,7 @@ import blendbench
 from blendbench.networks.checkpoint import StateDict, save_checkpoint
 from blendbench.networks.network import layer_sizes, make_network, numpy_layers
 from blendbench.copilots.greedy_eval import EvalKeeper
+from blendbench.copilots.run_files import checked_out, rounded, this_command
 from blendbench.copilots.lane_policy import LanePolicy
 from blendbench.copilots.replay import make_buffer, minibatches, replay_frames
 from blendbench.copilots.settings import TrainSettings
@@ -171,9 +169,9 @@ def train_copilot(
     result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
     if out is not None:
         out, earlier = Path(out), state.get("commands", []) if state else []
-        _write_files(out, result, log, settings, view, name, pilot, command or _this_command(), resume, earlier, evaluations)
+        _write_files(out, result, log, settings, view, name, pilot, command or this_command(), resume, earlier, evaluations)
         if save_training_state:
-            save_state(out, layers, loss, optimizer, log, best, [*earlier, command or _this_command()])
+            save_state(out, layers, loss, optimizer, log, best, [*earlier, command or this_command()])
     return result
 
 
@@ -306,13 +304,13 @@ def _write_files(
         "preset": settings.preset,
         "episodes": result.episodes,
         "env_steps": result.env_steps,
-        "final_mean100": _rounded(result.mean100),
+        "final_mean100": rounded(result.mean100),
         "target_mean100": settings.target_mean,
         "reached_criterion": result.reached_criterion,
         "stopped": result.stopped,
         "weights": result.weights,
         "weights_episode": result.weights_episode,
-        "weights_mean100": _rounded(result.weights_mean100),
+        "weights_mean100": rounded(result.weights_mean100),
         "wall_s": round(result.wall_s, 1),
         "evaluation": None if evaluations is None else evaluations.metadata(),  # keep=eval: the greedy evaluations (greedy_eval.py)
         "task": settings.task,  # what it flew (tasks.py); checkpoints written before tasks existed have none: lunarlander
@@ -336,16 +334,6 @@ def _write_files(
     save_checkpoint(out, result.state_dict, metadata)
 
 
-def _rounded(mean: float) -> float | None:
-    """`mean` to 2 decimals for JSON; None (null) for nan, a mean of no episodes."""
-    return None if math.isnan(mean) else round(mean, 2)
-
-
-def _this_command() -> str:
-    """This process's command line, with the program's name only (`blendbench-train seed=0`)."""
-    return shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]])
-
-
 def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
     """Train as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`.
 
@@ -365,21 +353,7 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
         view=values.get("observation", "paper"),
         name=values.get("name", "paper"),
         pilot=values.get("pilot"),
-        out=_checked_out(values.get("out")),
+        out=checked_out(values.get("out")),
         resume=resume,
         save_training_state=True,
     )
-
-
-def _checked_out(out) -> Path:
-    """`out` as a path to a .pt file in a writable folder (made if missing), else a one-line error."""
-    if not isinstance(out, str) or not out.endswith(".pt"):
-        raise BlendbenchError(f"out={out!r} is not allowed: out must be a path ending in .pt")
-    path = Path(out)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise BlendbenchError(f"out={out}: cannot create its folder ({err.strerror})") from None
-    if not path.parent.is_dir() or not os.access(path.parent, os.W_OK):
-        raise BlendbenchError(f"out={out}: its folder {path.parent} is not writable")
-    return path

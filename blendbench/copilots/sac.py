@@ -44,7 +44,7 @@ from tqdm import tqdm
 import blendbench
 from blendbench.copilots.continuous_eval import EvalKeeper
 from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes
-from blendbench.copilots.ddqn import _checked_out, _rounded, _this_command
+from blendbench.copilots.run_files import checked_out, rounded, this_command
 from blendbench.copilots.sac_networks import (
     action_spec,
     checkpoint_state_dict,
@@ -152,7 +152,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
 
     result = _result(s, log, last100, stopped, best, evaluations, checkpoint_state_dict(loss))
     if out is not None:
-        _write_files(Path(out), result, log, s, name, command or _this_command(), commit, evaluations)
+        _write_files(Path(out), result, log, s, name, command or this_command(), commit, evaluations)
     return result
 
 
@@ -216,7 +216,7 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
         "seed": s.seed,
         "episodes": result.episodes,
         "env_steps": result.env_steps,
-        "final_mean100": _rounded(result.mean100),
+        "final_mean100": rounded(result.mean100),
         "target_mean100": s.target_mean,
         "reached_criterion": result.reached_criterion,
         "stopped": result.stopped,
@@ -246,4 +246,4 @@ def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
     """Train as a composed conf/train.yaml with a SAC agent (`algorithm: sac`) says; write the files to `cfg.out`."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = SACSettings.from_mapping(values)
-    return train_sac(settings, name=values.get("name", settings.task), out=_checked_out(values.get("out")))
+    return train_sac(settings, name=values.get("name", settings.task), out=checked_out(values.get("out")))

@@ -53,13 +53,13 @@ def load_network(
     file in errors, `writer` the command that writes such files.
     """
     path = Path(path)
-    state_dict = _load_weights(path, kind, writer)
-    metadata = _load_metadata(metadata_path(path), kind, writer)
+    state_dict = load_weights(path, kind, writer)
+    metadata = load_metadata(metadata_path(path), kind, writer)
     _check_shapes(path, state_dict, in_features, hidden or _hidden(metadata), inputs, kind)
     return state_dict, metadata
 
 
-def _load_weights(path: Path, kind: str, writer: str) -> StateDict:
+def load_weights(path: Path, kind: str, writer: str) -> StateDict:
     if not path.is_file():
         raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by {writer}")
     try:
@@ -94,7 +94,7 @@ def _check_shapes(path: Path, state_dict: StateDict, in_features: int, hidden: t
     raise BlendbenchError(f"{kind} checkpoint {path} is not a {widths} network: expected layer shapes {expected}")
 
 
-def _load_metadata(path: Path, kind: str, writer: str) -> dict:
+def load_metadata(path: Path, kind: str, writer: str) -> dict:
     try:
         metadata = json.loads(path.read_text())
     except FileNotFoundError:
