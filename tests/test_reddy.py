@@ -35,11 +35,15 @@ def reddy_settings(**changes):
 class CountingPilot(NoopPilot):
     """The noop pilot, counting how often it is asked."""
 
-    asked = 0
+    asked = started = 0
 
     def act(self, observation):
         CountingPilot.asked += 1
         return super().act(observation)
+
+    def reset(self, seed=None):
+        super().reset(seed)
+        CountingPilot.started += 1
 
 
 def collect(pilot, alpha, eps=0.0, steps=64):
@@ -72,11 +76,11 @@ def test_with_alpha_zero_the_copilot_is_epsilon_greedy_on_its_own_q_values():
 
 
 def test_the_pilot_is_asked_once_per_state_and_is_never_blind():
-    CountingPilot.asked = 0
+    CountingPilot.asked = CountingPilot.started = 0
     lanes = TrainingLanes("reddy", 3, seed=1, flat=False, pilot={"name": "test_counting"})
     steps = 300
-    rollout = lanes.rollout(steps, break_when_any_done=False)  # resets each lane whose episode ends
-    started = 3 + int(rollout["next", "done"].sum())
+    lanes.rollout(steps, break_when_any_done=False)  # random actions (torch's global RNG); resets each lane whose episode ends
+    started = CountingPilot.started  # counted, not inferred from `done`: an episode ending on the last step starts no next one
     assert started > 3 and CountingPilot.asked == 3 * steps + started  # every state once: the next one of each step, each episode's first
 
     sensor = TrainingLanes("reddy", 4, seed=2, flat=False, pilot={"name": "sensor"})
