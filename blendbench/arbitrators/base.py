@@ -56,6 +56,8 @@ class Arbitrator(Registered):
     is not bound (docs/adding-an-arbitrator.md). Randomised arbitrators draw only
     from `self.rng`, which the core seeds at the start of every episode before it
     calls the `reset(seed)` hook (so an override of `reset` cannot switch seeding off).
+    A rule whose work depends on the task beyond its action space (IDA: its expert,
+    its candidate goals) writes `for_task`, which the core calls before any step.
     """
 
     action_spaces: ClassVar[tuple[str, ...]] = (DISCRETE,)  # the action spaces the rule is written for (`actions.py`)
@@ -88,6 +90,11 @@ class Arbitrator(Registered):
             actions.append(checked_action(arbitrator, decision))
             sources.append(decision.source)
         return np.array(actions, dtype=np.int64 if np.ndim(actions[0]) == 0 else np.float64), sources
+
+    @classmethod
+    def for_task(cls, arbitrators, task) -> None:
+        """Once the task (`tasks.Task`) is known, before any step: prepare the lanes' arbitrators for it, or refuse it
+        on one line. The default does nothing; the core calls it after `check_supports`, and again when cores join."""
 
     def signal_names(self) -> tuple[str, ...]:
         """The named live signals this arbitrator reads (an LSL stream's channel, bound to the core with `bind_signal`); none by default."""

@@ -6,6 +6,10 @@ as the DDQN `Copilot`'s are. Its action is the actor's deterministic one,
 tanh(loc), in [-1, 1]^2; its critic value of an (observation, action) pair is
 the smaller of its two Q heads' (the clipped double-Q value SAC learns with),
 which a continuous arbitrator may compare candidate actions by.
+
+A `ContinuousExpert` is the same networks trained on the `full` view (the 9
+values, the pad's x included: `agent=lander_continuous_expert`): IDA's expert on
+continuous commands (`experts/ida.py`), whose critic ranks actions per goal.
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from blendbench.copilots.copilot import shipped_checkpoint
-from blendbench.copilots.continuous_lanes import ACTION_SIZE, OBSERVATION_SIZE, check_task
+from blendbench.copilots.continuous_lanes import ACTION_SIZE, OBSERVATION_SIZE, check_task, view_size
 from blendbench.copilots.sac_networks import Q_HEADS, deterministic_actions, expected_shapes, mlp, numpy_layers
 from blendbench.errors import BlendbenchError
 from blendbench.networks.checkpoint import load_metadata, load_weights
@@ -42,6 +46,8 @@ class ContinuousCopilot:
     in_features = OBSERVATION_SIZE
     continuous = True  # it proposes [main, lateral] commands
 
+    writer = WRITER
+
     def __init__(self, state_dict, metadata: dict, name: str):
         self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
         self.metadata = metadata
@@ -52,22 +58,28 @@ class ContinuousCopilot:
     @classmethod
     def load(cls, path: str | os.PathLike, name: str | None = None) -> ContinuousCopilot:
         """The copilot at `path` (see `shipped_continuous_checkpoint`); `name` defaults to the metadata's."""
-        path = Path(path)
-        state_dict = load_weights(path, KIND, WRITER)
-        metadata = load_metadata(path.with_suffix(".json"), KIND, WRITER)
+        path, kind = Path(path), cls.kind()
+        state_dict = load_weights(path, kind, cls.writer)
+        metadata = load_metadata(path.with_suffix(".json"), kind, cls.writer)
         if metadata.get("algorithm") != "sac":
             raise BlendbenchError(
-                f"{KIND} checkpoint {path} was not trained by SAC (its metadata's algorithm is {metadata.get('algorithm')!r}): "
-                "expected one written by blendbench-train agent=lander_continuous_copilot or reacher_continuous_copilot"
+                f"{kind} checkpoint {path} was not trained by SAC (its metadata's algorithm is {metadata.get('algorithm')!r}): "
+                f"expected one written by {cls.writer}"
+            )
+        if metadata.get("observation", "paper") != cls.view:
+            raise BlendbenchError(
+                f"{kind} checkpoint {path} sees the {metadata.get('observation')!r} view: a {kind} sees the {cls.view!r} one ({cls.writer})"
             )
         hidden = metadata.get("hidden")
         if not (isinstance(hidden, list) and hidden and all(type(n) is int and n > 0 for n in hidden)):
-            raise BlendbenchError(f"{KIND} metadata {path.with_suffix('.json')} has hidden={hidden!r}: expected a list of layer widths")
-        expected = expected_shapes(hidden)
+            raise BlendbenchError(f"{kind} metadata {path.with_suffix('.json')} has hidden={hidden!r}: expected a list of layer widths")
+        expected = expected_shapes(hidden, cls.in_features)
         found = {key: tuple(value.shape) for key, value in state_dict.items()}
         if found != expected:
             widths = "-".join(map(str, hidden))
-            raise BlendbenchError(f"{KIND} checkpoint {path} does not hold the {widths} actor and Q heads its metadata names: expected shapes {expected}")
+            raise BlendbenchError(
+                f"{kind} checkpoint {path} does not hold the {widths} actor and Q heads of {cls.in_features} inputs: expected shapes {expected}"
+            )
         copilot = cls(state_dict, metadata, name or metadata.get("name", path.stem))
         copilot.checkpoint = path
         return copilot
@@ -110,5 +122,32 @@ class ContinuousCopilot:
             raise BlendbenchError(f"copilot '{self.name}' got observations of shape {obs.shape}: expected (N, {self.in_features})")
         return obs
 
+    @classmethod
+    def kind(cls) -> str:
+        """What a checkpoint error calls it."""
+        return KIND
+
     def __repr__(self) -> str:
-        return f"ContinuousCopilot(name={self.name!r}, task={self.metadata.get('task')!r})"
+        return f"{type(self).__name__}(name={self.name!r}, task={self.metadata.get('task')!r})"
+
+
+EXPERT_TASK = "lunarlander_continuous"  # the one continuous task whose goals are a finite set (IDA's candidate pads)
+
+
+def shipped_continuous_expert() -> Path:
+    """The shipped continuous lander expert, `blendbench/assets/lander_continuous_expert.pt`."""
+    return ASSETS / "lander_continuous_expert.pt"
+
+
+class ContinuousExpert(ContinuousCopilot):
+    """A SAC agent of the continuous lander that sees the goal: the `full` view, 9 values (the pad's x last).
+
+    `critic_batch` takes (N, 9) observations: IDA sets their pad's x to each candidate pad."""
+
+    view = "full"
+    in_features = view_size(EXPERT_TASK, "full")
+    writer = "blendbench-train agent=lander_continuous_expert"
+
+    @classmethod
+    def kind(cls) -> str:
+        return "continuous expert"

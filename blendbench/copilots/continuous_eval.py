@@ -29,11 +29,11 @@ MAX_STEPS = 1000  # an episode's time limit
 
 
 def greedy_episodes(
-    act: Callable[[np.ndarray], np.ndarray], task: str, flat: bool, episodes: int, seed: int
+    act: Callable[[np.ndarray], np.ndarray], task: str, flat: bool, episodes: int, seed: int, view: str = "paper"
 ) -> tuple[np.ndarray, list[str], np.ndarray]:
-    """The returns (episodes,), outcomes and on-pad flags (episodes,) of `episodes` episodes flown by `act` ((N, 7) -> (N, 2)),
-    episode k seeded `seed + k`."""
-    lanes = ContinuousLanes(task, episodes, seed, flat, max_steps=MAX_STEPS)
+    """The returns (episodes,), outcomes and on-pad flags (episodes,) of `episodes` episodes flown by `act` ((N, 7) -> (N, 2);
+    an expert's `view="full"`: (N, 9) -> (N, 2)), episode k seeded `seed + k`."""
+    lanes = ContinuousLanes(task, episodes, seed, flat, max_steps=MAX_STEPS, view=view)
     returns, outcomes, on_pad = np.full(episodes, math.nan), np.zeros(episodes, dtype=np.int64), np.zeros(episodes, dtype=bool)
     tensordict = lanes.reset()
     for _ in range(MAX_STEPS):
@@ -66,7 +66,7 @@ class EvalKeeper:
     def evaluate(self, act: Callable[[np.ndarray], np.ndarray], state_dict: Callable[[], dict], env_steps: int) -> float:
         """Score the current weights (`act`); keep `state_dict()` (a copy) if they are the best so far."""
         s = self.settings
-        returns, outcomes, _ = greedy_episodes(act, s.task, s.flat, s.eval_episodes, s.eval_seed)
+        returns, outcomes, _ = greedy_episodes(act, s.task, s.flat, s.eval_episodes, s.eval_seed, s.observation)
         score = float(np.mean(returns))
         self.scores.append((env_steps, score, outcomes.count("success") / len(outcomes)))
         if score > self.best_score:

@@ -7,6 +7,7 @@
 
 The copilot is goal-blind: it sees the `paper` view, the state's values 1..7
 (y, vx, vy, angle, spin, the two leg contacts: no lander x, no pad, no target).
+An expert (`view="full"`: IDA's, `experts/ida.py`) sees the whole state, the goal included.
 `ContinuousLanes` is a torchrl `EnvBase` of batch size `num_envs`, so torchrl's
 `Collector` runs it (`sac.py`); the landers are stepped here, in one batched
 call (`step_landers`), not in subprocesses: a Box2D step (~35 µs) is far
@@ -14,7 +15,7 @@ cheaper than passing data between processes. Its keys:
 
 | key | shape | what |
 |---|---|---|
-| `observation` | (N, 7) float32 | the paper view |
+| `observation` | (N, 7) float32 | the paper view (the full view: (N, 9) on the lander, (N, 10) on the reacher) |
 | `action` | (N, 2) float32 | in [-1, 1]: main engine, side engines (gymnasium's continuous semantics) |
 | `episode_return` | (N, 1) float64 | the episode's return so far: at a done step, the finished episode's |
 | `outcome` | (N,) int64 | at a done step its outcome (`OUTCOMES`: 1 crash, 2 success, 3 timeout), else 0 |
@@ -44,6 +45,7 @@ OUTCOMES = ("none", "crash", "success", "timeout")  # the `outcome` key's codes
 OUTCOME_CODE = {name: code for code, name in enumerate(OUTCOMES)}
 VIEW = slice(1, 8)  # the paper view: the state without the lander's x, and without the goal (pad or target)
 OBSERVATION_SIZE = 7
+VIEWS = {"paper": VIEW, "full": slice(None)}  # full: the pilot's observation, the goal included (an expert's)
 ACTION_SIZE = 2
 
 
@@ -51,6 +53,17 @@ def check_task(task: str) -> str:
     if task not in TASKS:
         raise BlendbenchError(f"task={task!r} is not allowed: a continuous copilot trains on a task with continuous actions, one of {', '.join(TASKS)}")
     return task
+
+
+def check_view(view: str) -> str:
+    if view not in VIEWS:
+        raise BlendbenchError(f"observation={view!r} is not allowed: a SAC agent sees one of {', '.join(VIEWS)}")
+    return view
+
+
+def view_size(task: str, view: str) -> int:
+    """The observation's width: 7 for the paper view, the task's own (9 or 10, `tasks.py`) for the full one."""
+    return OBSERVATION_SIZE if check_view(view) == "paper" else ALL_TASKS[check_task(task)].obs_size
 
 
 def make_env(task: str, flat: bool, max_steps: int = 1000):
@@ -61,17 +74,18 @@ def make_env(task: str, flat: bool, max_steps: int = 1000):
 
 
 class ContinuousLanes(EnvBase):
-    """`num_envs` continuous landers of `task`, seen through the paper view."""
+    """`num_envs` continuous landers of `task`, seen through `view` (`VIEWS`)."""
 
-    def __init__(self, task: str, num_envs: int, seed: int, flat: bool, max_steps: int = 1000):
+    def __init__(self, task: str, num_envs: int, seed: int, flat: bool, max_steps: int = 1000, view: str = "paper"):
         super().__init__(batch_size=torch.Size([num_envs]))
         n = num_envs
         self.task, self.seed = check_task(task), seed
+        self.view = VIEWS[check_view(view)]
         self.envs = [make_env(task, flat, max_steps) for _ in range(n)]
         self.started = False
         self.returns = np.zeros(n)
         self.observation_spec = Composite(
-            observation=Unbounded(shape=(n, OBSERVATION_SIZE)),
+            observation=Unbounded(shape=(n, view_size(task, view))),
             episode_return=Unbounded(shape=(n, 1), dtype=torch.float64),
             outcome=Categorical(len(OUTCOMES), shape=(n,)),
             on_pad=Categorical(2, shape=(n,), dtype=torch.bool),
@@ -122,7 +136,7 @@ class ContinuousLanes(EnvBase):
     def _output(self, done: torch.Tensor, terminated: torch.Tensor, outcomes: np.ndarray, on_pad: np.ndarray) -> TensorDict:
         return TensorDict(
             {
-                "observation": torch.from_numpy(np.array(self._states[:, VIEW], dtype=np.float32)),  # a copy: the states change in place
+                "observation": torch.from_numpy(np.array(self._states[:, self.view], dtype=np.float32)),  # a copy: the states change in place
                 "episode_return": torch.from_numpy(self.returns.copy()).unsqueeze(-1),
                 "outcome": torch.from_numpy(outcomes),
                 "on_pad": torch.from_numpy(on_pad),

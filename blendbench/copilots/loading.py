@@ -31,9 +31,13 @@ def load_copilot(cfg: Mapping, task: str | Task):
 
 
 def _is_continuous(cfg: Mapping) -> bool:
-    """Whether the copilot's checkpoint metadata names a continuous algorithm (no readable metadata: a DDQN one;
+    return is_continuous_checkpoint(cfg.get("checkpoint") or shipped_checkpoint(cfg["name"], cfg.get("seed", 0) or 0))
+
+
+def is_continuous_checkpoint(checkpoint) -> bool:
+    """Whether the checkpoint's metadata (.json beside it) names a continuous algorithm (no readable metadata: a DDQN one;
     the loader then says what is wrong with the file)."""
-    path = Path(cfg.get("checkpoint") or shipped_checkpoint(cfg["name"], cfg.get("seed", 0) or 0)).with_suffix(".json")
+    path = Path(checkpoint).with_suffix(".json")
     try:
         metadata = json.loads(path.read_text())
     except (OSError, ValueError):

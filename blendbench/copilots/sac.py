@@ -8,6 +8,10 @@ paper view (7 values: no lander x, no goal) and flies alone:
 - `task=lunarreacher_continuous`: the Lunar Reacher with its hidden random targets, where a
   goal-blind policy learns what it can: fly stably, stay up, don't crash.
 
+With `observation=full` it trains an expert instead, which sees the whole state,
+the goal included (`agent=lander_continuous_expert`: the real continuous lander,
+random pads and terrain; IDA's expert, `experts/ida.py`).
+
 torchrl supplies the parts: its `Collector` runs `num_envs` landers, stepped in
 lockstep in this process as one batched env (`continuous_lanes.py`), with the
 stochastic actor (`ProbabilisticActor`, `TanhNormal`) and uniform random actions
@@ -43,7 +47,7 @@ from tqdm import tqdm
 
 import blendbench
 from blendbench.copilots.continuous_eval import EvalKeeper
-from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes
+from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes, view_size
 from blendbench.copilots.run_files import checked_out, rounded, this_command
 from blendbench.copilots.sac_networks import (
     action_spec,
@@ -93,14 +97,15 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
     commit = git_commit()  # before any file of the run is written (a rewritten shipped checkpoint would read as "-dirty")
     torch.set_num_threads(1)
     torch.manual_seed(s.seed)  # network init, the first frames' random actions, the actor's noise, replay sampling
-    actor = make_actor(s.hidden)
-    loss = SACLoss(actor, make_qvalue(s.hidden), num_qvalue_nets=2, loss_function="l2", alpha_init=s.alpha_init, action_spec=action_spec())
+    width = view_size(s.task, s.observation)
+    actor = make_actor(s.hidden, width)
+    loss = SACLoss(actor, make_qvalue(s.hidden, width), num_qvalue_nets=2, loss_function="l2", alpha_init=s.alpha_init, action_spec=action_spec())
     loss.make_value_estimator(gamma=s.gamma)
     target_update = SoftUpdate(loss, tau=s.tau)
     optimizer = torch.optim.Adam(loss.parameters(), lr=s.lr)
     buffer = TensorDictReplayBuffer(storage=LazyTensorStorage(s.buffer_size))
     collector = Collector(
-        ContinuousLanes(s.task, s.num_envs, s.seed, s.flat),
+        ContinuousLanes(s.task, s.num_envs, s.seed, s.flat, view=s.observation),
         actor,  # shares its parameters with the loss's actor: every update reaches the next batch
         frames_per_batch=s.frames_per_batch,
         total_frames=-1,
@@ -225,9 +230,9 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
         "weights_env_steps": result.weights_env_steps,
         "wall_s": round(result.wall_s, 1),
         "evaluation": None if evaluations is None else evaluations.metadata(),
-        "observation": "paper",
+        "observation": s.observation,
         "hidden": s.hidden,
-        "shapes": {key: list(shape) for key, shape in expected_shapes(s.hidden).items()},
+        "shapes": {key: list(shape) for key, shape in expected_shapes(s.hidden, view_size(s.task, s.observation)).items()},
         "env": {"task": s.task, "flat": s.flat, "continuous": True},
         "versions": {
             "torch": torch.__version__,

@@ -1,10 +1,10 @@
 """The SAC copilot's networks, their checkpoint layout, and their numpy forms.
 
-- **Actor**: the 7-value paper view -> ReLU hidden layers -> 4 values, split by
+- **Actor**: the 7-value paper view (an expert's: the 9-value full view) -> ReLU hidden layers -> 4 values, split by
   `NormalParamExtractor` into a mean (loc, 2) and a scale (softplus, 2); the
   action is a `TanhNormal` sample, tanh(loc + scale * noise), in [-1, 1]^2. Its
   deterministic action (greedy evaluation, the shipped copilot) is tanh(loc).
-- **Critic**: two Q heads, each the view and the action (9 values) -> ReLU hidden
+- **Critic**: two Q heads, each the view and the action (9 values; an expert's 11) -> ReLU hidden
   layers -> 1 value. `SACLoss` keeps the two as one set of parameters stacked on
   a leading dimension (`qvalue_network_params`), plus their target copies.
 
@@ -35,18 +35,18 @@ def action_spec() -> Bounded:
     return Bounded(-1.0, 1.0, shape=(ACTION_SIZE,))
 
 
-def make_actor(hidden: Sequence[int]) -> ProbabilisticActor:
-    """The stochastic actor: `observation` -> `loc`, `scale` -> a TanhNormal `action` in [-1, 1]."""
-    body = MLP(in_features=OBSERVATION_SIZE, out_features=2 * ACTION_SIZE, num_cells=list(hidden), activation_class=nn.ReLU)
+def make_actor(hidden: Sequence[int], in_features: int = OBSERVATION_SIZE) -> ProbabilisticActor:
+    """The stochastic actor: `observation` (`in_features` values) -> `loc`, `scale` -> a TanhNormal `action` in [-1, 1]."""
+    body = MLP(in_features=in_features, out_features=2 * ACTION_SIZE, num_cells=list(hidden), activation_class=nn.ReLU)
     module = TensorDictModule(nn.Sequential(body, NormalParamExtractor()), in_keys=["observation"], out_keys=["loc", "scale"])
     return ProbabilisticActor(
         module, in_keys=["loc", "scale"], spec=action_spec(), distribution_class=TanhNormal, distribution_kwargs={"low": -1.0, "high": 1.0}
     )
 
 
-def make_qvalue(hidden: Sequence[int]) -> ValueOperator:
+def make_qvalue(hidden: Sequence[int], in_features: int = OBSERVATION_SIZE) -> ValueOperator:
     """One Q head: (`observation`, `action`) -> `state_action_value` (torchrl's MLP concatenates its inputs)."""
-    body = MLP(in_features=OBSERVATION_SIZE + ACTION_SIZE, out_features=1, num_cells=list(hidden), activation_class=nn.ReLU)
+    body = MLP(in_features=in_features + ACTION_SIZE, out_features=1, num_cells=list(hidden), activation_class=nn.ReLU)
     return ValueOperator(body, in_keys=["observation", "action"])
 
 
@@ -67,11 +67,11 @@ def _linear_key(key: str) -> str:
     return f"{index}.{parameter}"
 
 
-def expected_shapes(hidden: Sequence[int]) -> dict[str, tuple[int, ...]]:
-    """The checkpoint's keys and shapes for hidden layers `hidden`."""
+def expected_shapes(hidden: Sequence[int], in_features: int = OBSERVATION_SIZE) -> dict[str, tuple[int, ...]]:
+    """The checkpoint's keys and shapes for hidden layers `hidden` and observations of `in_features` values."""
     shapes = {}
-    for prefix, sizes in [("actor", [OBSERVATION_SIZE, *hidden, 2 * ACTION_SIZE])] + [
-        (f"q{k}", [OBSERVATION_SIZE + ACTION_SIZE, *hidden, 1]) for k in range(Q_HEADS)
+    for prefix, sizes in [("actor", [in_features, *hidden, 2 * ACTION_SIZE])] + [
+        (f"q{k}", [in_features + ACTION_SIZE, *hidden, 1]) for k in range(Q_HEADS)
     ]:
         for layer, (width_in, width_out) in enumerate(zip(sizes[:-1], sizes[1:])):
             shapes[f"{prefix}.{2 * layer}.weight"] = (width_out, width_in)
@@ -99,5 +99,5 @@ def mlp(layers: Layers, x: np.ndarray) -> np.ndarray:
 
 
 def deterministic_actions(actor: Layers, obs: np.ndarray) -> np.ndarray:
-    """The actor's deterministic actions tanh(loc), (N, 7) -> (N, 2): `NormalParamExtractor` puts loc first."""
+    """The actor's deterministic actions tanh(loc), (N, 7) (an expert's (N, 9)) -> (N, 2): `NormalParamExtractor` puts loc first."""
     return np.tanh(mlp(actor, obs)[:, :ACTION_SIZE])

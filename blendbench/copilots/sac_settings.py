@@ -5,6 +5,8 @@ DDQN values it shares the names of where the meaning is the same: seed, lr,
 gamma, batch_size, ...). train.yaml's DDQN-only keys (ε, the target copy,
 n-step and prioritized replay, the preset, ...) mean nothing to SAC: a run that
 changes one of them is refused on one line, rather than run without it.
+`observation` (the agent's view, shared with the DDQN configs) is `paper` for a
+goal-blind copilot and `full` for an expert that sees the goal (IDA's).
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from importlib.resources import files
 
 from omegaconf import OmegaConf
 
-from blendbench.copilots.continuous_lanes import TASKS
+from blendbench.copilots.continuous_lanes import TASKS, VIEWS
 from blendbench.copilots.settings import NOT_SETTINGS, _checked
 from blendbench.errors import BlendbenchError
 
@@ -78,8 +80,11 @@ class SACSettings:
     eval_episodes: int
     eval_seed: int
     progress: bool
+    observation: str = "paper"  # the view: paper (goal-blind, 7 values) or full (the goal included)
 
     def __post_init__(self):
+        if self.observation not in VIEWS:
+            raise BlendbenchError(f"observation={self.observation!r} is not allowed with algorithm=sac: one of {', '.join(VIEWS)}")
         for name, (kind, ok, allowed) in _RULES.items():
             if getattr(self, name) is not None or name not in NULLABLE:
                 setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
@@ -107,7 +112,7 @@ class SACSettings:
             raise BlendbenchError(f"unknown SAC training settings {sorted(unknown)}: allowed are {', '.join(_RULES)}")
         if missing:
             raise BlendbenchError(f"SAC training settings {sorted(missing)} are missing")
-        return cls(**{name: values[name] for name in _RULES})
+        return cls(**{name: values[name] for name in _RULES}, observation=values.get("observation", "paper"))
 
     @classmethod
     def defaults(cls, agent: str = "lander_continuous_copilot") -> SACSettings:
@@ -115,7 +120,7 @@ class SACSettings:
         conf = files("blendbench.conf")
         cfg = OmegaConf.merge(OmegaConf.load(conf.joinpath("train.yaml")), OmegaConf.load(conf.joinpath("agent", f"{agent}.yaml")))
         values = OmegaConf.to_container(cfg)
-        return cls.from_mapping({k: v for k, v in values.items() if k in _RULES})
+        return cls.from_mapping({k: v for k, v in values.items() if k in _RULES or k == "observation"})
 
     def replace(self, **changes) -> SACSettings:
         """A copy with `changes` applied (and checked)."""

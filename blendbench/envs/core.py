@@ -8,7 +8,8 @@ landers at once (`lander_step.step_landers`) and returns the new observations,
 the team rewards, the terminations and the lander's infos.
 
 The arbitrator's class must support the task's action space
-(`Arbitrator.action_spaces`): the core refuses it otherwise, before any step.
+(`Arbitrator.action_spaces`): the core refuses it otherwise, before any step,
+then lets the class prepare for the task or refuse it (`Arbitrator.for_task`).
 What an arbitrator may know, besides both proposals: the copilot's Q-values
 (`needs_q_values`), each lane's state (`needs_state`, passed as `states=`), and,
 after each step, the team rewards, the infos and the named live signals bound
@@ -78,6 +79,7 @@ class SharedControlCore:
         self.arbitrators, self.landers, self.copilot_obs, self.task = arbitrators, landers, copilot_obs, task
         self.rule: type[Arbitrator] = rules.pop()
         check_supports(self.rule, task)
+        self.rule.for_task(arbitrators, task)
         check_view_for(copilot_obs, task)
         self.space = task.action_space
         self.lanes = len(landers)

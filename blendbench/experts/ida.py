@@ -1,4 +1,4 @@
-"""IDA, interventional assistance (McMahan et al., NeurIPS 2024) on the discrete lander.
+"""IDA, interventional assistance (McMahan et al., NeurIPS 2024) on the lander, discrete or continuous.
 
 The copilot (goal-blind) intervenes only when its action is better than the
 pilot's for most candidate goals: with a goal-conditioned expert Q(s, a, g),
@@ -7,12 +7,18 @@ pilot's for most candidate goals: with a goal-conditioned expert Q(s, a, g),
 
 the copilot's action a_r is executed when T > margin, else the pilot's a_h.
 The candidate goals are the lander's 9 pad positions, x in {-0.8, -0.6, ..., 0.8}.
+The true pad in the state is never read: it is overwritten by each candidate.
 
-The expert is blendbench's trained pilot (`blendbench-train agent=trained_pilot`,
-`pilots/trained.py`): a DDQN over the 9-value state whose last value is the
-pad's x, trained on the real terrain with random pads, so Q(s, a, g) is its
-Q-values with obs[8] set to g; no other network is needed. The true pad in the
-state is never read: it is overwritten by each candidate.
+The expert is picked by the task (`for_task`, which the core calls before any step):
+
+| task | expert | Q(s, a, g) |
+|---|---|---|
+| `lunarlander` | the trained pilot (`agent=trained_pilot`, `pilots/trained.py`): a DDQN over the 9 values | its 6 Q-values with obs[8] set to g |
+| `lunarlander_continuous` | the continuous expert (`agent=lander_continuous_expert`, `copilots/actor.py`'s `ContinuousExpert`): SAC over the 9 values | its critic min(Q0, Q1) of (s with obs[8] = g, a) |
+
+Both were trained on the real terrain with random pads, seeing the pad. `expert=`
+names another checkpoint of the task's kind. The reachers' goals (targets in the
+sky) are not a finite set: IDA refuses them.
 
 Default margin 0.99, the default of IDA's `InterventionFunction`
 (bmcmahan2016/IDA, intervention/functions.py): with 9 goals, T takes values in
@@ -21,17 +27,21 @@ steps of 1/9, so the copilot acts only when all 9 pads prefer its action.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
-from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator
+from blendbench.actions import CONTINUOUS, DISCRETE
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, select
 from blendbench.arbitrators.registry import register_arbitrator
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import LANDER, PAD, TASKS, Task
 
 # the pad centres of envs/lunar_lander.py's 9 inner chunks, (2k - 10) / 10 (not imported: envs imports arbitrators; tests/test_ida.py checks they agree)
 CANDIDATE_PADS = np.array([(2 * k - 10) / 10 for k in range(1, 10)])
 PAD_INDEX = 8  # the state's pad x
+CONTINUOUS_LANDER = TASKS["lunarlander_continuous"]
 
 
 def goal_advantage(q: np.ndarray, pilot_actions: np.ndarray, copilot_actions: np.ndarray) -> np.ndarray:
@@ -48,10 +58,29 @@ def candidate_states(states: np.ndarray, goals: np.ndarray = CANDIDATE_PADS) -> 
     return repeated
 
 
+def command_advantage(critic: Callable, states: np.ndarray, pilot_commands: np.ndarray, copilot_commands: np.ndarray) -> np.ndarray:
+    """T (N,) for continuous commands (N, 2): `critic(obs, actions)` -> Q (rows,) is asked once, for all
+    N x 9 (state, goal) rows with the copilot's command and then with the pilot's."""
+    rows = candidate_states(states)
+    goals = len(CANDIDATE_PADS)
+    a_r = np.repeat(np.asarray(copilot_commands, dtype=np.float64), goals, axis=0)
+    a_h = np.repeat(np.asarray(pilot_commands, dtype=np.float64), goals, axis=0)
+    q = np.asarray(critic(np.concatenate([rows, rows]), np.concatenate([a_r, a_h])))
+    diff = (q[: len(rows)] - q[len(rows) :]).reshape(len(states), goals)
+    return np.sign(diff).mean(axis=1)
+
+
+def _is_continuous(checkpoint: Path) -> bool:
+    from blendbench.copilots.loading import is_continuous_checkpoint
+
+    return is_continuous_checkpoint(checkpoint)
+
+
 @register_arbitrator("ida")
 class InterventionalAssistance(Arbitrator):
     """The copilot's action when it beats the pilot's for the candidate pads (T > margin), else the pilot's."""
 
+    action_spaces = (DISCRETE, CONTINUOUS)
     needs_state = True
 
     def __init__(self, margin: float = 0.99, expert: str | None = None):
@@ -62,28 +91,92 @@ class InterventionalAssistance(Arbitrator):
             raise BlendbenchError(f"margin={margin!r} is not allowed: margin must be a number in [-1, 1]") from None
         if not -1.0 <= self.margin <= 1.0:
             raise BlendbenchError(f"margin={self.margin} is not allowed: T lies in [-1, 1], so margin must too")
-        from blendbench.pilots.trained import SHIPPED, _load
+        self.expert_override = Path(expert).resolve() if expert else None
+        self.task: Task | None = None
+        # until a core names the task: the lander whose kind of expert `expert` is (none: the discrete lander's)
+        self._bind(CONTINUOUS_LANDER if expert and _is_continuous(self.expert_override) else LANDER)
 
-        self.expert = Path(expert).resolve() if expert else SHIPPED
-        self._layers, self.expert_metadata = _load(self.expert)
+    def _bind(self, task: Task) -> None:
+        """Load the expert of `task` (the override, else the task's shipped one); a task without candidate pads is one line."""
+        if task.goal != PAD:
+            raise BlendbenchError(
+                f"arbitrator 'ida' needs a finite set of candidate goals, the lander's 9 pads, and env {task.name}'s goals "
+                "are targets anywhere in the sky: pick lunarlander or lunarlander_continuous, or another arbitrator"
+            )
+        if task == self.task:
+            return
+        self._check_expert_kind(task)
+        if task.continuous:
+            from blendbench.copilots.actor import ContinuousExpert, shipped_continuous_expert
+
+            self.expert = self.expert_override or shipped_continuous_expert()
+            self._critic = ContinuousExpert.load(self.expert)
+            self._layers, self.expert_metadata = None, self._critic.metadata
+        else:
+            from blendbench.pilots.trained import SHIPPED, load_trained
+
+            self.expert = self.expert_override or SHIPPED
+            self._layers, self.expert_metadata = load_trained(self.expert)
+            self._critic = None
+        self.task = task
+
+    def _check_expert_kind(self, task: Task) -> None:
+        """One line when `expert=` names a checkpoint of the other action space's kind."""
+        if self.expert_override is None or _is_continuous(self.expert_override) == task.continuous:
+            return
+        if task.continuous:
+            kind, wanted = "a discrete (DDQN)", "agent=lander_continuous_expert"
+        else:
+            kind, wanted = "a continuous (SAC)", "agent=trained_pilot"
+        raise BlendbenchError(
+            f"arbitrator 'ida' got expert={self.expert_override}, {kind} expert, and env {task.name} has {task.action_space} actions: "
+            f"name a checkpoint written by blendbench-train {wanted}, or leave expert out (the task's shipped one)"
+        )
+
+    @classmethod
+    def for_task(cls, arbitrators, task: Task) -> None:
+        """Each lane's expert is the task's (the discrete lander's trained pilot, the continuous lander's SAC expert)."""
+        for arbitrator in arbitrators:
+            arbitrator._bind(task)
 
     @classmethod
     def expert_q_values(cls, arbitrator: InterventionalAssistance, states: np.ndarray) -> np.ndarray:
-        """Q(s, a, g) for every row and candidate pad: (N, 9 pads, 6)."""
+        """Q(s, a, g) for every row and candidate pad: (N, 9 pads, 6) (the discrete expert's)."""
         from blendbench.networks.network import forward
 
         q = forward(arbitrator._layers, candidate_states(states))
         return q.reshape(len(states), len(CANDIDATE_PADS), -1)
 
     @classmethod
+    def expert_critic(cls, arbitrator: InterventionalAssistance) -> Callable:
+        """The continuous expert's critic, (obs (rows, 9), actions (rows, 2)) -> min(Q0, Q1) (rows,)."""
+        return arbitrator._critic.critic_batch
+
+    @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None, states=None):
-        """One expert forward pass for all lanes (they share the expert in a condition)."""
+        """One expert pass for all lanes (they share the expert in a condition)."""
+        pilot_actions, copilot_actions = np.asarray(pilot_actions), np.asarray(copilot_actions)
+        if pilot_actions.ndim == 2:
+            return cls._decide_commands(arbitrators, pilot_actions, copilot_actions, states)
         q = cls.expert_q_values(arbitrators[0], states)
         if any(a._layers is not arbitrators[0]._layers for a in arbitrators):
             q = np.concatenate([cls.expert_q_values(a, s[None]) for a, s in zip(arbitrators, states)])
         margins = np.array([a.margin for a in arbitrators])
-        intervene = goal_advantage(q, np.asarray(pilot_actions), np.asarray(copilot_actions)) > margins
+        intervene = goal_advantage(q, pilot_actions, copilot_actions) > margins
         return np.where(intervene, copilot_actions, pilot_actions), [COPILOT if i else PILOT for i in intervene.tolist()]
+
+    @classmethod
+    def _decide_commands(cls, arbitrators, pilot_commands, copilot_commands, states):
+        """The continuous rule: T from the expert's critic, N x 9 rows in one call when the lanes share the expert."""
+        if any(a._critic is None for a in arbitrators):
+            raise BlendbenchError("arbitrator 'ida' got continuous commands with a discrete expert: let the core bind the task (for_task) first")
+        if any(a._critic is not arbitrators[0]._critic for a in arbitrators):
+            t = np.concatenate([command_advantage(cls.expert_critic(a), s[None], h[None], r[None])
+                                for a, s, h, r in zip(arbitrators, states, pilot_commands, copilot_commands)])
+        else:
+            t = command_advantage(cls.expert_critic(arbitrators[0]), states, pilot_commands, copilot_commands)
+        intervene = t > np.array([a.margin for a in arbitrators])
+        return select(intervene, copilot_commands, pilot_commands), [COPILOT if i else PILOT for i in intervene.tolist()]
 
     def params(self):
         return {"margin": self.margin}

@@ -22,7 +22,7 @@ OBSERVATION_SIZE = 9
 
 
 @functools.cache
-def _load(path: Path):
+def load_trained(path: Path):
     """The checkpoint's layers (float64) and metadata, read once per process (torch loads only here)."""
     from blendbench.networks.checkpoint import load_network
     from blendbench.networks.network import numpy_layers
@@ -44,7 +44,7 @@ class TrainedPilot(Pilot):
     def __init__(self, checkpoint: str | None = None):
         super().__init__()
         self.path = Path(checkpoint).resolve() if checkpoint else SHIPPED
-        self._layers, self.metadata = _load(self.path)
+        self._layers, self.metadata = load_trained(self.path)
 
     @classmethod
     def act_batch(cls, pilots, observations):
