@@ -1,4 +1,4 @@
-"""The shipped continuous copilots alone, on their real tasks: success, crash, timeout and on-pad rates, mean return.
+"""The shipped continuous copilots (and the lander's expert) alone, on their real tasks: success, crash, timeout and on-pad rates, mean return.
 
     python benchmarks/continuous_copilots.py [--episodes 100] [--seed 0]
 
@@ -9,7 +9,9 @@ the continuous lander with its random pad and terrain (`flat=False`, the
 distance to the pad in the reward), and the Lunar Reacher. A goal-blind copilot
 cannot aim at the goal, so its success is coming to rest safely anywhere
 (the lander: on-pad is the fraction that did so between the flags) or reaching
-the target by chance (the reacher). Rates with Wilson 95% intervals, the mean
+the target by chance (the reacher). The continuous lander's expert
+(blendbench/assets/lander_continuous_expert.pt, IDA's, which sees the pad)
+flies the same lander episodes. Rates with Wilson 95% intervals, the mean
 return with a bootstrap 95% interval. Writes benchmarks/results/continuous_copilots.json.
 """
 
@@ -27,7 +29,7 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from blendbench.copilots.actor import ContinuousCopilot, shipped_continuous_checkpoint  # noqa: E402
+from blendbench.copilots.actor import ContinuousCopilot, ContinuousExpert, shipped_continuous_checkpoint, shipped_continuous_expert  # noqa: E402
 from blendbench.copilots.continuous_eval import greedy_episodes  # noqa: E402
 from blendbench.evaluation.intervals import bootstrap_mean, wilson  # noqa: E402
 from blendbench.provenance import git_commit  # noqa: E402
@@ -35,11 +37,12 @@ from blendbench.provenance import git_commit  # noqa: E402
 RESULTS = Path(__file__).parent / "results"
 
 
-def score(task: str, episodes: int, seed: int) -> dict:
-    path = shipped_continuous_checkpoint(task)
-    copilot = ContinuousCopilot.load(path)
+def score(task: str, episodes: int, seed: int, expert: bool = False) -> dict:
+    """The shipped copilot of `task` (`expert`: the shipped continuous lander expert, on the full view)."""
+    path = shipped_continuous_expert() if expert else shipped_continuous_checkpoint(task)
+    copilot = (ContinuousExpert if expert else ContinuousCopilot).load(path)
     start = time.perf_counter()
-    returns, outcomes, on_pad = greedy_episodes(copilot.actions_batch, task, False, episodes, seed)
+    returns, outcomes, on_pad = greedy_episodes(copilot.actions_batch, task, False, episodes, seed, copilot.view)
     wall_s = time.perf_counter() - start
     low, high = bootstrap_mean(returns, np.random.default_rng(seed))
     row = {
@@ -68,11 +71,12 @@ def main() -> None:
     args = parser.parse_args()
     commit = git_commit()  # before the results file is rewritten
     scores = {}
-    for label, task, env in (("lander", "lunarlander_continuous", "random pad and terrain (flat=False)"), ("reacher", "lunarreacher_continuous", "random targets")):
-        scores[label] = {"task": task, "env": env, **score(task, args.episodes, args.seed)}
+    lander, real = "lunarlander_continuous", "random pad and terrain (flat=False)"
+    for label, task, env, expert in (("lander", lander, real, False), ("reacher", "lunarreacher_continuous", "random targets", False), ("lander expert", lander, real, True)):
+        scores[label] = {"task": task, "env": env, **score(task, args.episodes, args.seed, expert)}
         print(label, scores[label], flush=True)
     report = {
-        "what": "each shipped continuous copilot alone, greedy (tanh of the actor's mean), on its real task",
+        "what": "each shipped continuous copilot alone, and the lander's expert, greedy (tanh of the actor's mean), on its real task",
         "episodes": args.episodes,
         "seeds": f"{args.seed}..{args.seed + args.episodes - 1}",
         "scores": scores,
