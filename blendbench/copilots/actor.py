@@ -45,8 +45,7 @@ class ContinuousCopilot:
     view = "paper"
     in_features = OBSERVATION_SIZE
     continuous = True  # it proposes [main, lateral] commands
-
-    writer = WRITER
+    kind, writer = KIND, WRITER  # what a checkpoint error calls it, and the command that writes one
 
     def __init__(self, state_dict, metadata: dict, name: str):
         self.checkpoint: Path | None = None  # the file it was loaded from (`load`)
@@ -58,7 +57,7 @@ class ContinuousCopilot:
     @classmethod
     def load(cls, path: str | os.PathLike, name: str | None = None) -> ContinuousCopilot:
         """The copilot at `path` (see `shipped_continuous_checkpoint`); `name` defaults to the metadata's."""
-        path, kind = Path(path), cls.kind()
+        path, kind = Path(path), cls.kind
         state_dict = load_weights(path, kind, cls.writer)
         metadata = load_metadata(path.with_suffix(".json"), kind, cls.writer)
         if metadata.get("algorithm") != "sac":
@@ -122,11 +121,6 @@ class ContinuousCopilot:
             raise BlendbenchError(f"copilot '{self.name}' got observations of shape {obs.shape}: expected (N, {self.in_features})")
         return obs
 
-    @classmethod
-    def kind(cls) -> str:
-        """What a checkpoint error calls it."""
-        return KIND
-
     def __repr__(self) -> str:
         return f"{type(self).__name__}(name={self.name!r}, task={self.metadata.get('task')!r})"
 
@@ -146,8 +140,4 @@ class ContinuousExpert(ContinuousCopilot):
 
     view = "full"
     in_features = view_size(EXPERT_TASK, "full")
-    writer = "blendbench-train agent=lander_continuous_expert"
-
-    @classmethod
-    def kind(cls) -> str:
-        return "continuous expert"
+    kind, writer = "continuous expert", "blendbench-train agent=lander_continuous_expert"
