@@ -27,6 +27,7 @@ steps of 1/9, so the copilot acts only when all 9 pads prefer its action.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from pathlib import Path
 
@@ -70,6 +71,14 @@ def command_advantage(critic: Callable, states: np.ndarray, pilot_commands: np.n
     return np.sign(diff).mean(axis=1)
 
 
+@functools.cache
+def load_continuous_expert(path: Path):
+    """The `ContinuousExpert` at `path`, read once per process: a condition's lanes share it (one critic call a step)."""
+    from blendbench.copilots.actor import ContinuousExpert
+
+    return ContinuousExpert.load(path)
+
+
 def _is_continuous(checkpoint: Path) -> bool:
     from blendbench.copilots.loading import is_continuous_checkpoint
 
@@ -107,10 +116,10 @@ class InterventionalAssistance(Arbitrator):
             return
         self._check_expert_kind(task)
         if task.continuous:
-            from blendbench.copilots.actor import ContinuousExpert, shipped_continuous_expert
+            from blendbench.copilots.actor import shipped_continuous_expert
 
             self.expert = self.expert_override or shipped_continuous_expert()
-            self._critic = ContinuousExpert.load(self.expert)
+            self._critic = load_continuous_expert(self.expert)
             self._layers, self.expert_metadata = None, self._critic.metadata
         else:
             from blendbench.pilots.trained import SHIPPED, load_trained
