@@ -8,7 +8,7 @@ COMMANDS = {
     ("blendbench", "--help"): ["Evaluate shared control", "blendbench +arbitrator=abeta beta=0.5 pilot=laggy", "+arbitrator  abeta, adaptive, ai, bl, blend, hoai, ida, qblend",
                                "pilot        cloned, keyboard, laggy", "comparison   continuous, default, paper, published, table1, and <task>", "seed=0", "lanes=16",
                                "hydra/launcher=joblib", "/state/blendbench/runs/"],
-    ("blendbench-train", "-h"): ["Train a DDQN agent", "blendbench-train agent=reddy_laggy", "agent        lander_continuous_copilot, paper_copilot",
+    ("blendbench-train", "-h"): ["Train a DDQN agent", "blendbench-train agent=reddy_laggy", "agent        lander_continuous_copilot, lander_continuous_expert, paper_copilot",
                                  "max_env_steps=1500000"],
     ("blendbench-study", "run", "--help"): ["participant's session", "participant=S01 pilot=laggy break_s=0 confirm_start=false",
                                             "pilot        cloned, keyboard", "break_s=300", "sessions/"],
