@@ -70,7 +70,7 @@ def test_a_setting_reaching_one_condition_or_one_job_is_used(tmp_path):
 
 def test_training_mistakes_are_one_line_too(tmp_path):
     for args, message in [(["seed=-1"], "seed=-1 is not allowed"), (["foo=1"], "there is no setting 'foo'"),
-                          (["agent=nosuch"], "unknown agent 'nosuch': allowed are lander_continuous_copilot, paper_copilot")]:
+                          (["agent=nosuch"], "unknown agent 'nosuch': allowed are lander_continuous_copilot, lander_continuous_expert, paper_copilot")]:
         out = run_plain(*args, cwd=tmp_path, state=tmp_path / "state", command="blendbench-train")
         assert_one_line_refusal(out, message)
     assert list(tmp_path.iterdir()) == []
