@@ -18,7 +18,7 @@ from importlib.resources import files
 from omegaconf import OmegaConf
 
 from blendbench.copilots.continuous_lanes import TASKS, VIEWS
-from blendbench.copilots.settings import NOT_SETTINGS, _checked
+from blendbench.copilots.settings import NOT_SETTINGS, RULES as DDQN_RULES, checked
 from blendbench.errors import BlendbenchError
 
 KEEP = ("eval", "best", "last")  # the weights kept: the best greedy evaluation's, the best 100-episode mean's, or the last
@@ -28,29 +28,29 @@ DDQN_ONLY = (
     "n_steps", "replay", "priority_alpha", "priority_beta", "compile", "preset", "pilot", "resume",
 )
 
-# name -> (type, check, what is allowed)
+# name -> (type, check, what is allowed); the settings both trainers read are checked as DDQN checks them
 _RULES = {
     "task": (str, lambda v: v in TASKS, f"a task with continuous actions, one of {', '.join(TASKS)} (SAC's actions are continuous)"),
-    "seed": (int, lambda v: v >= 0, "an integer >= 0"),
-    "flat": (bool, lambda v: True, "true or false"),
-    "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
-    "target_mean": (float, lambda v: True, "a number, or null for no criterion"),
-    "hidden": (list, lambda v: len(v) > 0 and all(type(n) is int and n > 0 for n in v), "a list of positive integers"),
-    "gamma": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
+    "seed": DDQN_RULES["seed"],
+    "flat": DDQN_RULES["flat"],
+    "max_env_steps": DDQN_RULES["max_env_steps"],
+    "target_mean": DDQN_RULES["target_mean"],
+    "hidden": DDQN_RULES["hidden"],
+    "gamma": DDQN_RULES["gamma"],
     "tau": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
-    "lr": (float, lambda v: v > 0, "a positive number"),
+    "lr": DDQN_RULES["lr"],
     "alpha_init": (float, lambda v: v > 0, "a positive number"),
-    "batch_size": (int, lambda v: v > 0, "a positive integer"),
-    "buffer_size": (int, lambda v: v > 0, "a positive integer"),
-    "learning_starts": (int, lambda v: v >= 0, "an integer >= 0"),
-    "num_envs": (int, lambda v: v > 0, "a positive integer"),
-    "frames_per_batch": (int, lambda v: v > 0, "a positive integer"),
-    "updates_per_batch": (int, lambda v: v >= 0, "an integer >= 0"),
+    "batch_size": DDQN_RULES["batch_size"],
+    "buffer_size": DDQN_RULES["buffer_size"],
+    "learning_starts": DDQN_RULES["learning_starts"],
+    "num_envs": DDQN_RULES["num_envs"],
+    "frames_per_batch": DDQN_RULES["frames_per_batch"],
+    "updates_per_batch": DDQN_RULES["updates_per_batch"],
     "keep": (str, lambda v: v in KEEP, f"one of {', '.join(KEEP)}"),
-    "eval_interval": (int, lambda v: v > 0, "a positive integer (env steps)"),
-    "eval_episodes": (int, lambda v: v > 0, "a positive integer"),
-    "eval_seed": (int, lambda v: v >= 0, "an integer >= 0"),
-    "progress": (bool, lambda v: True, "true or false"),
+    "eval_interval": DDQN_RULES["eval_interval"],
+    "eval_episodes": DDQN_RULES["eval_episodes"],
+    "eval_seed": DDQN_RULES["eval_seed"],
+    "progress": DDQN_RULES["progress"],
 }
 NULLABLE = ("target_mean",)
 
@@ -87,7 +87,7 @@ class SACSettings:
             raise BlendbenchError(f"observation={self.observation!r} is not allowed with algorithm=sac: one of {', '.join(VIEWS)}")
         for name, (kind, ok, allowed) in _RULES.items():
             if getattr(self, name) is not None or name not in NULLABLE:
-                setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
+                setattr(self, name, checked(name, getattr(self, name), kind, ok, allowed))
         if self.buffer_size < self.batch_size:
             raise BlendbenchError(f"buffer_size={self.buffer_size} is not allowed: it must be >= batch_size={self.batch_size}")
         if self.frames_per_batch % self.num_envs:

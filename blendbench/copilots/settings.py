@@ -23,7 +23,7 @@ REPLAYS = ("uniform", "prioritized")  # replay.py
 DISCRETE_TASKS = tuple(name for name, task in TASKS.items() if not task.continuous)  # DDQN picks one of the 6 actions
 
 # name -> (type, check, what is allowed)
-_RULES = {
+RULES = {
     "seed": (int, lambda v: v >= 0, "an integer >= 0"),
     "flat": (bool, lambda v: True, "true or false"),
     "task": (str, lambda v: v in DISCRETE_TASKS, f"a task with discrete actions, one of {', '.join(DISCRETE_TASKS)} (DDQN picks one of 6 actions)"),
@@ -102,9 +102,9 @@ class TrainSettings:
     progress: bool
 
     def __post_init__(self):
-        for name, (kind, ok, allowed) in _RULES.items():
+        for name, (kind, ok, allowed) in RULES.items():
             if getattr(self, name) is not None or name not in NULLABLE:
-                setattr(self, name, _checked(name, getattr(self, name), kind, ok, allowed))
+                setattr(self, name, checked(name, getattr(self, name), kind, ok, allowed))
         if self.eps_min > self.eps_init:
             raise BlendbenchError(f"eps_min={self.eps_min} is not allowed: it must be <= eps_init={self.eps_init}")
         if self.buffer_size < self.batch_size:
@@ -118,12 +118,12 @@ class TrainSettings:
     def from_mapping(cls, values: Mapping) -> TrainSettings:
         """Settings from a mapping with exactly the settings' keys (plus train.yaml's NOT_SETTINGS)."""
         given = set(values) - set(NOT_SETTINGS)
-        unknown, missing = given - set(_RULES), set(_RULES) - given
+        unknown, missing = given - set(RULES), set(RULES) - given
         if unknown:
-            raise BlendbenchError(f"unknown training settings {sorted(unknown)}: allowed are {', '.join(_RULES)}")
+            raise BlendbenchError(f"unknown training settings {sorted(unknown)}: allowed are {', '.join(RULES)}")
         if missing:
             raise BlendbenchError(f"training settings {sorted(missing)} are missing")
-        return cls(**{name: values[name] for name in _RULES})
+        return cls(**{name: values[name] for name in RULES})
 
     @classmethod
     def defaults(cls, preset: str = "paper") -> TrainSettings:
@@ -144,7 +144,7 @@ class TrainSettings:
         return dataclasses.asdict(self)
 
 
-def _checked(name: str, value, kind: type, ok, allowed: str):
+def checked(name: str, value, kind: type, ok, allowed: str):
     """`value` as `kind` if it is one and passes `ok`, else a one-line error naming it."""
     if kind is float and isinstance(value, int) and not isinstance(value, bool):
         value = float(value)
