@@ -8,10 +8,12 @@
 The copilot is goal-blind: it sees the `paper` view, the state's values 1..7
 (y, vx, vy, angle, spin, the two leg contacts: no lander x, no pad, no target).
 An expert (`view="full"`: IDA's, `experts/ida.py`) sees the whole state, the goal included.
-`ContinuousLanes` is a torchrl `EnvBase` of batch size `num_envs`, so torchrl's
-`Collector` runs it (`sac.py`); the landers are stepped here, in one batched
-call (`step_landers`), not in subprocesses: a Box2D step (~35 µs) is far
-cheaper than passing data between processes. Its keys:
+`ContinuousLanes` is a torchrl `EnvBase` of batch size `num_envs` over a
+`SharedControlCore` whose lanes' arbitrator is `ai` (the copilot flies alone),
+so training steps the same shared-control step as evaluation; torchrl's
+`Collector` runs it (`sac.py`). The landers are stepped here, in one batched
+call, not in subprocesses: a Box2D step (~35 µs) is far cheaper than passing
+data between processes. Its keys:
 
 | key | shape | what |
 |---|---|---|
@@ -34,8 +36,8 @@ from tensordict import TensorDict, TensorDictBase
 from torchrl.data import Bounded, Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
-from blendbench.envs.lander_step import step_landers
-from blendbench.envs.landers import make_lander
+from blendbench.arbitrators import make_arbitrator
+from blendbench.envs.core import SharedControlCore
 from blendbench.errors import BlendbenchError
 from blendbench.tasks import PAD
 from blendbench.tasks import TASKS as ALL_TASKS
@@ -66,11 +68,11 @@ def view_size(task: str, view: str) -> int:
     return OBSERVATION_SIZE if check_view(view) == "paper" else ALL_TASKS[check_task(task)].obs_size
 
 
-def make_env(task: str, flat: bool, max_steps: int = 1000):
-    """One lander of continuous `task`; `flat` (the training variant) is the pad lander's only."""
+def make_core(task: str, lanes: int, flat: bool, max_steps: int = 1000) -> SharedControlCore:
+    """`lanes` landers of continuous `task`, each flown by the copilot alone (`ai`); `flat` (the training variant) is the pad lander's only."""
     if flat and ALL_TASKS[check_task(task)].goal != PAD:
         raise BlendbenchError(f"flat=true is not allowed for {task}: the flat training variant is the pad lander's")
-    return make_lander(task, flat=flat, max_steps=max_steps)
+    return SharedControlCore([make_arbitrator("ai") for _ in range(lanes)], task=task, flat=flat, max_steps=max_steps)
 
 
 class ContinuousLanes(EnvBase):
@@ -81,7 +83,8 @@ class ContinuousLanes(EnvBase):
         n = num_envs
         self.task, self.seed = check_task(task), seed
         self.view = VIEWS[check_view(view)]
-        self.envs = [make_env(task, flat, max_steps) for _ in range(n)]
+        self.core = make_core(task, n, flat, max_steps)
+        self.no_input = np.zeros((n, ACTION_SIZE))  # the pilot's proposals: none (the `ai` arbitrator executes the copilot's)
         self.started = False
         self.returns = np.zeros(n)
         self.observation_spec = Composite(
@@ -93,16 +96,15 @@ class ContinuousLanes(EnvBase):
         )
         self.action_spec = Bounded(-1.0, 1.0, shape=(n, ACTION_SIZE))
         self.reward_spec = Unbounded(shape=(n, 1))
-        self._states = np.zeros((n, self.envs[0].observation_space.shape[0]), dtype=np.float32)
 
     @property
     def states(self) -> np.ndarray:
         """(N, d): the landers' full states (the pilot's observation, goal included)."""
-        return self._states
+        return self.core.states
 
     def _reset(self, tensordict: TensorDictBase | None, **kwargs) -> TensorDict:
         """Reset the lanes flagged by `_reset` (all without it: seeded the first time); the others report their current state."""
-        everyone = np.arange(len(self.envs))
+        everyone = np.arange(self.core.lanes)
         if not self.started:
             self.started, lanes = True, everyone
             seeds = [self.seed + int(i) for i in lanes]
@@ -111,20 +113,18 @@ class ContinuousLanes(EnvBase):
             lanes = np.flatnonzero(tensordict["_reset"].reshape(-1).numpy()) if flagged else everyone
             seeds = [None] * len(lanes)
         for i, seed in zip(lanes.tolist(), seeds):
-            self._states[i] = self.envs[i].reset(seed=seed)[0]
+            self.core.reset(i, seed)
         self.returns[lanes] = 0.0
-        not_done = torch.zeros(len(self.envs), 1, dtype=torch.bool)
-        nothing = np.zeros(len(self.envs), dtype=np.int64)
+        not_done = torch.zeros(self.core.lanes, 1, dtype=torch.bool)
+        nothing = np.zeros(self.core.lanes, dtype=np.int64)
         return self._output(not_done, not_done, nothing, nothing.astype(bool))
 
     def _step(self, tensordict: TensorDictBase) -> TensorDict:
-        actions = tensordict["action"].numpy().astype(np.float64).tolist()  # Python floats: the lander's engine map reads them one by one
-        obs, rewards, terminated, truncated, infos = step_landers(self.envs, actions)
-        self._states[:] = obs
-        rewards, terminated = np.array(rewards), np.array(terminated)
-        done = terminated | np.array(truncated)
-        outcomes = np.array([OUTCOME_CODE[info["outcome"]] if "outcome" in info else 0 for info in infos], dtype=np.int64)
-        on_pad = np.array([info.get("on_pad", False) for info in infos], dtype=bool)
+        out = self.core.step(self.no_input, tensordict["action"].numpy())
+        rewards, terminated = np.array(out.rewards), np.array(out.terminated)
+        done = terminated | np.array(out.truncated)
+        outcomes = np.array([OUTCOME_CODE[info["outcome"]] if "outcome" in info else 0 for info in out.infos], dtype=np.int64)
+        on_pad = np.array([info.get("on_pad", False) for info in out.infos], dtype=bool)
         self.returns += rewards
         result = self._output(torch.from_numpy(done).unsqueeze(-1), torch.from_numpy(terminated).unsqueeze(-1), outcomes, on_pad)
         result["reward"] = torch.from_numpy(rewards).float().unsqueeze(-1)
@@ -136,7 +136,7 @@ class ContinuousLanes(EnvBase):
     def _output(self, done: torch.Tensor, terminated: torch.Tensor, outcomes: np.ndarray, on_pad: np.ndarray) -> TensorDict:
         return TensorDict(
             {
-                "observation": torch.from_numpy(np.array(self._states[:, self.view], dtype=np.float32)),  # a copy: the states change in place
+                "observation": torch.from_numpy(np.array(self.core.states[:, self.view], dtype=np.float32)),  # a copy: the states change in place
                 "episode_return": torch.from_numpy(self.returns.copy()).unsqueeze(-1),
                 "outcome": torch.from_numpy(outcomes),
                 "on_pad": torch.from_numpy(on_pad),
