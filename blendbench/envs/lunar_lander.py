@@ -144,12 +144,17 @@ class BlendLunarLander(LunarLander):
         """The potential of an observation's values (the paper's Eq. 2)."""
         return shaping(self.flat, x, y, vx, vy, angle, leg_l, leg_r, pad_x)
 
-    def end_of_step(self, row: list[float], fuel: float):
-        """`(reward, terminated, truncated, info)` of a step that reached the observation `row` at engine cost `fuel`."""
+    def shaped_reward(self, row: list[float], fuel: float) -> float:
+        """The step's reward before its end: the change in the potential, minus the engines' cost; counts the step."""
         potential = self.shaping(*row)
         reward = potential - self.last_shaping - fuel
         self.last_shaping = potential
         self.steps += 1
+        return reward
+
+    def end_of_step(self, row: list[float], fuel: float):
+        """`(reward, terminated, truncated, info)` of a step that reached the observation `row` at engine cost `fuel`."""
+        reward = self.shaped_reward(row, fuel)
         crashed = self.game_over or abs(row[0]) >= 1.0
         if crashed:
             return self.crash_reward, True, False, {"outcome": "crash", "on_pad": False}

@@ -86,10 +86,7 @@ class BlendLunarReacher(BlendLunarLander):
         return math.hypot(position.x - self.target[0], position.y - self.target[1]) <= TARGET_RADIUS
 
     def end_of_step(self, row: list[float], fuel: float):
-        potential = self.shaping(*row)
-        reward = potential - self.last_shaping - fuel
-        self.last_shaping = potential
-        self.steps += 1
+        reward = self.shaped_reward(row, fuel)
         if self.game_over or abs(row[0]) >= 1.0:
             return self.crash_reward, True, False, {"outcome": "crash", "on_pad": False}
         if self.reached():
