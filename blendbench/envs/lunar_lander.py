@@ -38,7 +38,6 @@ distance term is -100*|y|, so a copilot learns to land anywhere.
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 from gymnasium import spaces
