@@ -38,7 +38,6 @@ distance term is -100*|y|, so a copilot learns to land anywhere.
 
 from __future__ import annotations
 
-
 import numpy as np
 from gymnasium import spaces
 from gymnasium.envs.box2d.lunar_lander import LEG_DOWN, SCALE, VIEWPORT_H, VIEWPORT_W, LunarLander
