@@ -1,7 +1,8 @@
 """SHA-256 fingerprints of evaluated episodes and of short training runs: proof that a change moved no number.
 
     python benchmarks/fingerprint.py eval        # 8 conditions x lanes 1 and 16, 24 episodes each
-    python benchmarks/fingerprint.py train       # 3,008-step runs: paper, reddy (alpha 0.5), reddy (epsilon), full
+    python benchmarks/fingerprint.py train       # 3,008-step runs: paper (eager, compiled), reddy (alpha 0.5, epsilon,
+                                                 # Huber and clipping), full, and the fast preset (n-step)
     python benchmarks/fingerprint.py trainspeed  # the training loop's env steps/s, with and without updates
 
 Run it on two checkouts (the other one with `PYTHONPATH=<its folder>`) and diff the outputs: each line hashes
@@ -37,11 +38,14 @@ CONDITIONS = [  # (copilot, pilot, arbitrator)
     ("reddy_laggy", LAGGY, {"name": "qblend", "alpha": 0.3}),
     ("paper", {"name": "noisy", "base": {"name": "trained"}}, {"name": "hoai"}),
 ]
-TRAININGS = [  # (view, pilot, alpha, flat)
-    ("paper", None, None, True),
-    ("reddy", LAGGY, 0.5, True),
-    ("reddy", NOISY, None, True),
-    ("full", None, None, False),
+TRAININGS = [  # (preset, view, pilot, alpha, flat, other changes)
+    ("paper", "paper", None, None, True, {}),
+    ("paper", "paper", None, None, True, {"compile": True}),
+    ("paper", "reddy", LAGGY, 0.5, True, {}),
+    ("paper", "reddy", NOISY, None, True, {}),
+    ("paper", "reddy", LAGGY, 0.7, False, {"loss": "smooth_l1", "grad_clip": 10.0, "hidden": [64, 64], "target_update_interval": 20}),
+    ("paper", "full", None, None, False, {}),
+    ("fast", "paper", None, None, True, {}),
 ]
 TINY = dict(num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)
 
@@ -60,14 +64,14 @@ def evaluations() -> None:
 
 
 def trainings() -> None:
-    for view, pilot, alpha, flat in TRAININGS:
-        settings = TrainSettings.defaults().replace(**TINY, max_env_steps=3000, alpha=alpha, flat=flat)
+    for preset, view, pilot, alpha, flat, changes in TRAININGS:
+        settings = TrainSettings.defaults(preset).replace(**TINY, max_env_steps=3000, alpha=alpha, flat=flat, **changes)
         result = train_copilot(settings, view=view, pilot=pilot)
         digest = hashlib.sha256()
         for key in sorted(result.state_dict):
             digest.update(result.state_dict[key].numpy().tobytes())
         digest.update(str(result.returns).encode())
-        print(view, alpha, result.env_steps, result.episodes, digest.hexdigest()[:16], flush=True)
+        print(preset, view, alpha, changes, result.env_steps, result.episodes, digest.hexdigest()[:16], flush=True)
 
 
 def training_speed() -> None:

@@ -1,6 +1,6 @@
 """Reddy et al.'s Tables 1 and 2 on blendbench: the α sweep and the cross-evaluation of the Reddy copilots.
 
-    python benchmarks/reddy_tables.py [--episodes 100] [--seed 0]
+    python benchmarks/reddy_tables.py [--episodes 100] [--seed 0] [--copilot-seeds 0 1 2 3 4]
 
 - α sweep (Table 1 style), `leaderboards/lunarlander-qblend.csv`: each pilot (laggy,
   noisy, noop, sensor) with its own Reddy copilot (`reddy_<pilot>`) under `qblend`,
@@ -8,6 +8,10 @@
   (Reddy's rule).
 - Cross-evaluation (Table 2), `leaderboards/lunarlander-cross.csv`: each Reddy
   copilot, at the α it was trained with, with each pilot.
+
+Both are run for each training seed of the copilots (`--copilot-seeds`: the
+shipped `reddy_<pilot>[_seed<k>]_copilot.pt`); the README shows seed 0's tables
+with their intervals, then the mean ± sd across the seeds (`reddy_seeds.py`).
 
 Every condition is `episodes` seeded episodes of the real env (held out: Reddy's
 Table 1 read its training curves instead), evaluated, upserted and stored per episode exactly as
@@ -49,23 +53,26 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=100)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--copilot-seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4], help="the copilots' training seeds")
     args = parser.parse_args()
     env = config("env/lunarlander.yaml")
     pilots = {name: config(f"pilot/{name}.yaml") for name in PILOTS}
-    copilots = {name: Copilot.from_config(config(f"copilot/reddy_{name}.yaml")) for name in PILOTS}
-    bar = tqdm(total=(len(ALPHAS) + len(PILOTS)) * len(PILOTS) * args.episodes, unit="episode")
+    bar = tqdm(total=(len(ALPHAS) + len(PILOTS)) * len(PILOTS) * args.episodes * len(args.copilot_seeds), unit="episode")
 
     def evaluate(pilot: str, copilot: Copilot, alpha: float):
         return evaluate_condition(env, pilots[pilot], copilot, {"name": "qblend", "alpha": alpha}, args.seed, args.episodes,
                                   on_episode=lambda _: bar.update())
 
-    sweep = {(p, a): evaluate(p, copilots[p], a) for p in PILOTS for a in ALPHAS}
-    publish(LEADERBOARDS / "lunarlander-qblend.csv", list(sweep.values()))
-    cross = {(c, p): evaluate(p, copilots[c], copilots[c].metadata["alpha"]) for c in PILOTS for p in PILOTS}
-    publish(LEADERBOARDS / "lunarlander-cross.csv", list(cross.values()))
+    for copilot_seed in args.copilot_seeds:
+        copilots = {name: Copilot.from_config({**config(f"copilot/reddy_{name}.yaml"), "seed": copilot_seed}) for name in PILOTS}
+        sweep = {(p, a): evaluate(p, copilots[p], a) for p in PILOTS for a in ALPHAS}
+        publish(LEADERBOARDS / "lunarlander-qblend.csv", list(sweep.values()))
+        cross = {(c, p): evaluate(p, copilots[c], copilots[c].metadata["alpha"]) for c in PILOTS for p in PILOTS}
+        publish(LEADERBOARDS / "lunarlander-cross.csv", list(cross.values()))
+        if copilot_seed == 0:
+            plot_sweep(sweep, LEADERBOARDS / "lunarlander-qblend.png", f"training seed 0, {args.episodes} episodes per point, seed {args.seed}")
     bar.close()
-    plot_sweep(sweep, LEADERBOARDS / "lunarlander-qblend.png", f"{args.episodes} episodes per point, seed {args.seed}")
-    readme = render(LEADERBOARDS / "lunarlander.csv", LEADERBOARDS)
+    readme = render(LEADERBOARDS)
     print("\n".join(line for lines in reddy_sections(LEADERBOARDS).values() for line in lines))
     print(f"wrote {readme}")
 

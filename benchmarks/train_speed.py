@@ -20,12 +20,15 @@ conf/train.yaml's, mapped onto SB3 as closely as they go:
 `--loss smooth_l1` gives blendbench SB3's Huber loss instead of the paper's MSE (results in
 train_speed_smooth_l1.json); Double DQN stays (blendbench's trainer has no plain DQN).
 
-`--preset fast` races conf/preset/fast.yaml (results in train_speed_fast.json). SB3 then gets
-every one of the preset's values it has a setting for, mapped as in the table above: its
-lanes, frames and updates per batch, batch size, learning rate, ε decay, target period and
-n-step returns (SB3's `n_steps`); it has no Double DQN and no prioritized replay. The fast
-blendbench run is eager (the preset's compile=false: compiling costs more than it saves at
-its update count); the paper run compiles, as before.
+`--preset fast` races conf/preset/fast.yaml (results in train_speed_fast.json). SB3 then runs
+twice per seed: `sb3` gets every one of the preset's values it has a setting for, mapped as in
+the table above (its lanes, frames and updates per batch, batch size, learning rate, ε decay,
+target period and n-step returns, SB3's `n_steps`), and `sb3_prev` the values of the
+previous fast preset (PREVIOUS_FAST: 32 lanes, 8 updates per 256 frames, 3-step returns),
+which update half as often per env step. The ratio is against the faster of the two SB3
+medians: SB3 configured as well as this search knows how. SB3 has no Double DQN and no
+prioritized replay. The fast blendbench run is eager (the preset's compile=false: compiling
+costs more than it saves at its update count); the paper run compiles, as before.
 
 Each run is a child process of this one, one at a time, blendbench then SB3 for
 each seed (interleaved, so machine drift hits both alike), on one thread. The
@@ -53,6 +56,8 @@ from pathlib import Path  # noqa: E402
 RESULTS = Path(__file__).parent / "results" / "train_speed.json"
 WINDOW, TARGET = 100, 180.0
 FRAMEWORKS = ("blendbench", "sb3")
+SB3_PREVIOUS = "sb3_prev"  # --preset fast: SB3 also with the values of the fast preset before round 5 of the search
+PREVIOUS_FAST = dict(n_steps=3, num_envs=32, frames_per_batch=256, updates_per_batch=8)
 
 
 def run_blendbench(seed: int, max_steps: int, loss: str, preset: str) -> dict:
@@ -71,7 +76,7 @@ def run_blendbench(seed: int, max_steps: int, loss: str, preset: str) -> dict:
     return _row(wall_s, result.env_steps, result.returns, result.reached_criterion)
 
 
-def run_sb3(seed: int, max_steps: int, loss: str, preset: str) -> dict:
+def run_sb3(seed: int, max_steps: int, loss: str, preset: str, previous: bool = False) -> dict:
     import gymnasium as gym
     import numpy as np
     import torch
@@ -85,6 +90,7 @@ def run_sb3(seed: int, max_steps: int, loss: str, preset: str) -> dict:
 
     torch.set_num_threads(1)
     s = TrainSettings.defaults(preset)
+    s = s.replace(**PREVIOUS_FAST) if previous else s
     num_envs = s.num_envs
 
     class PaperView(gym.ObservationWrapper):
@@ -178,17 +184,21 @@ def main() -> None:
                         help="blendbench's loss: l2 (MSE, the paper's) or smooth_l1 (Huber, SB3's); other results file")
     parser.add_argument("--preset", choices=("paper", "fast"), default="paper",
                         help="blendbench's preset (conf/preset/); fast: SB3 gets its values too; other results file")
-    parser.add_argument("--run", choices=FRAMEWORKS, help=argparse.SUPPRESS)  # a child: one run, its row on stdout
+    parser.add_argument("--run", choices=(*FRAMEWORKS, SB3_PREVIOUS), help=argparse.SUPPRESS)  # a child: one run, its row on stdout
     parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.run:
-        run = run_blendbench if args.run == "blendbench" else run_sb3
-        print(json.dumps({"seed": args.seed, **run(args.seed, args.max_steps, args.loss, args.preset)}))
+        if args.run == "blendbench":
+            row = run_blendbench(args.seed, args.max_steps, args.loss, args.preset)
+        else:
+            row = run_sb3(args.seed, args.max_steps, args.loss, args.preset, previous=args.run == SB3_PREVIOUS)
+        print(json.dumps({"seed": args.seed, **row}))
         return
 
-    rows = {framework: [] for framework in FRAMEWORKS}
+    frameworks = (*FRAMEWORKS, SB3_PREVIOUS) if args.preset == "fast" else FRAMEWORKS
+    rows = {framework: [] for framework in frameworks}
     for seed in args.seeds:
-        for framework in FRAMEWORKS:
+        for framework in frameworks:
             rows[framework].append(child(framework, seed, args.max_steps, args.loss, args.preset))
             print(f"{framework} seed {seed}: {rows[framework][-1]}", flush=True)
             write_report(rows, args)  # after every run, so that a cut-short race keeps what it measured
@@ -196,7 +206,9 @@ def main() -> None:
 
 def write_report(rows: dict, args) -> None:
     results = {framework: summary(r) for framework, r in rows.items() if r}
-    ratio = results["blendbench"]["median_wall_s"] / results["sb3"]["median_wall_s"] if len(results) == 2 else None
+    sb3 = [name for name in results if name.startswith("sb3")]
+    fastest_sb3 = min(sb3, key=lambda name: results[name]["median_wall_s"]) if sb3 else None
+    ratio = results["blendbench"]["median_wall_s"] / results[fastest_sb3]["median_wall_s"] if "blendbench" in results and sb3 else None
     report = {
         "what": "wall clock to the paper's criterion (last-100 mean >= 180) or the step cap, flat variant, paper view, 32-64-32-16",
         "seeds": args.seeds,
@@ -205,6 +217,8 @@ def write_report(rows: dict, args) -> None:
         "blendbench_loss": args.loss if args.preset == "paper" else "the preset's",
         "complete": all(len(r) == len(args.seeds) for r in rows.values()),
         "ratio_blendbench_to_sb3_median_wall_s": None if ratio is None else round(ratio, 3),
+        "sb3_compared": fastest_sb3,  # the SB3 configuration with the lower median wall clock (fast: sb3 or sb3_prev)
+        "sb3_prev_values": PREVIOUS_FAST if args.preset == "fast" else None,
         "goal": "ratio <= 0.67",
         **results,
         "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "threads": 1},
@@ -216,8 +230,8 @@ def write_report(rows: dict, args) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(report, indent=2) + "\n")
     if ratio is not None:
-        walls = {framework: results[framework]["median_wall_s"] for framework in FRAMEWORKS}
-        print(f"medians: blendbench {walls['blendbench']} s, SB3 {walls['sb3']} s, ratio {ratio:.2f}", flush=True)
+        walls = ", ".join(f"{name} {results[name]['median_wall_s']} s" for name in results)
+        print(f"medians: {walls}; against {fastest_sb3}: ratio {ratio:.2f}", flush=True)
 
 
 def _versions() -> dict:

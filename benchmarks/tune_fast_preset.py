@@ -6,7 +6,9 @@ Each candidate is conf/preset/fast.yaml's starting point (BASE) with a few
 changes, trained with the paper copilot's network, env, view and criterion
 (last-100 training mean >= 180) on tuning seeds that the race
 (benchmarks/train_speed.py, seeds 0-2) does not use, one run at a time on one
-thread, in this process. Writes every run and each candidate's median wall
+thread, in this process. Rounds 1-3 ran on seed 10 with torchrl's DQNLoss
+(results/tune_fast_preset_dqnloss.json); rounds 4-6 on seeds 10-12 with
+double_dqn.py (`--seeds 10 11 12 --only ...`). Writes every run and each candidate's median wall
 clock to benchmarks/results/tune_fast_preset.json (after every run); the
 fastest candidate that reached the criterion on every seed wins. A run that
 misses the criterion counts as its wall clock at the cap, so it cannot win.
@@ -47,6 +49,32 @@ CANDIDATES = {
     "lanes64_upd16_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, lr=0.003, eps_decay=0.98),
     "lanes64_upd8_b512_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=8, batch_size=512, lr=0.003,
                                             eps_decay=0.98),
+    # round 4, after double_dqn.py made an update ~8x cheaper (collection now ~half the time; rounds 1-3 in
+    # results/tune_fast_preset_dqnloss.json): more updates per env step, more lanes, on tuning seeds 10-12
+    "lanes32_upd16_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16, lr=0.003, eps_decay=0.98),
+    "lanes32_upd16_b128_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16, batch_size=128, lr=0.003,
+                                             eps_decay=0.98),
+    "lanes32_upd8_lr3e-3_eps0.97": dict(num_envs=32, frames_per_batch=256, updates_per_batch=8, lr=0.003, eps_decay=0.97),
+    "lanes32_upd8_lr5e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=8, lr=0.005, eps_decay=0.98),
+    "lanes64_upd32_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=32, lr=0.003, eps_decay=0.98),
+    "lanes64_upd16_lr3e-3_eps0.97": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, lr=0.003, eps_decay=0.97),
+    "lanes32_upd16_lr3e-3_eps0.97_nstep5": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16, lr=0.003, eps_decay=0.97,
+                                               n_steps=5),
+    # round 5: round 4's two fastest (lanes64_upd32_lr3e-3_eps0.98, lanes32_upd16_lr3e-3_eps0.97_nstep5), combined
+    "lanes64_upd32_lr3e-3_eps0.98_nstep5": dict(num_envs=64, frames_per_batch=512, updates_per_batch=32, lr=0.003, eps_decay=0.98,
+                                               n_steps=5),
+    "lanes64_upd32_lr3e-3_eps0.97_nstep5": dict(num_envs=64, frames_per_batch=512, updates_per_batch=32, lr=0.003, eps_decay=0.97,
+                                               n_steps=5),
+    # round 6, after profiling round 5's winner (updates ~half the time, mostly per-call overhead): fewer, larger updates;
+    # a higher learning rate; more lanes
+    "lanes64_upd16_b512_lr3e-3_eps0.98_nstep5": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, batch_size=512, lr=0.003,
+                                                    eps_decay=0.98, n_steps=5),
+    "lanes64_upd16_b512_lr5e-3_eps0.98_nstep5": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, batch_size=512, lr=0.005,
+                                                    eps_decay=0.98, n_steps=5),
+    "lanes64_upd32_lr5e-3_eps0.98_nstep5": dict(num_envs=64, frames_per_batch=512, updates_per_batch=32, lr=0.005, eps_decay=0.98,
+                                               n_steps=5),
+    "lanes128_upd32_b512_lr3e-3_eps0.98_nstep5": dict(num_envs=128, frames_per_batch=1024, updates_per_batch=32, batch_size=512,
+                                                     lr=0.003, eps_decay=0.98, n_steps=5),
 }
 
 

@@ -4,7 +4,7 @@
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
 #   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
-#   blendbench-train agent=reacher_copilot preset=fast   the discrete Lunar Reacher's goal-blind copilot, as shipped: blendbench/assets/reacher_copilot.*
+#   blendbench-train agent=reacher_copilot preset=fast   the discrete Lunar Reacher's goal-blind copilot: blendbench/assets/reacher_copilot.* (docs/copilot.md)
 #   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained faster (conf/preset/fast.yaml, benchmarks/README.md)
 #   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
 #   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
@@ -33,7 +33,7 @@ keep: best                               # the weights a run that misses the cri
 eval_interval: 10000                     # [ours] keep=eval: evaluate every 10k env steps, and once at the end
 eval_episodes: 20                        # [ours] keep=eval: greedy episodes per evaluation
 eval_seed: 1000000                       # [ours] keep=eval: evaluation episode k is reset with seed 1000000 + k (never a training episode's)
-compile: false                           # torch.compile the update (about 2x faster updates, but 10-40 s to compile)
+compile: false                           # torch.compile the update (faster updates, but ~5-10 s to compile; less from a warm cache)
 
 # What it flies and with whom.
 task: lunarlander  # the task (blendbench/tasks.py): lunarlander or lunarreacher (the target in the sky); DDQN's are the discrete ones
@@ -54,7 +54,7 @@ eps_min: 0.01            # [ours] floor; the paper names none; 0.997**1535 = 0.0
 eps_decay: 0.997         # [paper] per finished episode
 eps_decay_steps: null    # [reddy] instead: linear from eps_init to eps_min over this many env steps
 
-# Double DQN (torchrl DQNLoss, Adam).
+# Double DQN (blendbench/copilots/double_dqn.py: torchrl's DQNLoss and HardUpdate, to the bit), Adam.
 hidden: [32, 64, 32, 16]     # [paper] hidden layers (ReLU); the output is 6 Q-values
 loss: l2                     # [paper] MSE; smooth_l1 is Huber (Reddy)
 grad_clip: null              # [paper] no gradient clipping; a number clips the gradient norm (Reddy: 10)
@@ -68,7 +68,7 @@ num_envs: 8                  # [probe] landers stepped in lockstep: one numpy fo
 frames_per_batch: 64         # [probe] frames per batch (8 steps of each lander); ε, the criterion and updates run between batches
 updates_per_batch: 16        # [probe] gradient updates per batch: 0.25 per env step, SB3's default train_freq=4 (~2.4x faster than 1 per step)
 n_steps: 1                   # [paper] one-step TD targets; n > 1: torchrl's MultiStep n-step returns (blendbench/copilots/replay.py)
-replay: uniform              # [paper] uniform replay; prioritized: torchrl's TensorDictPrioritizedReplayBuffer on DQNLoss's td_error
+replay: uniform              # [paper] uniform replay; prioritized: torchrl's TensorDictPrioritizedReplayBuffer on the loss's td_error
 priority_alpha: 0.6          # [ours, after Schaul et al.] prioritized replay: priority exponent
 priority_beta: 0.4           # [ours, after Schaul et al.] prioritized replay: importance-weight exponent (fixed)
 

@@ -61,3 +61,14 @@ def test_copilot_seed_selects_a_shipped_training_seed_and_is_its_own_condition(t
     assert "copilot.seed=3" in seeds[1].stdout.splitlines()[0]
     missing = run_cli(*args, "copilot.seed=9", cwd=tmp_path)
     assert missing.returncode == 2 and missing.stderr.count("\n") == 1 and "copilot.seed=9" in missing.stderr
+
+
+def test_a_reddy_copilot_s_training_seed_is_chosen_by_copilot_seed_and_seed_0_keeps_its_condition(tmp_path):
+    args = ("copilot=reddy_laggy", "pilot=laggy", "+arbitrator=qblend", "alpha=0.7", "episodes=1")
+    seeds = [run_cli(*args, f"copilot.seed={k}", cwd=tmp_path) for k in (0, 4)]
+    assert all(o.returncode == 0 for o in seeds), [o.stderr for o in seeds]
+    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    assert sorted(r["copilot_seed"] for r in board) == ["0", "4"] and len({r["copilot_sha"] for r in board}) == 2
+    seed0 = next(r for r in board if r["copilot_seed"] == "0")
+    assert "copilot.seed" not in seed0["condition"]  # the shipped seed's condition is the one the published boards hold
+    assert "copilot=reddy_laggy copilot.seed=4" in seeds[1].stdout.splitlines()[0]

@@ -10,13 +10,10 @@ import numpy as np
 import pytest
 import torch
 from omegaconf import OmegaConf
-from tensordict import TensorDict
-from torchrl.data import Categorical
-from torchrl.modules import QValueActor
-from torchrl.objectives import DQNLoss, HardUpdate
 
 from blendbench.networks.checkpoint import load_checkpoint, metadata_path, save_checkpoint
 from blendbench.copilots.copilot import SHIPPED, Copilot
+from blendbench.copilots.double_dqn import DoubleDQNLoss
 from blendbench.copilots.ddqn import _make_update, epsilon, train_copilot
 from blendbench.networks.network import make_network
 from blendbench.copilots.settings import TrainSettings
@@ -24,6 +21,7 @@ from blendbench.envs import LANDER_ID
 from blendbench.envs.observations import copilot_views
 from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli
+from test_double_dqn import replay_batch
 from training_helpers import csv_rows, tiny_settings
 
 REPO = Path(__file__).resolve().parents[1]
@@ -80,7 +78,7 @@ def test_the_same_seed_trains_the_same_copilot():
     assert all(torch.equal(a.state_dict[k], b.state_dict[k]) for k in a.state_dict)
 
 
-# -- compile=true (torch.compile of the update: 10-40 s to compile) ---------------
+# -- compile=true (torch.compile of the update: ~5-10 s to compile) ---------------
 
 
 def test_compiled_training_runs_and_writes_a_loadable_checkpoint(tmp_path, monkeypatch):
@@ -99,32 +97,6 @@ def test_compiled_training_runs_and_writes_a_loadable_checkpoint(tmp_path, monke
     assert q.shape == (8, 6) and np.isfinite(q).all()
 
 
-def _dqn_loss(network, settings):
-    """The loss module (and its target updater) as train_copilot builds them."""
-    actor = QValueActor(network, in_keys=["observation"], spec=Categorical(6))
-    loss = DQNLoss(actor, loss_function=settings.loss, delay_value=True, double_dqn=True)
-    loss.make_value_estimator(gamma=settings.gamma)
-    HardUpdate(loss, value_network_update_interval=settings.target_update_interval)
-    return loss
-
-
-def _replay_batch(generator, n=32):
-    """A minibatch shaped like the replay buffer's: paper view (7 values), 6 actions."""
-    return TensorDict(
-        {
-            "observation": torch.randn(n, 7, generator=generator),
-            "action": torch.randint(0, 6, (n,), generator=generator),
-            "next": {
-                "observation": torch.randn(n, 7, generator=generator),
-                "reward": torch.randn(n, 1, generator=generator),
-                "done": torch.rand(n, 1, generator=generator) < 0.2,
-                "terminated": torch.rand(n, 1, generator=generator) < 0.1,
-            },
-        },
-        batch_size=[n],
-    )
-
-
 def test_the_compiled_update_gives_the_eager_gradients():
     # SGD, not Adam: Adam's first steps are about lr * sign(gradient) and would hide a wrong gradient's size.
     # The weights move between updates, and the last ones come after ddqn stops checking dynamo's guards.
@@ -132,21 +104,21 @@ def test_the_compiled_update_gives_the_eager_gradients():
     torch.manual_seed(0)
     network = make_network(7, settings.hidden)
     initial = next(network.parameters()).detach().clone()
-    eager_loss, compiled_loss = _dqn_loss(network, settings), _dqn_loss(copy.deepcopy(network), settings)
-    eager = _make_update(eager_loss, torch.optim.SGD(eager_loss.parameters(), lr=0.1), settings.replace(compile=False))
-    compiled = _make_update(compiled_loss, torch.optim.SGD(compiled_loss.parameters(), lr=0.1), settings)
+    eager_loss, compiled_loss = (DoubleDQNLoss(net, settings.loss, settings.gamma, 250) for net in (network, copy.deepcopy(network)))
+    eager = _make_update(eager_loss, torch.optim.SGD(network.parameters(), lr=0.1), settings.replace(compile=False))
+    compiled = _make_update(compiled_loss, torch.optim.SGD(compiled_loss.network.parameters(), lr=0.1), settings)
     generator = torch.Generator().manual_seed(1)
     for step in range(6):
-        batch = _replay_batch(generator)
+        batch = replay_batch(generator)
         eager(batch.clone())
         compiled(batch.clone())
-        pairs = list(zip(eager_loss.parameters(), compiled_loss.parameters()))
+        pairs = list(zip(eager_loss.network.parameters(), compiled_loss.network.parameters()))
         assert len(pairs) == 10 and all(e.grad is not None and c.grad is not None for e, c in pairs), f"update {step}: no gradient"
         assert all(e.grad.abs().max() > 0 for e, _ in pairs[-2:]), f"update {step}: a zero gradient on the output layer"
         for e, c in pairs:
             torch.testing.assert_close(c.grad, e.grad, rtol=1e-4, atol=1e-6, msg=lambda m: f"update {step}: {m}")
             torch.testing.assert_close(c.detach(), e.detach(), rtol=1e-5, atol=1e-6)
-    assert not torch.equal(next(compiled_loss.parameters()).detach(), initial), "the weights never moved"
+    assert not torch.equal(next(compiled_loss.network.parameters()).detach(), initial), "the weights never moved"
 
 
 def test_blendbench_train_writes_its_files_to_out(tmp_path):

@@ -75,13 +75,15 @@ RATE_STD = repr(0.05 * 10 / 1.96)  # with 100 episodes: a 95% interval of ± 0.0
 REWARD_STD = repr(10 * 10 / 1.96)  # ± 10
 
 
-def board_row(pilot, copilot, arbitrator, seed=0, alpha="", reward=0.0, reward_std=REWARD_STD, success=0.0, pad=0.0, crash=0.0):
+def board_row(pilot, copilot, arbitrator, seed=0, alpha="", reward=0.0, reward_std=REWARD_STD, success=0.0, pad=0.0, crash=0.0,
+              copilot_seed=0):
     from blendbench.evaluation.leaderboard import COLUMNS
 
     row = dict.fromkeys(COLUMNS, "0")
-    condition = f"arbitrator={arbitrator} arbitrator.alpha={alpha} copilot={copilot} pilot={pilot}"
+    condition = f"arbitrator={arbitrator} arbitrator.alpha={alpha} copilot={copilot}" + (f" copilot.seed={copilot_seed}" if copilot_seed else "")
+    condition += f" pilot={pilot}"
     row.update(condition_id=f"{condition} {seed}", condition=condition, copilot_sha="", env="lunarlander", pilot=pilot, copilot=copilot, arbitrator=arbitrator, beta="", alpha=alpha, params="",
-               seed=str(seed), episodes="100", last_n="", reward_mean=repr(reward), reward_std=str(reward_std))
+               seed=str(seed), episodes="100", last_n="", reward_mean=repr(reward), reward_std=str(reward_std), copilot_seed=str(copilot_seed))
     for metric, value in (("success_rate", success), ("pad_rate", pad), ("crash_rate", crash)):
         row[metric], row[f"{metric}_std"] = repr(value), RATE_STD if 0 < value < 1 else "0"
     return row
@@ -141,6 +143,26 @@ def test_render_shows_the_alpha_sweep_per_pilot_with_the_best_alpha_marked(tmp_p
         "| **0.5** (best) | 150.0 [140.0, 160.0] | 0.70 [0.60, 0.78] | 0.50 [0.40, 0.60] | 0.20 [0.13, 0.29] |",
         "| 1 | 40.0 [30.0, 50.0] | 0.40 [0.31, 0.50] | 0.30 [0.22, 0.40] | 0.50 [0.40, 0.60] |",
     ]
+
+
+def test_render_shows_seed_0_then_the_mean_and_spread_across_the_copilots_training_seeds(tmp_path):
+    rewards = {0: (10.0, 150.0, 40.0), 1: (20.0, 30.0, 40.0), 2: (30.0, 120.0, 40.0)}  # copilot seed -> reward at α 0, 0.5, 1
+    qblend = [board_row("laggy", "reddy_laggy", "qblend", alpha=alpha, reward=reward, success=0.1 * (k + 1), copilot_seed=k)
+              for k, by_alpha in rewards.items() for alpha, reward in zip(("0", "0.5", "1"), by_alpha)]
+    qblend.append(board_row("noisy", "reddy_noisy", "qblend", alpha="0.3", reward=100.0))  # one seed: not in the spread tables
+    cross = [board_row("laggy", "reddy_laggy", "qblend", alpha="0.7", success=s, crash=0.2, copilot_seed=k) for k, s in ((0, 0.5), (1, 0.3))]
+    readme = render_boards(tmp_path, qblend=qblend, cross=cross)
+    sweep, cross_text = readme.split("## Reddy et al.'s copilots: cross-evaluation (Reddy's Table 2)\n")
+    seed0, over_seeds = sweep.split("### The α sweep over the copilots' training seeds\n")
+    assert "| **0.5** (best) | 150.0 [140.0, 160.0] |" in seed0 and "| 0 | 10.0 [0.0, 20.0] |" in seed0  # seed 0's alone
+    # Reddy's rule on the across-seed mean: 0.5 (mean 100); seed 1's own best is α = 1
+    assert ("| laggy | reddy_laggy | 0, 1, 2 | 0.5 | 100.0 ± 62.4 (30.0 to 150.0) | 0.20 ± 0.10 (0.10 to 0.30) |") in over_seeds
+    assert over_seeds.split("\n| laggy | reddy_laggy |")[1].splitlines()[0].endswith("| 0.5, 1, 0.5 |")
+    assert "reddy_noisy" not in over_seeds
+    assert "| 0 | 20.0 ± 10.0 (10.0 to 30.0) |" in over_seeds and "| **0.5** (best) | 100.0 ± 62.4 (30.0 to 150.0) |" in over_seeds
+    seed0_cross, cross_seeds = cross_text.split("### The cross-evaluation over the copilots' training seeds\n")
+    assert "| reddy_laggy (α 0.7) | **0.50 [0.40, 0.60]** |" in seed0_cross
+    assert "| reddy_laggy (α 0.7) | **0.40 ± 0.14 (0.30 to 0.50), 2 seeds** |" in cross_seeds
 
 
 def test_render_shows_the_cross_evaluation_as_copilot_by_pilot_matrices(tmp_path):

@@ -17,9 +17,11 @@ torchrl supplies the parts: its `Collector` runs the landers, stepped in lockste
 in this process as one batched env (`training_env.py`), with a policy acting in
 numpy on views of the network's weights (`network.py`: ~10 µs against ~70 µs in
 torch at these sizes); a replay buffer on `LazyTensorStorage` keeps the frames,
-one-step or n-step (torchrl's `MultiStep`; `replay.py`); `DQNLoss(double_dqn=True)`
-and `HardUpdate` target copies learn. `preset` (conf/preset/) picks how fast it
-learns; `keep=eval` picks the kept weights by greedy evaluation (`greedy_eval.py`).
+one-step or n-step (torchrl's `MultiStep`; `replay.py`); Double DQN's loss and
+target copies learn (`double_dqn.py`: torchrl's `DQNLoss(double_dqn=True)` and
+`HardUpdate` to the bit, without their TensorDict plumbing). `preset`
+(conf/preset/) picks how fast it learns; `keep=eval` picks the kept weights by
+greedy evaluation (`greedy_eval.py`).
 """
 
 from __future__ import annotations
@@ -39,14 +41,12 @@ import torchrl
 from omegaconf import DictConfig, OmegaConf
 from tensordict import TensorDict
 from torchrl.collectors import Collector
-from torchrl.data import Categorical
-from torchrl.modules import QValueActor
-from torchrl.objectives import DQNLoss, HardUpdate
 from tqdm import tqdm
 
 import blendbench
 from blendbench.networks.checkpoint import StateDict, save_checkpoint
 from blendbench.networks.network import layer_sizes, make_network, numpy_layers
+from blendbench.copilots.double_dqn import DoubleDQNLoss
 from blendbench.copilots.greedy_eval import EvalKeeper
 from blendbench.copilots.run_files import checked_out, rounded, this_command
 from blendbench.copilots.lane_policy import LanePolicy
@@ -55,12 +55,11 @@ from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog
 from blendbench.copilots.training_state import load_state, restore, save_state
-from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
 from blendbench.tasks import LANDER
 
 
-WARMUP_CALLS = 3  # compiled calls before dynamo's guards are skipped: the 2nd recompiles once (DQNLoss sets its keys lazily)
+WARMUP_CALLS = 3  # compiled calls before dynamo's guards are skipped
 
 
 @dataclasses.dataclass
@@ -122,11 +121,8 @@ def train_copilot(
     torch.set_num_threads(1)
     torch.manual_seed(run_seed)  # network init, replay sampling
     network = make_network(observation_size(view, settings.task), settings.hidden)
-    actor = QValueActor(network, in_keys=["observation"], spec=Categorical(N_ACTIONS))
-    loss = DQNLoss(actor, loss_function=settings.loss, delay_value=True, double_dqn=True)
-    loss.make_value_estimator(gamma=settings.gamma)
-    target_update = HardUpdate(loss, value_network_update_interval=settings.target_update_interval)
-    optimizer = torch.optim.Adam(loss.parameters(), lr=settings.lr, fused=True)
+    loss = DoubleDQNLoss(network, settings.loss, settings.gamma, settings.target_update_interval)
+    optimizer = torch.optim.Adam(network.parameters(), lr=settings.lr, fused=True)
     buffer = make_buffer(settings)
     update = _make_update(loss, optimizer, settings)
     learning_starts = max(settings.learning_starts, settings.batch_size)
@@ -160,7 +156,7 @@ def train_copilot(
             if stopped is None and len(buffer) >= learning_starts and settings.updates_per_batch:
                 for minibatch in minibatches(buffer, settings):
                     update(minibatch)
-                    target_update.step()
+                    loss.step_target()
     except KeyboardInterrupt:
         stopped = "interrupted"
     collector.shutdown()
@@ -205,12 +201,12 @@ def _stop_reason(settings: TrainSettings, log: TrainingLog, best_mean100: float)
     return None
 
 
-def _make_update(loss: DQNLoss, optimizer: torch.optim.Optimizer, settings: TrainSettings):
+def _make_update(loss: DoubleDQNLoss, optimizer: torch.optim.Optimizer, settings: TrainSettings):
     """One gradient step on a sampled batch: the loss and its gradient (compiled with `compile`), optional norm clipping, Adam."""
-    parameters = list(loss.parameters())
+    parameters = list(loss.network.parameters())
 
     def backward(batch: TensorDict) -> None:
-        loss(batch)["loss"].backward()
+        loss(batch).backward()
 
     if settings.compile:
         backward = _compiled(backward)

@@ -3,9 +3,9 @@
 The paper preset stores one-step frames and draws a batch's minibatches
 uniformly in one draw. The fast preset (conf/preset/fast.yaml) may store
 n-step frames, made by torchrl's `MultiStep` (the discounted sum of the next n
-rewards, the observation n steps on, `steps_to_next_obs`, which DQNLoss's TD(0)
-estimator turns into γ^k), and draw from a `TensorDictPrioritizedReplayBuffer`
-on the TD errors DQNLoss writes into each minibatch.
+rewards, the observation n steps on, `steps_to_next_obs`, which the loss turns
+into γ^k, `double_dqn.py`), and draw from a `TensorDictPrioritizedReplayBuffer`
+on the TD errors the loss writes into each minibatch.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ def make_buffer(settings) -> TensorDictReplayBuffer:
 
 
 def replay_frames(batch: TensorDict, gamma: float, n_steps: int) -> TensorDict:
-    """The frames DQNLoss reads, flattened time-major (all lanes' first step, then their second, ...).
+    """The frames the loss reads, flattened time-major (all lanes' first step, then their second, ...).
 
     Their `action` is the executed one (the env's arbitrator's), not the agent's
     proposal. With `n_steps` > 1 each frame looks n steps ahead within its
@@ -70,7 +70,7 @@ def minibatches(buffer: TensorDictReplayBuffer, settings) -> Iterator[TensorDict
 
     Uniform: one draw of all of them, with replacement, as separate draws would
     be, ~4x cheaper. Prioritized: one draw per update, and once the caller has
-    updated on a minibatch (DQNLoss wrote its `td_error`), its priorities.
+    updated on a minibatch (the loss wrote its `td_error`), its priorities.
     """
     if settings.replay == "uniform":
         yield from buffer.sample(settings.updates_per_batch * settings.batch_size).split(settings.batch_size)

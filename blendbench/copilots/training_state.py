@@ -37,7 +37,7 @@ def save_state(
     state = {
         "layers": layers,
         "commands": commands,
-        "loss": loss.state_dict(),  # DQNLoss's online and target network parameters
+        "loss": loss.state_dict(),  # DoubleDQNLoss's online and target networks (double_dqn.py)
         "optimizer": optimizer.state_dict(),
         "log": log.state(),
         "best": None if best is None else {"state_dict": best[0], "episode": best[1]},
@@ -64,7 +64,22 @@ def load_state(checkpoint: str | Path, layers: list[int]) -> dict:
 
 def restore(state: dict, loss: nn.Module, optimizer) -> tuple[TrainingLog, tuple | None]:
     """Load the weights and Adam's state; return the continued log and the best weights so far."""
-    loss.load_state_dict(state["loss"])
+    loss.load_state_dict(_from_dqnloss(state["loss"]))
     optimizer.load_state_dict(state["optimizer"])
     best = state["best"]
     return TrainingLog(state["log"]), None if best is None else (best["state_dict"], best["episode"])
+
+
+DQNLOSS_PREFIXES = {"value_network_params.module.0.module.": "network.", "target_value_network_params.module.0.module.": "target_network."}
+
+
+def _from_dqnloss(state_dict: dict) -> dict:
+    """A loss state in DoubleDQNLoss's keys: a state written before it (torchrl DQNLoss's keys) is renamed."""
+    if "_value_estimator.gamma" not in state_dict:
+        return state_dict
+    renamed = {"gamma": state_dict["_value_estimator.gamma"]}
+    for key, value in state_dict.items():
+        for old, new in DQNLOSS_PREFIXES.items():
+            if key.startswith(old):
+                renamed[new + key[len(old):]] = value
+    return renamed

@@ -49,6 +49,7 @@ from blendbench.evaluation.leaderboard import read_leaderboard
 from blendbench.evaluation.novice_table1 import novice_section
 from blendbench.evaluation.plots import PANELS, plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
+from blendbench.evaluation.reddy_seeds import copilot_seed, cross_tables, sweep_tables
 from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, paper_labels
 from blendbench.provenance import git_commit
 from blendbench.tasks import LANDER, PAD, TASKS, Task, get_task
@@ -159,7 +160,8 @@ def _pooled_groups(rows: list[dict[str, str]], metrics) -> list[tuple[dict[str, 
 
 def _qblend_section(board: Path, out_dir: Path) -> list[str]:
     """Reddy's Table 1 style: per pilot and copilot, every α's metrics (the best α by mean reward marked), and a summary."""
-    rows = [r for r in read_leaderboard(board) if r["arbitrator"] == "qblend" and r["alpha"]]
+    every_seed = [r for r in read_leaderboard(board) if r["arbitrator"] == "qblend" and r["alpha"]]
+    rows = [r for r in every_seed if copilot_seed(r) == 0]
     if not rows:
         return []
     sweeps: dict[tuple[str, str], list[tuple[float, dict[str, Pooled]]]] = {}
@@ -172,7 +174,8 @@ def _qblend_section(board: Path, out_dir: Path) -> list[str]:
         "## Reddy et al.'s copilots: the α sweep (qblend)",
         "",
         f"From [`{board.name}`]({board.name}), written by `benchmarks/reddy_tables.py` ([docs/reddy.md](../docs/reddy.md#tables)):",
-        f"each pilot with its own Reddy copilot under `qblend` at each α (α = 1: the pilot alone), {_scope(rows)}.",
+        f"each pilot with its own Reddy copilot (training seed 0, the shipped one) under `qblend` at each α (α = 1: the pilot",
+        f"alone), {_scope(rows)}.",
         "The best α of a pilot is the one with the best mean reward (Reddy's rule). Each value is the mean and its",
         "95% interval over the pooled episodes (rates: Wilson's; reward: the normal approximation).",
         "",
@@ -190,12 +193,26 @@ def _qblend_section(board: Path, out_dir: Path) -> list[str]:
         body = [[f"**{alpha:g}** (best)" if alpha == best[key] else f"{alpha:g}"] + [_interval(pooled[m], m) for m, _ in SWEEP_METRICS]
                 for alpha, pooled in sorted(sweeps[key], key=lambda point: point[0])]
         text += ["", f"### pilot = {key[0]}, copilot = {key[1]}", ""] + _markdown(["α"] + [name for _, name in SWEEP_METRICS], body)
-    return text
+    over_seeds = sweep_tables(every_seed, SWEEP_METRICS, _markdown, _pilot_order)
+    return text + (_over_seeds_intro("α sweep", every_seed) + over_seeds if over_seeds else [])
+
+
+def _over_seeds_intro(what: str, rows: list[dict[str, str]]) -> list[str]:
+    return [
+        "",
+        f"### The {what} over the copilots' training seeds",
+        "",
+        f"The same conditions flown by each training seed of each copilot (`copilot.seed=k`), {_scope(rows)}. A cell is the",
+        "mean ± standard deviation across the copilot seeds of each seed's mean, and their range (min to max): the spread",
+        "between trained copilots ([docs/reddy.md](../docs/reddy.md#tables)).",
+        "",
+    ]
 
 
 def _cross_section(board: Path) -> list[str]:
     """Reddy's Table 2: each copilot (at its arbitrator and α) × each pilot, success and crash rates."""
-    rows = read_leaderboard(board)
+    every_seed = read_leaderboard(board)
+    rows = [r for r in every_seed if copilot_seed(r) == 0]
     if not rows:
         return []
 
@@ -210,7 +227,7 @@ def _cross_section(board: Path) -> list[str]:
         "## Reddy et al.'s copilots: cross-evaluation (Reddy's Table 2)",
         "",
         f"From [`{board.name}`]({board.name}), written by `benchmarks/reddy_tables.py` ([docs/reddy.md](../docs/reddy.md#tables)):",
-        f"each Reddy copilot (rows, at the α it was trained with) with each pilot flying (columns), {_scope(rows)}.",
+        f"each Reddy copilot (rows, training seed 0, at the α it was trained with) with each pilot flying (columns), {_scope(rows)}.",
         "Bold: the copilot trained with that pilot. Each value is the mean and its 95% interval over the pooled",
         "episodes (Wilson's).",
     ]
@@ -223,7 +240,8 @@ def _cross_section(board: Path) -> list[str]:
                 row.append(f"**{value}**" if copilot == f"reddy_{pilot}" else value)
             body.append(row)
         text += ["", f"### {name}", ""] + _markdown(["copilot \\ pilot"] + pilots, body)
-    return text
+    over_seeds = cross_tables(every_seed, _markdown, _pilot_order)
+    return text + (_over_seeds_intro("cross-evaluation", every_seed) + over_seeds if over_seeds else [])
 
 
 def reddy_sections(out_dir: Path) -> dict[str, list[str]]:

@@ -3,4 +3,5 @@
 #   blendbench -m +arbitrator=qblend copilot=reddy pilot=laggy,noisy alpha=0.3,0.7
 name: reddy_${pilot.name}
 observation: reddy
-checkpoint: null      # null: the shipped blendbench/assets/reddy_<pilot>_copilot.pt
+seed: 0             # the training seed: 0 (reddy_<pilot>_copilot.pt) or 1..4 (reddy_<pilot>_seed<k>_copilot.pt)
+checkpoint: null      # null: the shipped blendbench/assets/reddy_<pilot>[_seed<k>]_copilot.pt
