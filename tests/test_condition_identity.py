@@ -71,4 +71,5 @@ def test_a_reddy_copilot_s_training_seed_is_chosen_by_copilot_seed_and_seed_0_ke
     assert sorted(r["copilot_seed"] for r in board) == ["0", "4"] and len({r["copilot_sha"] for r in board}) == 2
     seed0 = next(r for r in board if r["copilot_seed"] == "0")
     assert "copilot.seed" not in seed0["condition"]  # the shipped seed's condition is the one the published boards hold
-    assert "copilot=reddy_laggy copilot.seed=4" in seeds[1].stdout.splitlines()[0]
+    seed4 = next(r for r in board if r["copilot_seed"] == "4")
+    assert "copilot=reddy_laggy copilot.seed=4" in seed4["condition"] and "copilot.seed=4" in seeds[1].stdout.splitlines()[0]

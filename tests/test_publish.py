@@ -162,7 +162,7 @@ def test_render_shows_seed_0_then_the_mean_and_spread_across_the_copilots_traini
     assert "| 0 | 20.0 ± 10.0 (10.0 to 30.0) |" in over_seeds and "| **0.5** (best) | 100.0 ± 62.4 (30.0 to 150.0) |" in over_seeds
     seed0_cross, cross_seeds = cross_text.split("### The cross-evaluation over the copilots' training seeds\n")
     assert "| reddy_laggy (α 0.7) | **0.50 [0.40, 0.60]** |" in seed0_cross
-    assert "| reddy_laggy (α 0.7) | **0.40 ± 0.14 (0.30 to 0.50), 2 seeds** |" in cross_seeds
+    assert "| reddy_laggy (α 0.7) | **0.40 ± 0.14 (0.30 to 0.50)** |" in cross_seeds and "k = 0, 1)" in cross_seeds
 
 
 def test_render_shows_the_cross_evaluation_as_copilot_by_pilot_matrices(tmp_path):

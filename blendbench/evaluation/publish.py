@@ -198,14 +198,14 @@ def _qblend_section(board: Path, out_dir: Path) -> list[str]:
 
 
 def _over_seeds_intro(what: str, rows: list[dict[str, str]]) -> list[str]:
+    seeds = ", ".join(str(k) for k in sorted({copilot_seed(r) for r in rows}))
     return [
         "",
         f"### The {what} over the copilots' training seeds",
         "",
-        f"The same conditions flown by each training seed of each copilot (`copilot.seed=k`), {_scope(rows)}. A cell is the",
-        "mean ± standard deviation across the copilot seeds of each seed's mean, and their range (min to max): the spread",
-        "between trained copilots ([docs/reddy.md](../docs/reddy.md#tables)).",
-        "",
+        f"The same conditions flown by each training seed of each copilot (`copilot.seed=k`, k = {seeds}), {_scope(rows)}.",
+        "A cell is the mean ± standard deviation across the copilot seeds of each seed's mean, and their range (min to",
+        "max): the spread between trained copilots ([docs/reddy.md](../docs/reddy.md#tables)).",
     ]
 
 

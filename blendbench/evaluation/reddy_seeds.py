@@ -65,7 +65,7 @@ def sweep_tables(rows: Sequence[dict[str, str]], metrics: Sequence[tuple[str, st
     if not summary:
         return []
     header = ["pilot", "copilot", "training seeds", "best α (mean reward)"] + [f"{name} at best α" for _, name in metrics]
-    return markdown(header + ["each seed's best α"], summary) + details
+    return [""] + markdown(header + ["each seed's best α"], summary) + details
 
 
 def cross_tables(rows: Sequence[dict[str, str]], markdown: Callable, order: Callable) -> list[str]:
@@ -83,7 +83,7 @@ def cross_tables(rows: Sequence[dict[str, str]], markdown: Callable, order: Call
             cells = [f"{copilot} (α {alpha:g})"]
             for pilot in pilots:
                 by_seed = scores.get((pilot, copilot, alpha), {})
-                value = spread([s[metric] for s in by_seed.values()], metric) + f", {len(by_seed)} seeds" if by_seed else "—"
+                value = spread([s[metric] for s in by_seed.values()], metric) if by_seed else "—"
                 cells.append(f"**{value}**" if copilot == f"reddy_{pilot}" else value)
             body.append(cells)
         text += ["", f"### cross-evaluation over training seeds: {name}", ""] + markdown(["copilot \\ pilot"] + pilots, body)
