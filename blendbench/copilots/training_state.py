@@ -25,6 +25,10 @@ from blendbench.copilots.training_log import TrainingLog
 from blendbench.errors import BlendbenchError
 
 
+# torchrl DQNLoss's state keys (states written before double_dqn.py) -> DoubleDQNLoss's
+DQNLOSS_PREFIXES = {"value_network_params.module.0.module.": "network.", "target_value_network_params.module.0.module.": "target_network."}
+
+
 def state_path(checkpoint: str | Path) -> Path:
     """The state file of a checkpoint: `x.pt` -> `x.state.pt`."""
     return Path(checkpoint).with_suffix(".state.pt")
@@ -68,9 +72,6 @@ def restore(state: dict, loss: nn.Module, optimizer) -> tuple[TrainingLog, tuple
     optimizer.load_state_dict(state["optimizer"])
     best = state["best"]
     return TrainingLog(state["log"]), None if best is None else (best["state_dict"], best["episode"])
-
-
-DQNLOSS_PREFIXES = {"value_network_params.module.0.module.": "network.", "target_value_network_params.module.0.module.": "target_network."}
 
 
 def _from_dqnloss(state_dict: dict) -> dict:
