@@ -2,7 +2,7 @@
 
     python benchmarks/fingerprint.py eval        # 8 conditions x lanes 1 and 16, 24 episodes each
     python benchmarks/fingerprint.py train       # 3,008-step runs: paper (eager, compiled), reddy (alpha 0.5, epsilon,
-                                                 # Huber and clipping), full, and the fast preset (n-step)
+                                                 # Huber and clipping), full, and the fast preset (n-step; pipelined and not)
     python benchmarks/fingerprint.py trainspeed  # the training loop's env steps/s, with and without updates
 
 Run it on two checkouts (the other one with `PYTHONPATH=<its folder>`) and diff the outputs: each line hashes
@@ -46,6 +46,7 @@ TRAININGS = [  # (preset, view, pilot, alpha, flat, other changes)
     ("paper", "reddy", LAGGY, 0.7, False, {"loss": "smooth_l1", "grad_clip": 10.0, "hidden": [64, 64], "target_update_interval": 20}),
     ("paper", "full", None, None, False, {}),
     ("fast", "paper", None, None, True, {}),
+    ("fast", "paper", None, None, True, {"pipeline": False}),  # (not in checkouts before the pipeline)
 ]
 TINY = dict(num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)
 

@@ -30,10 +30,17 @@ medians: SB3 configured as well as this search knows how. SB3 has no Double DQN 
 prioritized replay. The fast blendbench run is eager (the preset's compile=false: compiling
 costs more than it saves at its update count); the paper run compiles, as before.
 
+The fast preset pipelines (its pipeline=true, blendbench/copilots/collection.py): a forked
+worker process flies the next batch while the trainer learns on this one, so blendbench uses
+the machine's two cores where SB3's DQN, which collects and learns in turn, uses one (with
+torch on two threads SB3 was slower: 20.0 s against 14.7 s on seed 0, benchmarks/README.md).
+So the fast race also runs `blendbench_one_core`, the preset with pipeline=false, and reports
+its ratio beside the headline one; every row gives its CPU seconds (`cpu_s`) beside its wall clock.
+
 Each run is a child process of this one, one at a time, blendbench then SB3 for
-each seed (interleaved, so machine drift hits both alike), on one thread. The
-wall clock covers building the model and training (not the imports). Writes
-medians over the seeds, and every run, to benchmarks/results/train_speed.json;
+each seed (interleaved, so machine drift hits both alike), torch on one thread per
+process. The wall clock covers building the model and training (not the imports).
+Writes medians over the seeds, and every run, to benchmarks/results/train_speed.json;
 the goal is blendbench's median wall clock <= 0.67x SB3's.
 """
 
@@ -57,10 +64,11 @@ RESULTS = Path(__file__).parent / "results" / "train_speed.json"
 WINDOW, TARGET = 100, 180.0
 FRAMEWORKS = ("blendbench", "sb3")
 SB3_PREVIOUS = "sb3_prev"  # --preset fast: SB3 also with the values of the fast preset before round 5 of the search
+ONE_CORE = "blendbench_one_core"  # --preset fast: blendbench also with pipeline=false, collecting and learning in turn on one core
 PREVIOUS_FAST = dict(n_steps=3, num_envs=32, frames_per_batch=256, updates_per_batch=8)
 
 
-def run_blendbench(seed: int, max_steps: int, loss: str, preset: str) -> dict:
+def run_blendbench(seed: int, max_steps: int, loss: str, preset: str, one_core: bool = False) -> dict:
     import torch
 
     from blendbench.copilots.ddqn import train_copilot
@@ -70,10 +78,11 @@ def run_blendbench(seed: int, max_steps: int, loss: str, preset: str) -> dict:
     settings = TrainSettings.defaults(preset).replace(seed=seed, max_env_steps=max_steps, progress=False)
     if preset == "paper":
         settings = settings.replace(loss=loss, compile=True)
-    start = time.perf_counter()
+    settings = settings.replace(pipeline=False) if one_core else settings
+    start, cpu = time.perf_counter(), _cpu_s()
     result = train_copilot(settings)
     wall_s = time.perf_counter() - start
-    return _row(wall_s, result.env_steps, result.returns, result.reached_criterion)
+    return _row(wall_s, result.env_steps, result.returns, result.reached_criterion, _cpu_s() - cpu)
 
 
 def run_sb3(seed: int, max_steps: int, loss: str, preset: str, previous: bool = False) -> dict:
@@ -116,7 +125,7 @@ def run_sb3(seed: int, max_steps: int, loss: str, preset: str, previous: bool = 
             self.reached = len(self.returns) >= WINDOW and np.mean(self.returns[-WINDOW:]) >= TARGET
             return not self.reached
 
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), _cpu_s()
     env = DummyVecEnv([lambda: PaperView(BlendLunarLander(flat=True))] * num_envs)
     env.seed(seed)  # lander i gets seed + i
     episodes = Episodes()
@@ -141,13 +150,20 @@ def run_sb3(seed: int, max_steps: int, loss: str, preset: str, previous: bool = 
     model.exploration_schedule = lambda _progress: max(s.eps_min, s.eps_init * s.eps_decay ** len(episodes.returns))
     model.learn(total_timesteps=max_steps, callback=episodes)
     wall_s = time.perf_counter() - start
-    return _row(wall_s, model.num_timesteps, episodes.returns, episodes.reached)
+    return _row(wall_s, model.num_timesteps, episodes.returns, episodes.reached, _cpu_s() - cpu)
 
 
-def _row(wall_s: float, env_steps: int, returns: list[float], reached: bool) -> dict:
+def _cpu_s() -> float:
+    """CPU seconds used so far by this process and its ended children (the pipelined trainer's worker)."""
+    times = os.times()
+    return times.user + times.system + times.children_user + times.children_system
+
+
+def _row(wall_s: float, env_steps: int, returns: list[float], reached: bool, cpu_s: float) -> dict:
     mean100 = sum(returns[-WINDOW:]) / len(returns[-WINDOW:]) if returns else None
     return {
         "wall_s": round(wall_s, 1),
+        "cpu_s": round(cpu_s, 1),  # both cores' seconds: more than wall_s where collecting ran beside learning
         "env_steps": env_steps,
         "steps_per_s": round(env_steps / wall_s, 1),
         "episodes": len(returns),
@@ -184,18 +200,18 @@ def main() -> None:
                         help="blendbench's loss: l2 (MSE, the paper's) or smooth_l1 (Huber, SB3's); other results file")
     parser.add_argument("--preset", choices=("paper", "fast"), default="paper",
                         help="blendbench's preset (conf/preset/); fast: SB3 gets its values too; other results file")
-    parser.add_argument("--run", choices=(*FRAMEWORKS, SB3_PREVIOUS), help=argparse.SUPPRESS)  # a child: one run, its row on stdout
+    parser.add_argument("--run", choices=(*FRAMEWORKS, SB3_PREVIOUS, ONE_CORE), help=argparse.SUPPRESS)  # a child: one run, its row on stdout
     parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.run:
-        if args.run == "blendbench":
-            row = run_blendbench(args.seed, args.max_steps, args.loss, args.preset)
+        if args.run.startswith("blendbench"):
+            row = run_blendbench(args.seed, args.max_steps, args.loss, args.preset, one_core=args.run == ONE_CORE)
         else:
             row = run_sb3(args.seed, args.max_steps, args.loss, args.preset, previous=args.run == SB3_PREVIOUS)
         print(json.dumps({"seed": args.seed, **row}))
         return
 
-    frameworks = (*FRAMEWORKS, SB3_PREVIOUS) if args.preset == "fast" else FRAMEWORKS
+    frameworks = (*FRAMEWORKS, SB3_PREVIOUS, ONE_CORE) if args.preset == "fast" else FRAMEWORKS
     rows = {framework: [] for framework in frameworks}
     for seed in args.seeds:
         for framework in frameworks:
@@ -208,7 +224,7 @@ def write_report(rows: dict, args) -> None:
     results = {framework: summary(r) for framework, r in rows.items() if r}
     sb3 = [name for name in results if name.startswith("sb3")]
     fastest_sb3 = min(sb3, key=lambda name: results[name]["median_wall_s"]) if sb3 else None
-    ratio = results["blendbench"]["median_wall_s"] / results[fastest_sb3]["median_wall_s"] if "blendbench" in results and sb3 else None
+    ratio, one_core = (_ratio(results, name, fastest_sb3) for name in ("blendbench", ONE_CORE))
     report = {
         "what": "wall clock to the paper's criterion (last-100 mean >= 180) or the step cap, flat variant, paper view, 32-64-32-16",
         "seeds": args.seeds,
@@ -217,11 +233,12 @@ def write_report(rows: dict, args) -> None:
         "blendbench_loss": args.loss if args.preset == "paper" else "the preset's",
         "complete": all(len(r) == len(args.seeds) for r in rows.values()),
         "ratio_blendbench_to_sb3_median_wall_s": None if ratio is None else round(ratio, 3),
+        "ratio_one_core_to_sb3_median_wall_s": None if one_core is None else round(one_core, 3),  # --preset fast: pipeline=false
         "sb3_compared": fastest_sb3,  # the SB3 configuration with the lower median wall clock (fast: sb3 or sb3_prev)
         "sb3_prev_values": PREVIOUS_FAST if args.preset == "fast" else None,
         "goal": "ratio <= 0.67",
         **results,
-        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "threads": 1},
+        "machine": {"cpu": platform.processor() or platform.machine(), "cores": os.cpu_count(), "threads": 1},  # torch threads per process
         "versions": _versions(),
         "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
@@ -231,7 +248,13 @@ def write_report(rows: dict, args) -> None:
     path.write_text(json.dumps(report, indent=2) + "\n")
     if ratio is not None:
         walls = ", ".join(f"{name} {results[name]['median_wall_s']} s" for name in results)
-        print(f"medians: {walls}; against {fastest_sb3}: ratio {ratio:.2f}", flush=True)
+        on_one_core = "" if one_core is None else f"; on one core (pipeline=false): ratio {one_core:.2f}"
+        print(f"medians: {walls}{on_one_core}; against {fastest_sb3}: ratio {ratio:.2f}", flush=True)
+
+
+def _ratio(results: dict, name: str, sb3: str | None) -> float | None:
+    """`name`'s median wall clock over the fastest SB3 configuration's, once both have run."""
+    return results[name]["median_wall_s"] / results[sb3]["median_wall_s"] if name in results and sb3 else None
 
 
 def _versions() -> dict:

@@ -8,7 +8,7 @@ changes, trained with the paper copilot's network, env, view and criterion
 (benchmarks/train_speed.py, seeds 0-2) does not use, one run at a time on one
 thread, in this process. Rounds 1-3 ran on seed 10 with torchrl's DQNLoss
 (results/tune_fast_preset_dqnloss.json); rounds 4-6 on seeds 10-12 with
-double_dqn.py (`--seeds 10 11 12 --only ...`). Writes every run and each candidate's median wall
+double_dqn.py (`--seeds 10 11 12 --only ...`); round 7 the same, pipelined. Writes every run and each candidate's median wall
 clock to benchmarks/results/tune_fast_preset.json (after every run); the
 fastest candidate that reached the criterion on every seed wins. A run that
 misses the criterion counts as its wall clock at the cap, so it cannot win.
@@ -75,6 +75,16 @@ CANDIDATES = {
                                                n_steps=5),
     "lanes128_upd32_b512_lr3e-3_eps0.98_nstep5": dict(num_envs=128, frames_per_batch=1024, updates_per_batch=32, batch_size=512,
                                                      lr=0.003, eps_decay=0.98, n_steps=5),
+    # round 7, pipelined (collection.py: the next batch flown in a second process while this one trains, so the time is
+    # about the larger of collecting and learning): round 5's winner, round 6's closest, and fewer lanes or updates
+    "lanes64_upd32_lr3e-3_eps0.98_nstep5_pipelined": dict(num_envs=64, frames_per_batch=512, updates_per_batch=32, lr=0.003,
+                                                         eps_decay=0.98, n_steps=5, pipeline=True),
+    "lanes64_upd16_b512_lr5e-3_eps0.98_nstep5_pipelined": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, batch_size=512,
+                                                              lr=0.005, eps_decay=0.98, n_steps=5, pipeline=True),
+    "lanes32_upd16_lr3e-3_eps0.98_nstep5_pipelined": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16, lr=0.003,
+                                                         eps_decay=0.98, n_steps=5, pipeline=True),
+    "lanes64_upd24_lr3e-3_eps0.98_nstep5_pipelined": dict(num_envs=64, frames_per_batch=512, updates_per_batch=24, lr=0.003,
+                                                         eps_decay=0.98, n_steps=5, pipeline=True),
 }
 
 

@@ -34,6 +34,8 @@ eval_interval: 10000                     # [ours] keep=eval: evaluate every 10k 
 eval_episodes: 20                        # [ours] keep=eval: greedy episodes per evaluation
 eval_seed: 1000000                       # [ours] keep=eval: evaluation episode k is reset with seed 1000000 + k (never a training episode's)
 compile: false                           # torch.compile the update (faster updates, but ~5-10 s to compile; less from a warm cache)
+pipeline: false                          # collect the next batch in a second (forked) process while this one trains: two cores,
+                                         # the acting weights one batch behind (blendbench/copilots/collection.py)
 
 # What it flies and with whom.
 task: lunarlander  # the task (blendbench/tasks.py): lunarlander or lunarreacher (the target in the sky); DDQN's are the discrete ones

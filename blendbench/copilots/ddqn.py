@@ -14,10 +14,11 @@ One loop, read top to bottom, CleanRL-style. It trains every DDQN agent of blend
 Every agent trains on one task with discrete actions (`task`: the lander, by default, or the reacher).
 
 torchrl supplies the parts: its `Collector` runs the landers, stepped in lockstep
-in this process as one batched env (`training_env.py`), with a policy acting in
-numpy on views of the network's weights (`network.py`: ~10 µs against ~70 µs in
-torch at these sizes); a replay buffer on `LazyTensorStorage` keeps the frames,
-one-step or n-step (torchrl's `MultiStep`; `replay.py`); Double DQN's loss and
+as one batched env (`training_env.py`), in this process or, with `pipeline`, in a
+forked worker that flies the next batch while this one trains (`collection.py`),
+with a policy acting in numpy on views of the network's weights (`network.py`:
+~10 µs against ~70 µs in torch at these sizes); a replay buffer on
+`LazyTensorStorage` keeps the frames, one-step or n-step (torchrl's `MultiStep`; `replay.py`); Double DQN's loss and
 target copies learn (`double_dqn.py`: torchrl's `DQNLoss(double_dqn=True)` and
 `HardUpdate` to the bit, without their TensorDict plumbing). `preset`
 (conf/preset/) picks how fast it learns; `keep=eval` picks the kept weights by
@@ -46,11 +47,12 @@ from tqdm import tqdm
 import blendbench
 from blendbench.networks.checkpoint import StateDict, save_checkpoint
 from blendbench.networks.network import layer_sizes, make_network, numpy_layers
+from blendbench.copilots.collection import Batch, make_collection
 from blendbench.copilots.double_dqn import DoubleDQNLoss
 from blendbench.copilots.greedy_eval import EvalKeeper
 from blendbench.copilots.run_files import checked_out, rounded, this_command
 from blendbench.copilots.lane_policy import LanePolicy
-from blendbench.copilots.replay import make_buffer, minibatches, replay_frames
+from blendbench.copilots.replay import make_buffer, minibatches
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog
@@ -136,31 +138,34 @@ def train_copilot(
     evaluations = EvalKeeper(settings, view, pilot) if settings.keep == "eval" else None  # a resumed run's start anew
     stopped = None
     bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
+    collection = make_collection(collector, policy, network, settings.gamma, settings.n_steps, settings.pipeline)
     try:
-        batches = iter(collector)  # collects a batch when asked for it: each with the ε set just before
+        collection.request(_exploration(settings, log))
         while stopped is None:
-            eps = policy.epsilon = 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
-            batch = next(batches)
-            ended = _record_episodes(batch, log, eps)
-            buffer.extend(replay_frames(batch, settings.gamma, settings.n_steps))
-            bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{eps:.3f}", steps=str(log.env_steps), refresh=False)
+            batch = collection.receive()
+            ended = _record_episodes(batch, log)
+            buffer.extend(batch.frames)
+            bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{batch.epsilon:.3f}", steps=str(log.env_steps), refresh=False)
             bar.update(ended)
 
             # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
             if log.full_window and log.mean100 > best_mean100:
-                best_mean100, best = log.mean100, (copy.deepcopy(network.state_dict()), log.episodes)
+                best_mean100, best = log.mean100, (copy.deepcopy(batch.flown_by), log.episodes)
             stopped = _stop_reason(settings, log, best_mean100)
             if evaluations and (stopped or evaluations.due(log.env_steps)):
                 evaluations.evaluate(policy.acting, network.state_dict(), log.env_steps, log.episodes)
 
-            if stopped is None and len(buffer) >= learning_starts and settings.updates_per_batch:
-                for minibatch in minibatches(buffer, settings):
-                    update(minibatch)
-                    loss.step_target()
+            if stopped is None:
+                collection.request(_exploration(settings, log))  # pipelined: flown while this batch trains
+                if len(buffer) >= learning_starts and settings.updates_per_batch:
+                    for minibatch in minibatches(buffer, settings):
+                        update(minibatch)
+                        loss.step_target()
     except KeyboardInterrupt:
         stopped = "interrupted"
-    collector.shutdown()
-    bar.close()
+    finally:
+        collection.close()
+        bar.close()
 
     result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
     if out is not None:
@@ -252,11 +257,14 @@ def _make_collector(lanes: TrainingLanes, policy: LanePolicy, settings: TrainSet
     )
 
 
-def _record_episodes(batch: TensorDict, log: TrainingLog, eps: float) -> int:
+def _exploration(settings: TrainSettings, log: TrainingLog) -> float:
+    """The ε of the next batch: none when α > 0 (the pilot's actions explore), else the schedule's after the logged episodes."""
+    return 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
+
+
+def _record_episodes(batch: Batch, log: TrainingLog) -> int:
     """Add the batch's steps to the log, one lockstep step at a time; how many episodes ended."""
-    done = batch["next", "done"].squeeze(-1).T.numpy()  # (steps, lanes)
-    returns = batch["next", "episode_return"].squeeze(-1).T.numpy()
-    return sum(log.add(done_t, returns_t[done_t].tolist(), eps) for done_t, returns_t in zip(done, returns))
+    return sum(log.add(done_t, returns_t[done_t].tolist(), batch.epsilon) for done_t, returns_t in zip(batch.done, batch.returns))
 
 
 def _window_mean(returns: list[float], episode: int) -> float:

@@ -25,7 +25,7 @@ KEEP = ("eval", "best", "last")  # the weights kept: the best greedy evaluation'
 # train.yaml's keys that only DDQN reads: a SAC run must leave them as train.yaml has them
 DDQN_ONLY = (
     "max_episodes", "alpha", "eps_init", "eps_min", "eps_decay", "eps_decay_steps", "loss", "grad_clip", "target_update_interval",
-    "n_steps", "replay", "priority_alpha", "priority_beta", "compile", "preset", "pilot", "resume",
+    "n_steps", "replay", "priority_alpha", "priority_beta", "compile", "pipeline", "preset", "pilot", "resume",
 )
 
 # name -> (type, check, what is allowed); the settings both trainers read are checked as DDQN checks them

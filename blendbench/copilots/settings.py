@@ -57,8 +57,10 @@ RULES = {
     "priority_alpha": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "priority_beta": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "compile": (bool, lambda v: True, "true or false"),
+    "pipeline": (bool, lambda v: True, "true or false"),
     "progress": (bool, lambda v: True, "true or false"),
 }
+ADDED_LATER = {"pipeline": False}  # settings newer than some shipped checkpoints: their value where a metadata's settings lack them
 NULLABLE = ("target_mean", "alpha", "eps_decay_steps", "grad_clip")  # null: no criterion, no blending, per-episode ε, no clipping
 
 
@@ -99,6 +101,7 @@ class TrainSettings:
     priority_alpha: float
     priority_beta: float
     compile: bool
+    pipeline: bool  # collect the next batch in a second process while this one trains (collection.py)
     progress: bool
 
     def __post_init__(self):
@@ -116,7 +119,8 @@ class TrainSettings:
 
     @classmethod
     def from_mapping(cls, values: Mapping) -> TrainSettings:
-        """Settings from a mapping with exactly the settings' keys (plus train.yaml's NOT_SETTINGS)."""
+        """Settings from a mapping with exactly the settings' keys (plus train.yaml's NOT_SETTINGS; those ADDED_LATER may be missing)."""
+        values = {**ADDED_LATER, **values}
         given = set(values) - set(NOT_SETTINGS)
         unknown, missing = given - set(RULES), set(RULES) - given
         if unknown:

@@ -29,9 +29,11 @@ is `qblend` with that α on the agent's Q-values. Its keys:
 With a pilot in the loop every lane has its own copy, asked exactly once per
 state, batched (`Pilot.act_batch`), on the full state (the pilot is never blind);
 its action is the one-hot of that state's observation and the one the arbitrator
-blends with. The landers are stepped here rather than in subprocesses: a Box2D
-step (~20 µs) is far cheaper than passing data between processes
-(reference/perf-baselines.md, section 1).
+blends with. The landers are stepped together in one process rather than one
+subprocess each: a Box2D step (~20 µs) is far cheaper than passing data between
+processes (reference/perf-baselines.md, section 1). (With `pipeline=true` that
+process is a worker beside the learner, which gets one message a batch:
+`collection.py`.)
 """
 
 from __future__ import annotations

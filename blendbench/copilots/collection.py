@@ -1,0 +1,137 @@
+"""Where training's batches come from: torchrl's Collector in this process, or in a second one, a batch ahead (`pipeline`).
+
+Inline (`pipeline=false`, the paper preset): a batch is collected when it is
+asked for, with the weights as the updates left them, so collecting and
+learning take turns on one core.
+
+Pipelined (`pipeline=true`, the fast preset): the Collector runs in a forked
+worker process. Batch k+1 is requested as soon as batch k has arrived, with the
+weights that collected nothing yet (those after batch k-1's updates), and the
+worker flies it while this process trains on batch k: collecting and learning
+overlap on two cores. The acting weights lag the learner by one batch's updates;
+everything else is as inline, and a seed still fixes every number, since each
+batch is flown with the weights and ε sent with its request, whatever the
+timing. With no updates (`updates_per_batch=0`) both give the same batches.
+
+Either way a batch arrives as a `Batch`: its end flags and returns for the log,
+and its frames for replay (`replay.py`), made where it was collected.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import multiprocessing
+import signal
+
+import numpy as np
+from tensordict import TensorDict
+from torch import nn
+from torchrl.collectors import Collector
+
+from blendbench.copilots.lane_policy import LanePolicy
+from blendbench.copilots.replay import replay_frames
+from blendbench.errors import BlendbenchError
+from blendbench.networks.checkpoint import StateDict
+from blendbench.networks.network import numpy_layers
+
+SEPARATOR = "."  # nested keys flattened for the pipe: ("next", "observation") -> "next.observation"
+
+
+@dataclasses.dataclass
+class Batch:
+    """One batch: `done` and `returns` (steps, lanes) in lockstep order, its replay `frames`, and what flew it."""
+
+    done: np.ndarray
+    returns: np.ndarray  # at a done step, the finished episode's return
+    frames: TensorDict
+    epsilon: float
+    flown_by: StateDict  # the weights that flew it (inline: the network's own tensors, which the next updates change)
+
+
+def make_collection(collector: Collector, policy: LanePolicy, network: nn.Module, gamma: float, n_steps: int, pipeline: bool):
+    """The inline or pipelined collection of `collector`'s batches, flown by `policy` with `network`'s weights."""
+    kind = PipelinedCollection if pipeline else InlineCollection
+    return kind(collector, policy, network, gamma, n_steps)
+
+
+class InlineCollection:
+    """The Collector in this process: `request` sets ε, `receive` collects the batch then, with the weights as they are."""
+
+    def __init__(self, collector: Collector, policy: LanePolicy, network: nn.Module, gamma: float, n_steps: int):
+        self.collector, self.policy, self.network, self.gamma, self.n_steps = collector, policy, network, gamma, n_steps
+        self.batches = iter(collector)  # collects a batch when asked for it
+
+    def request(self, epsilon: float) -> None:
+        self.policy.epsilon = epsilon
+
+    def receive(self) -> Batch:
+        done, returns, frames = _parts(next(self.batches), self.gamma, self.n_steps)
+        return Batch(done, returns, frames, self.policy.epsilon, self.network.state_dict())
+
+    def close(self) -> None:
+        self.collector.shutdown()
+
+
+class PipelinedCollection:
+    """The Collector in a forked worker: `request` sends it ε and a copy of the acting weights, `receive` waits for that batch."""
+
+    def __init__(self, collector: Collector, policy: LanePolicy, network: nn.Module, gamma: float, n_steps: int):
+        if "fork" not in multiprocessing.get_all_start_methods():
+            raise BlendbenchError("pipeline=true is not available here: it forks its worker, which this platform cannot; use pipeline=false")
+        self.network, self.sent = network, []  # the (ε, weights) of each request not yet received, oldest first
+        self.connection, worker_end = multiprocessing.Pipe()
+        # forked: the worker inherits the built lanes, policy and collector (nothing is pickled, nothing re-imported)
+        self.worker = multiprocessing.get_context("fork").Process(
+            target=_work, args=(worker_end, collector, policy, gamma, n_steps), daemon=True
+        )
+        self.worker.start()
+        worker_end.close()
+        collector.shutdown()  # this process's copy is never iterated
+
+    def request(self, epsilon: float) -> None:
+        weights = {key: value.detach().clone() for key, value in self.network.state_dict().items()}
+        self.sent.append((epsilon, weights))
+        self.connection.send((epsilon, [array for layer in numpy_layers(weights) for array in layer]))
+
+    def receive(self) -> Batch:
+        try:
+            message = self.connection.recv()
+        except EOFError:
+            raise BlendbenchError(f"the collecting worker process ended (exit code {self.worker.exitcode}) before sending its batch") from None
+        if isinstance(message, str):  # the worker's error, one line
+            raise BlendbenchError(f"collecting a training batch failed in the worker process: {message}")
+        done, returns, frames, size = message
+        epsilon, weights = self.sent.pop(0)
+        return Batch(done, returns, TensorDict(frames, batch_size=[size]).unflatten_keys(SEPARATOR), epsilon, weights)
+
+    def close(self) -> None:
+        """Stop the worker; it holds nothing to save (a batch it may be flying is dropped)."""
+        self.worker.terminate()
+        self.worker.join()
+        self.connection.close()
+
+
+def _work(connection, collector: Collector, policy: LanePolicy, gamma: float, n_steps: int) -> None:
+    """The worker: for each request, set ε and the weights (in place: the policy acts on those arrays), fly a batch, send it."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the trainer's to handle; it stops this process
+    batches = iter(collector)
+    try:
+        while True:
+            epsilon, weights = connection.recv()
+            policy.epsilon = epsilon
+            for array, sent in zip((array for layer in policy.acting for array in layer), weights):
+                np.copyto(array, sent)
+            done, returns, frames = _parts(next(batches), gamma, n_steps)
+            arrays = {key: value.numpy() for key, value in frames.flatten_keys(SEPARATOR).items()}
+            connection.send((done, returns, arrays, frames.shape[0]))
+    except EOFError:  # the trainer closed its end
+        pass
+    except Exception as err:  # noqa: BLE001 - reported to the trainer, which raises it
+        connection.send(" ".join(f"{type(err).__name__}: {err}".split()))
+
+
+def _parts(batch: TensorDict, gamma: float, n_steps: int) -> tuple[np.ndarray, np.ndarray, TensorDict]:
+    """A Collector's (lanes, steps) batch as a `Batch`'s done, returns and frames."""
+    done = batch["next", "done"].squeeze(-1).T.numpy()
+    returns = batch["next", "episode_return"].squeeze(-1).T.numpy()
+    return done, returns, replay_frames(batch, gamma, n_steps)
