@@ -2,9 +2,8 @@
 # The goal-blind copilot of the discrete Lunar Reacher: the paper copilot's network and 7-value view (no lander x,
 # no target), flying the reacher alone (the real terrain, a random target each episode, hidden from it). It learns
 # what a goal-blind policy can: fly stably at the targets' heights without crashing (docs/copilot.md).
-#   blendbench-train agent=reacher_copilot preset=fast n_steps=3 num_envs=32 frames_per_batch=256 updates_per_batch=8
-#       the command (the fast preset of the time) that made the shipped blendbench/assets/reacher_copilot.{pt,json,csv,state.pt}
-#       at commit c4d5475; today's code no longer remakes it bit for bit (docs/copilot.md, "The reacher's copilot")
+#   blendbench-train agent=reacher_copilot preset=fast
+#       remakes the shipped blendbench/assets/reacher_copilot.{pt,json,csv,state.pt}, bit for bit (docs/copilot.md, "The reacher's copilot")
 #   blendbench env=lunarreacher                          flies with it (conf/copilot/lunarreacher.yaml; copilot=reacher is the same)
 # The preset is given on the command line (an agent cannot choose it); the paper preset trains it too, ~2.7x slower.
 defaults:
