@@ -68,11 +68,12 @@ def test_two_streams_of_one_name_are_refused_with_the_candidates():
     del outlets
 
 
-ADAPTIVE_ON_HR = "{{name: {trial}, arbitrator: {{name: adaptive, workload: HR, workload_range: {range}, workload_gain: 1.0}}}}"
+ADAPTIVE_ON_HR = "{{name: {trial}, arbitrator: {{name: adaptive, workload: HR, workload_range: {range}, workload_gain: 2.0}}}}"
 
 
 def test_adaptive_reads_its_workload_live_from_the_sessions_stream(tmp_path):
-    # HR is about 80 bpm: on [0, 100] that is a high workload (β near its top), on [100, 200] none (β at its floor)
+    # HR is about 80 bpm: on [0, 100] that is a high workload (β 0.7-0.9), on [100, 200] none (β at its floor, 0.1, whatever the
+    # performance term: the gain of 2 outweighs it); only the steps before the first sample arrives fly the neutral β
     trials = ", ".join(ADAPTIVE_ON_HR.format(trial=t, range=r) for t, r in (("BUSY", "[0, 100]"), ("CALM", "[100, 200]")))
     with simulator(rate=100) as name:
         cfg = study_config("participant=S01", f"physio.streams=[{{name: {name}}}]", f"trials=[{trials}]")
