@@ -6,8 +6,8 @@ learning take turns on one core.
 
 Pipelined (`pipeline=true`, the fast preset): the Collector runs in a forked
 worker process. Batch k+1 is requested as soon as batch k has arrived, with the
-weights that collected nothing yet (those after batch k-1's updates), and the
-worker flies it while this process trains on batch k: collecting and learning
+weights as they stand then (trained on the batches up to k-1), and the worker
+flies it while this process trains on batch k: collecting and learning
 overlap on two cores. The acting weights lag the learner by one batch's updates;
 everything else is as inline, and a seed still fixes every number, since each
 batch is flown with the weights and ε sent with its request, whatever the
