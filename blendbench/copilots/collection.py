@@ -91,7 +91,7 @@ class PipelinedCollection:
     def request(self, epsilon: float) -> None:
         weights = {key: value.detach().clone() for key, value in self.network.state_dict().items()}
         self.sent.append((epsilon, weights))
-        self.connection.send((epsilon, [array for layer in numpy_layers(weights) for array in layer]))
+        self.connection.send((epsilon, _arrays(numpy_layers(weights))))
 
     def receive(self) -> Batch:
         try:
@@ -119,7 +119,7 @@ def _work(connection, collector: Collector, policy: LanePolicy, gamma: float, n_
         while True:
             epsilon, weights = connection.recv()
             policy.epsilon = epsilon
-            for array, sent in zip((array for layer in policy.acting for array in layer), weights):
+            for array, sent in zip(_arrays(policy.acting), weights):
                 np.copyto(array, sent)
             done, returns, frames = _parts(next(batches), gamma, n_steps)
             arrays = {key: value.numpy() for key, value in frames.flatten_keys(SEPARATOR).items()}
@@ -128,6 +128,11 @@ def _work(connection, collector: Collector, policy: LanePolicy, gamma: float, n_
         pass
     except Exception as err:  # noqa: BLE001 - reported to the trainer, which raises it
         connection.send(" ".join(f"{type(err).__name__}: {err}".split()))
+
+
+def _arrays(layers) -> list[np.ndarray]:
+    """The layers' weights and biases, in order, as one list (what a request sends)."""
+    return [array for layer in layers for array in layer]
 
 
 def _parts(batch: TensorDict, gamma: float, n_steps: int) -> tuple[np.ndarray, np.ndarray, TensorDict]:
