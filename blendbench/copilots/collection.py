@@ -24,6 +24,7 @@ import multiprocessing
 import signal
 
 import numpy as np
+import torch
 from tensordict import TensorDict
 from torch import nn
 from torchrl.collectors import Collector
@@ -114,6 +115,9 @@ class PipelinedCollection:
 def _work(connection, collector: Collector, policy: LanePolicy, gamma: float, n_steps: int) -> None:
     """The worker: for each request, set ε and the weights (in place: the policy acts on those arrays), fly a batch, send it."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the trainer's to handle; it stops this process
+    # one thread: GNU OpenMP's thread pool does not survive fork, and a parallel region of more than one thread (MultiStep's
+    # convolution, where the trainer's process had used two) would wait forever on threads this process does not have
+    torch.set_num_threads(1)
     batches = iter(collector)
     try:
         while True:
