@@ -39,27 +39,33 @@ PROG = "blendbench-study"
 def _run(cfg: DictConfig) -> None:
     from blendbench.study.session import run_session
 
+    check_study(cfg)  # again: a command line that preflight leaves to Hydra (--config-dir, ...) was not checked
     run_session(cfg, Path(cfg.dir))
 
 
 @one_line_errors(PROG)
 def _before_hydra(args: list[str]) -> None:
-    """`run --help`, or the composed config checked (the participant id first) before Hydra makes any folder for it."""
+    """`run --help`, or the composed config checked (the participant id first) before Hydra makes any folder for it.
+
+    Then each participant's session lock is taken, and held until the process ends: a second session is refused here.
+    """
     from blendbench.cli_help import print_help_if_asked
     from blendbench.cli_preflight import preflight
+    from blendbench.study.session_lock import hold
 
     print_help_if_asked("blendbench-study run", args)
-    preflight("study", args, check_study)
+    for cfg in preflight("study", args, check_study):
+        hold(Path(cfg.dir, cfg.participant), cfg.participant)
 
 
 def check_study(cfg: DictConfig) -> None:
     """The settings a session needs right, checked on the composed config (so `++participant=` is seen too)."""
     from omegaconf import OmegaConf
 
-    from blendbench.run_settings import flag, number, whole_number
-    from blendbench.study.protocol import participant_index
+    from blendbench.run_settings import flag, whole_number
+    from blendbench.study.protocol import participant_index, plan_trials
     from blendbench.study.session import recording_source
-    from blendbench.study.state import STATE_FILE, read_state
+    from blendbench.study.state import STATE_FILE, read_planned_state
 
     if OmegaConf.is_missing(cfg, "participant"):
         raise BlendbenchError("which participant? blendbench-study run participant=P01")
@@ -67,15 +73,28 @@ def check_study(cfg: DictConfig) -> None:
     whole_number("seed", cfg.seed, 0)
     whole_number("episodes", cfg.episodes, 1)
     whole_number("training_episodes", cfg.training_episodes, 1)
-    if number("break_s", cfg.break_s) < 0:
-        raise BlendbenchError(f"break_s={cfg.break_s} is not allowed: break_s must be a number of seconds >= 0")
+    _seconds("break_s", cfg.break_s, "a finite number of seconds >= 0", lambda s: s >= 0)
+    _seconds("physio.resolve_timeout_s", cfg.physio.resolve_timeout_s, "a finite number of seconds > 0", lambda s: s > 0)
     for key in ("confirm_start", "progress"):
         flag(key, cfg[key])
     flag("tlx.pairwise", cfg.tlx.pairwise)
     recording_source(cfg.pilot.name, cfg.source)
     state = Path(cfg.dir, cfg.participant, STATE_FILE)
-    if state.exists():
-        read_state(state)  # a broken state file, refused before Hydra adds a session folder beside it
+    if state.exists():  # a broken state file, or another plan, refused before Hydra adds a session folder beside it
+        trials = plan_trials(OmegaConf.to_container(cfg.trials, resolve=True), cfg.participant, cfg.seed, cfg.episodes)
+        read_planned_state(state, cfg.participant, [t.to_dict() for t in trials])
+
+
+def _seconds(key: str, value, allowed: str, within) -> float:
+    """`value` if it is a finite number that `within` accepts (inf would wait forever), else a one-line error."""
+    import math
+
+    from blendbench.run_settings import number
+
+    seconds = number(key, value)
+    if not (math.isfinite(seconds) and within(seconds)):
+        raise BlendbenchError(f"{key}={value} is not allowed: {key} must be {allowed}")
+    return seconds
 
 
 @one_line_errors(PROG)

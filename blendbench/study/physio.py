@@ -170,8 +170,12 @@ def _recording(reader: _Reader) -> StreamRecording:
 
 
 def read_csv(path: Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """A stream file `write_csv` wrote: (lsl timestamps, {channel label: values})."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], np.array(rows[1:], dtype=np.float64).reshape(-1, len(rows[0]))
+    """A stream file `write_csv` wrote: (lsl timestamps, {channel label: values}); a broken one is a one-line error."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+        header, data = rows[0], np.array(rows[1:], dtype=np.float64).reshape(-1, len(rows[0]))
+    except (OSError, UnicodeDecodeError, IndexError, ValueError) as err:
+        raise BlendbenchError(f"physiology file {path} is not the CSV blendbench writes (lsl_time, then one number per "
+                              f"channel a row): {err.strerror if isinstance(err, OSError) else err}") from None
     return data[:, 0], {label: data[:, i + 1] for i, label in enumerate(header[1:])}

@@ -51,6 +51,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.evaluation.episode import Episode
 from blendbench.provenance import git_commit
 from blendbench.pilots import Pilot
+from blendbench.study import recording_checks as checks
 from blendbench.tasks import Task, get_task
 
 RESET = -1  # the action entries of the reset
@@ -142,19 +143,28 @@ def write_dataset(root: Path, dataset_id: str, episodes: Sequence[RecordedEpisod
 
 
 def read_dataset(path: Path) -> tuple[dict[str, Any], list[RecordedEpisode]]:
-    """A trial `write_dataset` wrote (its folder, or the `data` folder in it): the dataset metadata and the episodes."""
+    """A trial `write_dataset` wrote (its folder, or the `data` folder in it): the dataset metadata and the episodes.
+
+    Every file is checked as it is read (`recording_checks.py`): a damaged or foreign one is one line naming it.
+    """
     import minari
 
     data = path / "data" if (path / "data").is_dir() else path
     if not (data / "metadata.json").is_file():
         raise BlendbenchError(f"no trial recording at {path}: expected a folder written by blendbench-study run (with data/metadata.json)")
-    dataset = minari.MinariDataset(data)
-    metadata = dataset.storage.metadata
-    if "blendbench" not in metadata:
-        raise BlendbenchError(f"{path} is a Minari dataset, but not a blendbench trial recording (no 'blendbench' metadata)")
-    episode_meta = dataset.storage.get_episode_metadata(dataset.episode_indices)
+    metadata = checks.checked_metadata(data)
     task = task_of(metadata["blendbench"].get("env", {}))
-    return metadata, [_recorded(ep, meta, task) for ep, meta in zip(dataset.iterate_episodes(), episode_meta)]
+    checks.check_spaces(data / "metadata.json", metadata, task)
+    storage = minari.MinariDataset(data).storage
+    return storage.metadata, [_read_episode(storage, data, index, task) for index in range(metadata["total_episodes"])]
+
+
+def _read_episode(storage, data: Path, index: int, task: Task) -> RecordedEpisode:
+    """Episode `index` of the dataset at `data`, its metadata and steps checked."""
+    meta = checks.episode_metadata(data, index)
+    episode = checks.arrow_episode(storage, data, index)
+    checks.check_observations(data, index, episode["observations"], task)
+    return _recorded(episode, meta, task)
 
 
 @contextlib.contextmanager
@@ -220,18 +230,19 @@ def _episode_metadata(ep: Episode) -> dict[str, Any]:
     }
 
 
-def _recorded(data, meta: Mapping[str, Any], task: Task) -> RecordedEpisode:
-    infos = data.infos
+def _recorded(data: Mapping[str, Any], meta: Mapping[str, Any], task: Task) -> RecordedEpisode:
+    """The episode of Minari's `data` (an episode's arrays) and its `meta`data."""
+    infos = data["infos"]
     kind = np.float32 if task.continuous else np.int8
-    steps = len(data.actions)
+    steps = len(data["actions"])
     episode = Episode(
         seed=int(meta["seed"]),
-        states=np.asarray(data.observations, dtype=np.float32),
+        states=np.asarray(data["observations"], dtype=np.float32),
         pilot_actions=np.asarray(infos["pilot_action"][1:], dtype=kind),
         copilot_actions=np.asarray(infos["copilot_action"][1:], dtype=kind),
-        executed_actions=np.asarray(data.actions, dtype=kind),
+        executed_actions=np.asarray(data["actions"], dtype=kind),
         sources=np.array([SOURCES.index(s) for s in infos["source"][1:]], dtype=np.int8),
-        rewards=np.asarray(data.rewards, dtype=np.float64),
+        rewards=np.asarray(data["rewards"], dtype=np.float64),
         q_values=np.asarray(infos["q_values"][1:], dtype=np.float32) if "q_values" in infos else np.zeros((steps, 0), np.float32),
         outcome=meta["outcome"],
         on_pad=bool(meta["on_pad"]),

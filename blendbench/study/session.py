@@ -43,6 +43,7 @@ from blendbench.study.live_signal import LiveSignal, bind_live_signals
 from blendbench.study.physio import PhysioRecorder, StreamRecording
 from blendbench.study.protocol import Trial, participant_index, plan_trials
 from blendbench.study.recording import RecordedEpisode, StampedPilot, stamp, write_dataset
+from blendbench.study.session_lock import held
 from blendbench.study.state import ParticipantState
 from blendbench.study.tlx import ask_tlx
 
@@ -226,12 +227,14 @@ def run_session(cfg: DictConfig, study_dir: Path, copilot: QCopilot | None = Non
     """Run (or resume) `cfg.participant`'s session in `study_dir`; the copilot defaults to `cfg.copilot`'s.
 
     `ask` answers every question (tests script it); None: the person at the
-    terminal, or for a simulated participant the seeded TLX model.
+    terminal, or for a simulated participant the seeded TLX model. A second
+    session of the participant while this one runs is refused (`session_lock.py`).
     """
-    if copilot is None:
-        from blendbench.copilots.loading import load_copilot
+    with held(study_dir / cfg.participant, cfg.participant):
+        if copilot is None:
+            from blendbench.copilots.loading import load_copilot
 
-        copilot = load_copilot(cfg.copilot, cfg.env.name)
-    session = Session(cfg, study_dir, copilot, ask)
-    session.run()
+            copilot = load_copilot(cfg.copilot, cfg.env.name)
+        session = Session(cfg, study_dir, copilot, ask)
+        session.run()
     return session.state

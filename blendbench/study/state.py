@@ -40,12 +40,7 @@ class ParticipantState:
 
             rebuild_lost_state(folder, participant, plan)  # refuses recordings of another plan
         if path.exists():
-            data = read_state(path)
-            if data.get("plan") != plan:
-                raise BlendbenchError(
-                    f"{participant} started with another plan ({path}): {_names(data.get('plan', []))}, this run asks for "
-                    f"{_names(plan)} (or other episodes, seeds or arbitrators); restore that config or use a new participant id"
-                )
+            data = read_planned_state(path, participant, plan)
         else:
             data = {"participant": participant, "created": _now(), "plan": plan, "completed": [], "sessions": []}
         state = cls(folder, participant, trials, data)
@@ -75,14 +70,30 @@ class ParticipantState:
 STATE_KEYS = {"participant": str, "created": str, "plan": list, "completed": list, "sessions": list}
 
 
-def read_state(path: Path) -> dict:
-    """The state file at `path`, checked to have the shape `open` writes (else one line saying what it holds)."""
+def read_state(path: Path, participant: str) -> dict:
+    """`participant`'s state file at `path`, checked to have the shape `open` writes and to be theirs (else one line)."""
     data = read_json(path, "participant state file")
     problem = _shape_problem(data)
     if problem:
         raise BlendbenchError(
             f"participant state file {path} is not a blendbench state ({problem}): expected a JSON object with "
             f"{', '.join(STATE_KEYS)}; move it away and run again to rebuild it from the recordings"
+        )
+    if data["participant"] != participant:
+        raise BlendbenchError(
+            f"participant state file {path} is {data['participant']}'s, not {participant}'s: put it back in "
+            f"{data['participant']}'s folder, or move it away and run again to rebuild it from {participant}'s recordings"
+        )
+    return data
+
+
+def read_planned_state(path: Path, participant: str, plan: list[dict]) -> dict:
+    """`participant`'s state file at `path` (`read_state`), refused in one line saying what differs if it has another plan."""
+    data = read_state(path, participant)
+    if data["plan"] != plan:
+        raise BlendbenchError(
+            f"{participant} started with another plan ({path}): {plan_difference(data['plan'], plan)}; "
+            "restore that config or use a new participant id"
         )
     return data
 
@@ -99,8 +110,16 @@ def _shape_problem(data) -> str:
     return ""
 
 
-def _names(plan) -> list[str]:
-    return [t.get("name") for t in plan]
+def plan_difference(before: list[dict], after: list[dict]) -> str:
+    """What differs between two plans: the trials' names, else each changed trial's settings (`BL1: episodes 100 -> 5`)."""
+    names = [[t.get("name") for t in plan] for plan in (before, after)]
+    if names[0] != names[1]:
+        return f"its trials were {names[0]}, this run's are {names[1]}"
+    return "; ".join(
+        f"{new['name']}: " + ", ".join(f"{key} {old.get(key)!r} -> {new.get(key)!r}"
+                                      for key in sorted({*old, *new}) if old.get(key) != new.get(key))
+        for old, new in zip(before, after) if old != new
+    )
 
 
 def _now() -> str:

@@ -24,7 +24,7 @@ from blendbench.study.files import read_json
 from blendbench.study.physio import read_csv
 from blendbench.study.protocol import dataset_name
 from blendbench.study.recording import RecordedEpisode, read_dataset
-from blendbench.study.state import STATE_FILE
+from blendbench.study.state import STATE_FILE, read_state
 from blendbench.study.tlx import SUBSCALES, TLX
 
 
@@ -49,8 +49,8 @@ def load_study(study_dir: Path, physio_channels: Mapping[str, str]) -> StudyData
         raise BlendbenchError(f"no participants in {study_dir}: expected <participant>/{STATE_FILE} folders written by blendbench-study run")
     episodes, trials = [], []
     for state_file in state_files:
-        for trial in read_json(state_file, "participant state file")["plan"]:
-            folder = state_file.parent / dataset_name(trial["name"])
+        for trial in read_state(state_file, state_file.parent.name)["plan"]:
+            folder = state_file.parent / dataset_name(str(trial.get("name")))
             if trial.get("practice") or not folder.is_dir():
                 continue
             metadata, recorded = read_dataset(folder)
@@ -94,9 +94,13 @@ def _tlx_columns(path: Path) -> dict[str, float | str]:
     if not path.is_file():
         return {**{s: np.nan for s in SUBSCALES}, "tlx_raw": np.nan, "tlx_weighted": np.nan, "tlx_by": ""}
     data = read_json(path, "NASA-TLX file")
-    tlx = TLX.from_dict(data)
+    try:
+        tlx = TLX.from_dict(data)
+    except BlendbenchError as err:
+        raise BlendbenchError(f"NASA-TLX file {path} is not a blendbench TLX: {err}") from None
     weighted = tlx.weighted
-    by = (data.get("answered_by") or {}).get("by", "person") if isinstance(data, dict) else "person"
+    answered_by = data.get("answered_by")
+    by = answered_by.get("by", "person") if isinstance(answered_by, dict) else "person"
     return {**tlx.ratings, "tlx_raw": tlx.raw, "tlx_weighted": np.nan if weighted is None else weighted, "tlx_by": by}
 
 

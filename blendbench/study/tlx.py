@@ -79,10 +79,14 @@ class TLX:
 
     @classmethod
     def from_dict(cls, data: Mapping) -> TLX:
-        """The TLX `to_dict` wrote (the derived scores are recomputed, not trusted)."""
-        ratings = {s: check_rating(s, data["ratings"][s]) for s in SUBSCALES}
+        """The TLX `to_dict` wrote (the derived scores are recomputed, not trusted); else a one-line error."""
+        ratings = data.get("ratings") if isinstance(data, Mapping) else None
+        if not isinstance(ratings, Mapping) or any(s not in ratings for s in SUBSCALES):
+            raise BlendbenchError(f"it has no ratings of the six subscales: expected an object with 'ratings': {{{', '.join(SUBSCALES)}}}")
         choices = data.get("choices")
-        return cls(ratings, None if choices is None else check_choices(choices))
+        if choices is not None and not isinstance(choices, list):
+            raise BlendbenchError(f"its choices {choices!r} are not allowed: a list of the 15 pairwise winners, or null")
+        return cls({s: check_rating(s, ratings[s]) for s in SUBSCALES}, None if choices is None else check_choices(choices))
 
 
 def check_rating(subscale: str, value) -> float:
