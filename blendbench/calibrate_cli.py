@@ -15,6 +15,8 @@ import sys
 from pathlib import Path
 
 from blendbench.errors import BlendbenchError, one_line_errors
+from blendbench.evaluation.preflight import check_writable_file
+from blendbench.run_settings import number, seed_number, whole_number
 
 DEFAULTS = {"pilot": "novice", "target": "paper_bl1", "episodes": "500", "seed": "7", "grid": "full", "out": None, "throttle": "0.75"}
 GRIDS = ("full", "tiny")
@@ -32,14 +34,20 @@ def parse(argv: list[str]) -> dict:
         raise BlendbenchError(f"pilot={settings['pilot']} cannot be calibrated: only novice has a search grid")
     if settings["grid"] not in GRIDS:
         raise BlendbenchError(f"grid={settings['grid']} is not allowed: allowed are {', '.join(GRIDS)}")
-    try:
-        settings["episodes"], settings["seed"] = int(settings["episodes"]), int(settings["seed"])
-        settings["throttle"] = float(settings["throttle"])
-    except ValueError:
-        raise BlendbenchError("episodes and seed must be whole numbers and throttle a number") from None
-    if settings["episodes"] < 1:
-        raise BlendbenchError(f"episodes={settings['episodes']} is not allowed: it must be >= 1")
+    settings["episodes"] = whole_number("episodes", _read(settings["episodes"], int), 1)
+    settings["seed"] = seed_number("seed", _read(settings["seed"], int))
+    settings["throttle"] = number("throttle", _read(settings["throttle"], float))
+    settings["out"] = Path(settings["out"] or f"{settings['pilot']}.yaml")
+    check_writable_file(settings["out"], "out")  # before the grid search, not after it
     return settings
+
+
+def _read(text: str, kind: type) -> int | float | str:
+    """`text` as a `kind` (int, float), or as typed when it is none, for the check to refuse by name."""
+    try:
+        return kind(text)
+    except ValueError:
+        return text
 
 
 def target_rates(target: str) -> tuple[dict, str]:
@@ -79,6 +87,7 @@ def yaml_text(settings: dict, fit, target: dict, source: str, command: str) -> s
 
 
 def calibrate(argv: list[str]) -> Path:
+    from blendbench.atomic import atomic_write
     from blendbench.calibration import NOVICE_GRID, TINY_GRID, grid_search
 
     settings = parse(argv)
@@ -89,9 +98,10 @@ def calibrate(argv: list[str]) -> Path:
         print(" ".join(f"{k}={v}" for k, v in params.items()), "->", " ".join(f"{k}={v:.3f}" for k, v in rates.items()), f"d={d:.2f}", flush=True)
 
     fit = grid_search(settings["pilot"], grid, target, settings["episodes"], settings["seed"], settings["throttle"], report)
-    out = Path(settings["out"] or f"{settings['pilot']}.yaml")
+    out = settings["out"]
     command = "blendbench-calibrate " + " ".join(argv)
-    out.write_text(yaml_text(settings, fit, target, source, command))
+    text = yaml_text(settings, fit, target, source, command)
+    atomic_write(out, lambda file: file.write(text), mode="w")
     print(f"wrote {out}: " + " ".join(f"{k}={v}" for k, v in fit.params.items()))
     return out
 

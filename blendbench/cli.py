@@ -5,7 +5,8 @@ with status 2; nothing is written to the leaderboard unless every condition ran.
 Before Hydra starts, `--help` is answered (cli_help.py) and every job of the
 command line is composed and checked (cli_preflight.py, run_settings.py,
 unused_settings.py), so a mistake is refused before any folder or episode.
-Hydra's own folders go to the user's state folder (run_dirs.py).
+Hydra's own folders go to the user's state folder (run_dirs.py); a run refused
+inside its job removes the one Hydra made for it.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import hydra.core.hydra_config
 from omegaconf import DictConfig, OmegaConf
 
 from blendbench.errors import one_line_errors
-from blendbench.run_dirs import register_resolver
+from blendbench.run_dirs import leave_no_folder_when_refused, register_resolver
 from blendbench.run_settings import check_evaluate, check_train
 
 CONFIG_PATH = "pkg://blendbench.conf"
@@ -59,6 +60,7 @@ def _recording_path(cfg: DictConfig) -> Path | None:
 
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")
 @one_line_errors("blendbench", INTERRUPTED)
+@leave_no_folder_when_refused
 def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
 
@@ -136,6 +138,7 @@ TRAIN_INTERRUPTED = "training stopped; the checkpoint files are as the last comp
 
 @hydra.main(config_path=CONFIG_PATH, config_name="train", version_base="1.3")
 @one_line_errors("blendbench", TRAIN_INTERRUPTED)
+@leave_no_folder_when_refused
 def _train(cfg: DictConfig) -> None:
     from blendbench.copilots.ddqn import train_from_config
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
 from blendbench.errors import BlendbenchError
@@ -45,7 +45,7 @@ def preflight(config_name: str, args: Sequence[str], check: Check, check_sweep: 
         return []
     config_name, overrides, multirun = parsed[0] or config_name, parsed[1], parsed[2]
     try:
-        jobs = [_compose(config_name, job) for job in _jobs(overrides, multirun)]
+        jobs = [_compose(config_name, job, multirun) for job in _jobs(overrides, multirun)]
         for cfg in jobs:
             check(cfg)
         if check_sweep is not None:
@@ -103,15 +103,54 @@ def _jobs(overrides: list[str], multirun: bool) -> list[list[str]]:
     return batch
 
 
-def _compose(config_name: str, overrides: list[str]) -> DictConfig:
+def _compose(config_name: str, overrides: list[str], multirun: bool = False) -> DictConfig:
+    """The job's config, less Hydra's own settings, once the folder Hydra will make for it is known to be makeable."""
     from hydra import compose, initialize_config_module
     from hydra.core.global_hydra import GlobalHydra
+    from hydra.errors import HydraException
 
     if not GlobalHydra.instance().is_initialized():
         initialize_config_module(CONFIG_MODULE, version_base="1.3")
-    cfg = compose(config_name, overrides)
+    try:
+        cfg = compose(config_name, overrides, return_hydra_config=True)
+    except HydraException:  # a missing config is one too (an IOError): preflight words it
+        raise
+    except OSError as err:  # a config group's option too long to be a file name (`pilot=<5,000 characters>`)
+        raise _unreadable_option(err, overrides) from None
+    _check_run_folder(cfg.hydra, multirun)
+    with open_dict(cfg):
+        del cfg["hydra"]
     OmegaConf.resolve(_without_hydra_resolvers(cfg))
     return cfg
+
+
+def _check_run_folder(hydra: DictConfig, multirun: bool) -> None:
+    """Refuse a `hydra.run.dir` (`hydra.sweep.dir` for `-m`) that cannot be made, e.g. one under a file.
+
+    One that names Hydra's run (`${hydra:job.name}`) is left to the job, which alone can resolve it.
+    """
+    from blendbench.evaluation.preflight import check_writable_folder
+    from blendbench.run_dirs import note_existing_above, register_resolver
+
+    key = "sweep" if multirun else "run"
+    if "${hydra:" in OmegaConf.to_container(hydra[key], resolve=False)["dir"]:
+        return
+    register_resolver()
+    check_writable_folder(hydra[key].dir, f"Hydra's run folder (hydra.{key}.dir)")
+    note_existing_above(hydra[key].dir)  # a refused job removes what Hydra makes below it (run_dirs.py)
+
+
+def _unreadable_option(err: OSError, overrides: list[str]) -> BlendbenchError:
+    """The override whose config file could not even be looked for (`err`), as one line with its group's options."""
+    from hydra.core.global_hydra import GlobalHydra
+
+    for override in overrides:
+        group, _, option = override.lstrip("+~").partition("=")
+        if option and option in str(err.filename):
+            options = ", ".join(GlobalHydra.instance().config_loader().get_group_options(group))
+            return BlendbenchError(f"{group}={option[:20]}... ({len(option)} characters) is not allowed: {err.strerror}; "
+                                   f"allowed are {options or '(none)'}")
+    return BlendbenchError(f"a config cannot be read: {err.strerror}: {str(err.filename)[:200]}")
 
 
 def _without_hydra_resolvers(cfg: DictConfig) -> DictConfig:

@@ -11,16 +11,27 @@ blendbench's configs put them under `runs_root()` instead:
 as `runs/<date>/<time>/` (one run) and `multirun/<date>/<time>/<job>/` (a sweep),
 each with Hydra's `<command>.log` and its `.hydra/` config files.
 `hydra.run.dir=...` / `hydra.sweep.dir=...` on the command line still win.
+
+A run refused inside its job (`leave_no_folder_when_refused`) takes back the
+folder Hydra made for it, when nothing but Hydra's own files lie in it, and the
+folders above it that it made (up to the nearest that existed before it began).
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import os
+import shutil
 from pathlib import Path
 
 from omegaconf import OmegaConf
 
+from blendbench.errors import BlendbenchError
+
 RESOLVER = "blendbench_runs"
+SWEEP_FILE = "multirun.yaml"  # what Hydra writes in a sweep's folder, beside its jobs' folders
+_existed: set[Path] = set()  # for each run folder the preflight looked at, the nearest folder above it that existed then
 
 
 def runs_root() -> Path:
@@ -35,3 +46,53 @@ def register_resolver() -> None:
     """Let configs name `runs_root()` as `${blendbench_runs:}`."""
     if not OmegaConf.has_resolver(RESOLVER):
         OmegaConf.register_new_resolver(RESOLVER, lambda: str(runs_root()))
+
+
+def note_existing_above(run_folder: str | os.PathLike) -> None:
+    """Remember the nearest folder at or above `run_folder` that exists now, before Hydra makes any."""
+    folder = Path(os.path.abspath(run_folder))
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    _existed.add(folder)
+
+
+def leave_no_folder_when_refused(job):
+    """Decorate a Hydra job: when it is refused (a BlendbenchError), Hydra's folder for it is removed (module docstring)."""
+
+    @functools.wraps(job)
+    def wrapped(cfg):
+        try:
+            return job(cfg)
+        except BlendbenchError:
+            _remove_job_folder()
+            raise
+
+    return wrapped
+
+
+def _remove_job_folder() -> None:
+    from hydra.core.hydra_config import HydraConfig
+
+    hydra = HydraConfig.get()
+    folder = Path(hydra.runtime.output_dir)
+    made_below = [above for above in _existed if above in folder.parents]  # none in a joblib worker: it did not preflight
+    if not made_below or any(p.name not in (hydra.output_subdir, f"{hydra.job.name}.log") for p in folder.iterdir()):
+        return
+    shutil.rmtree(folder)
+    boundary, above = max(made_below, key=lambda p: len(p.parts)), folder.parent
+    while above != boundary and _remove_if_empty(above):
+        above = above.parent
+
+
+def _remove_if_empty(folder: Path) -> bool:
+    """Remove `folder` if it holds nothing (or only a sweep's multirun.yaml, its jobs gone); whether it did."""
+    names = [p.name for p in folder.iterdir()]
+    if names not in ([], [SWEEP_FILE]):
+        return False
+    with contextlib.suppress(FileNotFoundError):
+        (folder / SWEEP_FILE).unlink()
+    try:
+        folder.rmdir()
+    except OSError:  # a folder another run just made in it
+        return False
+    return True

@@ -14,6 +14,7 @@ from typing import Any
 from blendbench.errors import BlendbenchError
 
 ALGORITHMS = ("ddqn", "sac")  # blendbench-train's: DDQN (copilots/ddqn.py), SAC for the continuous copilots (copilots/sac.py)
+MAX_SEED = 2**63 - 1  # the Parquet store's seed columns are int64 (evaluation/episode_store.py); SeedSequence takes any int >= 0
 
 
 def whole_number(key: str, value: Any, minimum: int) -> int:
@@ -30,6 +31,13 @@ def number(key: str, value: Any) -> float:
     return float(value)
 
 
+def seed_number(key: str, value: Any) -> int:
+    """`value` if it is a whole number in 0..MAX_SEED (what the RNG and the per-episode store take), else a one-line error."""
+    if type(value) is not int or not 0 <= value <= MAX_SEED:
+        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be a whole number >= 0 and <= {MAX_SEED} (2^63 - 1)")
+    return value
+
+
 def flag(key: str, value: Any) -> bool:
     """`value` if it is true or false, else a one-line error."""
     if type(value) is not bool:
@@ -39,7 +47,7 @@ def flag(key: str, value: Any) -> bool:
 
 def check_evaluate(cfg: Mapping[str, Any]) -> None:
     """The settings of `blendbench` (conf/config.yaml) that no later check looks at before the first episode."""
-    whole_number("seed", cfg["seed"], 0)
+    seed_number("seed", cfg["seed"])
     whole_number("episodes", cfg["episodes"], 1)
     if cfg["last_n"] is not None and not 1 <= whole_number("last_n", cfg["last_n"], 1) <= cfg["episodes"]:
         raise BlendbenchError(f"last_n={cfg['last_n']} is not allowed: it must be null or a whole number in 1..episodes ({cfg['episodes']})")
@@ -65,7 +73,7 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
 
 def check_train(cfg: Mapping[str, Any]) -> None:
     """The settings of `blendbench-train` (conf/train.yaml) checked before anything is built."""
-    whole_number("seed", cfg["seed"], 0)
+    seed_number("seed", cfg["seed"])
     algorithm = cfg.get("algorithm", "ddqn")
     if algorithm not in ALGORITHMS:
         raise BlendbenchError(f"algorithm={_shown(algorithm)} is not allowed: algorithm must be one of {', '.join(ALGORITHMS)}")
