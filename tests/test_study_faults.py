@@ -128,10 +128,28 @@ def truncate(path):
     path.write_bytes(path.read_bytes()[: path.stat().st_size // 3])
 
 
+def rewrite_arrow(path, change):
+    """The Arrow file at `path` written again with `change(table)`: a readable file of other content."""
+    import pyarrow.feather as feather
+
+    feather.write_feather(change(feather.read_table(path)), path)
+
+
+def narrow_observations(table):
+    import pyarrow as pa
+
+    rows = [row[:3] for row in table.column("observations").to_pylist()]
+    return table.set_column(table.schema.get_field_index("observations"), "observations", pa.array(rows, pa.list_(pa.float32(), 3)))
+
+
 DAMAGES = {
     "a truncated arrow file": (lambda d: truncate(d / "0" / "part-0.arrow"), "0/part-0.arrow: truncated or not an Arrow file"),
     "a random arrow file": (lambda d: (d / "0" / "part-0.arrow").write_bytes(random.Random(0).randbytes(5000)),
                             "0/part-0.arrow: truncated or not an Arrow file"),
+    "steps without their infos": (lambda d: rewrite_arrow(d / "0" / "part-0.arrow", lambda t: t.drop_columns(["infos"])),
+                                  "data/0: its steps lack the infos pilot_action, copilot_action, source, outcome"),
+    "observations of 3 values": (lambda d: rewrite_arrow(d / "0" / "part-0.arrow", narrow_observations),
+                                 "0/part-0.arrow: its steps do not fit the spaces in metadata.json (cannot reshape"),
     "a missing arrow file": (lambda d: (d / "1" / "part-0.arrow").unlink(), "1/part-0.arrow: missing: episode 1's steps are not there"),
     "garbage metadata": (lambda d: (d / "metadata.json").write_text("{{garbage"), "data/metadata.json is not valid JSON"),
     "metadata of a list": (lambda d: (d / "metadata.json").write_text("[1]"), "data/metadata.json: it holds a JSON list, not an object"),

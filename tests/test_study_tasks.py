@@ -71,8 +71,8 @@ def test_a_continuous_trial_writes_and_reads_back_its_commands_and_replays(tmp_p
     env = {"name": "lunarlander_continuous", "max_steps": 200}
     result = evaluate_condition(env, {"name": "test_study_commands"}, CommandCopilot(), {"name": "abeta", "beta": 0.5}, episodes=2, resamples=10)
     recorded = [RecordedEpisode(ep, np.arange(ep.steps + 1.0), np.arange(ep.steps + 1.0)) for ep in result.episode_log]
-    record = {"participant": "S09", "env": env, "pilot": {"name": "test_study_commands"}, "copilot": {"name": "zero_commands"},
-              "trial": {"name": "A0.5", "arbitrator": {"name": "abeta", "beta": 0.5}, "seed": 0}}
+    record = {"participant": "S09", "position": 0, "env": env, "pilot": {"name": "test_study_commands"}, "copilot": {"name": "zero_commands"},
+              "trial": {"name": "A0.5", "arbitrator": {"name": "abeta", "beta": 0.5}, "seed": 0, "index": 0, "human": True}}  # as a session writes it
     path = write_dataset(tmp_path, "S09/A0_5-v0", recorded, env, record, "simulated", "test")
     _, back = read_dataset(path)
     for flown, rec in zip(result.episode_log, back):

@@ -162,9 +162,7 @@ def read_dataset(path: Path) -> tuple[dict[str, Any], list[RecordedEpisode]]:
 def _read_episode(storage, data: Path, index: int, task: Task) -> RecordedEpisode:
     """Episode `index` of the dataset at `data`, its metadata and steps checked."""
     meta = checks.episode_metadata(data, index)
-    episode = checks.arrow_episode(storage, data, index)
-    checks.check_observations(data, index, episode["observations"], task)
-    return _recorded(episode, meta, task)
+    return _recorded(checks.arrow_episode(storage, data, index), meta, task)
 
 
 @contextlib.contextmanager

@@ -18,7 +18,7 @@ from blendbench.study.files import read_json
 from blendbench.tasks import Task
 
 DATA_FORMAT = "arrow"  # what write_dataset writes
-SOURCES = ("human", "simulated")
+RECORDING_SOURCES = ("human", "simulated")  # who flew it (session.recording_source)
 RECORD_KEYS = ("participant", "position", "trial")
 TRIAL_KEYS = ("name", "arbitrator", "seed", "index", "human")
 EPISODE_KEYS = ("seed", "outcome", "on_pad", "terrain", "pad_bounds", "params")
@@ -34,8 +34,8 @@ def checked_metadata(data: Path) -> dict[str, Any]:
         _refuse(path, f"it holds a JSON {type(metadata).__name__}, not an object")
     if "blendbench" not in metadata:
         raise BlendbenchError(f"{data.parent} is a Minari dataset, but not a blendbench trial recording (no 'blendbench' metadata)")
-    if metadata.get("source") not in SOURCES:
-        _refuse(path, f"source={metadata.get('source')!r}: a recording's source is {' or '.join(SOURCES)}")
+    if metadata.get("source") not in RECORDING_SOURCES:
+        _refuse(path, f"source={metadata.get('source')!r}: a recording's source is {' or '.join(RECORDING_SOURCES)}")
     if metadata.get("data_format") != DATA_FORMAT:
         _refuse(path, f"data_format={metadata.get('data_format')!r}: blendbench recordings are {DATA_FORMAT!r}")
     _check_episode_folders(data, metadata.get("total_episodes"))
@@ -74,19 +74,17 @@ def arrow_episode(storage, data: Path, index: int) -> dict[str, Any]:
     """Episode `index` as Minari reads it, from `data/<index>/*.arrow`; a damaged file is one line that names it."""
     import pyarrow
 
+    arrow = next(iter((data / str(index)).glob("*.arrow")))
     try:
         episode = next(iter(storage.get_episodes([index])))
-    except (pyarrow.ArrowException, OSError, ValueError, StopIteration) as err:
-        _refuse(next(iter((data / str(index)).glob("*.arrow"))), f"truncated or not an Arrow file ({_reason(err)})")
+    except (pyarrow.ArrowException, OSError, StopIteration) as err:
+        _refuse(arrow, f"truncated or not an Arrow file ({_reason(err)})")
+    except ValueError as err:
+        _refuse(arrow, f"its steps do not fit the spaces in metadata.json ({_reason(err)})")
     missing = [key for key in INFO_KEYS if key not in episode["infos"]]
     if missing:
         _refuse(data / str(index), f"its steps lack the infos {', '.join(missing)}")
     return episode
-
-
-def check_observations(data: Path, index: int, observations, task: Task) -> None:
-    if observations.ndim != 2 or observations.shape[1] != task.obs_size:
-        _refuse(data / str(index), f"its observations have the shape {observations.shape}: env {task.name} has {task.obs_size} values a step")
 
 
 def _check_episode_folders(data: Path, total) -> None:
