@@ -1,4 +1,7 @@
-"""Writing a file so that a reader never sees half of it, and a crash never leaves a file half-written."""
+"""Writing a file so that a reader never sees half of it, and a crash never leaves a file half-written.
+
+A write that fails (a full disk, `File too large`) is one line naming the file, and the file is as it was.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +10,11 @@ import os
 import tempfile
 from pathlib import Path
 from typing import IO, Callable
+
+from blendbench.errors import BlendbenchError
+
+TEMP_ROOM = len("..XXXXXXXX.tmp")  # what atomic_write's temp file adds to a name: `.<name>.<mkstemp's 8 characters>.tmp`
+ROOM_BESIDE = 64  # bytes of path a writer may add beside a file: its temp file, a lock, a folder of records
 
 
 def current_umask() -> int:
@@ -36,11 +44,15 @@ def atomic_write(path: str | os.PathLike, write: Callable[[IO], None], mode: str
     The data goes to a temporary file in the same folder (made if missing); it is
     flushed and fsynced, given the mode a plain `open` would give it (0o666 less
     the umask), then replaces `path` in one `os.replace`, and the folder is fsynced
-    so the rename survives a crash. On any error the temporary file is removed.
+    so the rename survives a crash. On any error the temporary file is removed; an
+    OSError becomes a one-line BlendbenchError naming `path`.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    except OSError as err:
+        raise _unwritten(path, err) from None
     try:
         os.chmod(tmp, 0o666 & ~current_umask())  # mkstemp makes it private (0600)
         with os.fdopen(fd, mode, **({"newline": ""} if "b" not in mode else {})) as file:
@@ -49,7 +61,38 @@ def atomic_write(path: str | os.PathLike, write: Callable[[IO], None], mode: str
             os.fsync(file.fileno())
         os.replace(tmp, path)
         _fsync_folder(path.parent)
-    except BaseException:
+    except BaseException as err:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
+        if isinstance(err, OSError):
+            raise _unwritten(path, err) from None
         raise
+
+
+def _unwritten(path: Path, err: OSError) -> BlendbenchError:
+    return BlendbenchError(f"{path} could not be written ({err.strerror or err}): it is as it was before this write")
+
+
+def check_name_lengths(path: str | os.PathLike, what: str) -> None:
+    """Refuse, on one line, a path its file system cannot hold with the files written beside it: a name or the whole too long."""
+    path = Path(os.path.abspath(path))
+    name_max, path_max = _limits(path)
+    for folder in path.parts[1:-1]:
+        if len(os.fsencode(folder)) > name_max:
+            raise BlendbenchError(f"{what} {path} cannot be written: a folder's name is longer than the {name_max} bytes a name may have here")
+    if len(os.fsencode(path.name)) + TEMP_ROOM > name_max:
+        raise BlendbenchError(f"{what} {path} cannot be written: its name is longer than the {name_max - TEMP_ROOM} bytes allowed here"
+                              f" ({name_max} less {TEMP_ROOM} for its temp file)")
+    if len(os.fsencode(str(path))) + ROOM_BESIDE > path_max:
+        raise BlendbenchError(f"{what} {path} cannot be written: the path is longer than the {path_max - ROOM_BESIDE} bytes allowed here")
+
+
+def _limits(path: Path) -> tuple[int, int]:
+    """The longest name and path (bytes) of the file system holding `path`'s nearest existing folder (255, 4096 if unknown)."""
+    folder = path.parent
+    while not os.path.isdir(folder) and folder != folder.parent:
+        folder = folder.parent
+    try:
+        return os.pathconf(folder, "PC_NAME_MAX"), os.pathconf(folder, "PC_PATH_MAX")
+    except (OSError, ValueError):
+        return 255, 4096

@@ -143,7 +143,7 @@ def _train(cfg: DictConfig) -> None:
     from blendbench.copilots.ddqn import train_from_config
 
     check_train(cfg)
-    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / cfg.out)
+    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / str(cfg.out))  # str: a bad out (5, null) is refused by train_from_config
     train_from_config(cfg)
 
 

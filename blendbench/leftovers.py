@@ -7,7 +7,7 @@ removes them when they are certainly dead:
 - a recording being written is `<file>.<host>-<pid>.part`: dead when that
   process no longer runs on this host;
 - an atomic write's temp file, `.<file>.<random>.tmp`, lives for milliseconds:
-  dead when it is older than `STALE_TMP_S`.
+  dead when it is older than `STALE_TMP_S` (a concurrent writer's fresh one is left alone).
 """
 
 from __future__ import annotations
@@ -43,7 +43,10 @@ def remove_dead_parts(folder: Path, recursive: bool = False) -> list[Path]:
 
 
 def remove_stale_temps(path: Path) -> list[Path]:
-    """Remove the atomic writes' temp files of `path` (`.<name>.*.tmp` beside it) older than `STALE_TMP_S`."""
+    """Remove the atomic writes' temp files of `path` (`.<name>.*.tmp` beside it) older than `STALE_TMP_S`.
+
+    The name may be a glob pattern: `store / "run-*.parquet"` stands for every run file of a per-episode folder.
+    """
     if not path.parent.is_dir():
         return []
     removed = []

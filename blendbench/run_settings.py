@@ -56,6 +56,9 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
     flag("progress", cfg["progress"])
     flag("leaderboard.write", cfg["leaderboard"]["write"])
     flag("leaderboard.episodes", cfg["leaderboard"].get("episodes", True))
+    from blendbench.evaluation.leaderboard import check_path
+
+    check_path(cfg["leaderboard"]["path"])
     for key in ("beta", "alpha"):
         number(key, cfg[key])
     from omegaconf import OmegaConf

@@ -57,7 +57,7 @@ eps_decay: 0.997         # [paper] per finished episode
 eps_decay_steps: null    # [reddy] instead: linear from eps_init to eps_min over this many env steps
 
 # Double DQN (blendbench/copilots/double_dqn.py: torchrl's DQNLoss and HardUpdate, to the bit), Adam.
-hidden: [32, 64, 32, 16]     # [paper] hidden layers (ReLU); the output is 6 Q-values
+hidden: [32, 64, 32, 16]     # [paper] hidden layers (ReLU); the output is 6 Q-values; at most 10,000,000 weights in all
 loss: l2                     # [paper] MSE; smooth_l1 is Huber (Reddy)
 grad_clip: null              # [paper] no gradient clipping; a number clips the gradient norm (Reddy: 10)
 gamma: 0.99                  # [zoo, reddy] discount

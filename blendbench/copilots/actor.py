@@ -24,7 +24,7 @@ from blendbench.copilots.copilot import shipped_checkpoint
 from blendbench.copilots.continuous_lanes import ACTION_SIZE, OBSERVATION_SIZE, check_task, view_size
 from blendbench.copilots.sac_networks import Q_HEADS, deterministic_actions, expected_shapes, mlp, numpy_layers
 from blendbench.errors import BlendbenchError
-from blendbench.networks.checkpoint import load_metadata, load_weights
+from blendbench.networks.checkpoint import check_widths, load_metadata, load_weights
 
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
 KIND = "continuous copilot"
@@ -70,8 +70,7 @@ class ContinuousCopilot:
                 f"{kind} checkpoint {path} sees the {metadata.get('observation')!r} view: a {kind} sees the {cls.view!r} one ({cls.writer})"
             )
         hidden = metadata.get("hidden")
-        if not (isinstance(hidden, list) and hidden and all(type(n) is int and n > 0 for n in hidden)):
-            raise BlendbenchError(f"{kind} metadata {path.with_suffix('.json')} has hidden={hidden!r}: expected a list of layer widths")
+        check_widths(path.with_suffix(".json"), "hidden", hidden, kind, (cls.in_features + ACTION_SIZE, 2 * ACTION_SIZE))
         expected = expected_shapes(hidden, cls.in_features)
         found = {key: tuple(value.shape) for key, value in state_dict.items()}
         if found != expected:

@@ -19,9 +19,12 @@ and its frames for replay (`replay.py`), made where it was collected.
 
 from __future__ import annotations
 
+import ctypes
 import dataclasses
 import multiprocessing
+import os
 import signal
+import sys
 
 import numpy as np
 import torch
@@ -35,6 +38,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.networks.checkpoint import StateDict
 from blendbench.networks.network import numpy_layers
 
+PR_SET_PDEATHSIG = 1  # linux/prctl.h: the signal a process gets when its parent ends
 SEPARATOR = "."  # nested keys flattened for the pipe: ("next", "observation") -> "next.observation"
 
 
@@ -83,7 +87,7 @@ class PipelinedCollection:
         self.connection, worker_end = multiprocessing.Pipe()
         # forked: the worker inherits the built lanes, policy and collector (nothing is pickled, nothing re-imported)
         self.worker = multiprocessing.get_context("fork").Process(
-            target=_work, args=(worker_end, collector, policy, gamma, n_steps), daemon=True
+            target=_work, args=(worker_end, self.connection, collector, policy, gamma, n_steps), daemon=True
         )
         self.worker.start()
         worker_end.close()
@@ -106,15 +110,23 @@ class PipelinedCollection:
         return Batch(done, returns, TensorDict(frames, batch_size=[size]).unflatten_keys(SEPARATOR), epsilon, weights)
 
     def close(self) -> None:
-        """Stop the worker; it holds nothing to save (a batch it may be flying is dropped)."""
-        self.worker.terminate()
+        """Stop the worker (SIGKILL: it ignores the signals that stop training); it holds nothing to save (a batch it may be flying is dropped)."""
+        self.worker.kill()
         self.worker.join()
         self.connection.close()
 
 
-def _work(connection, collector: Collector, policy: LanePolicy, gamma: float, n_steps: int) -> None:
-    """The worker: for each request, set ε and the weights (in place: the policy acts on those arrays), fly a batch, send it."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the trainer's to handle; it stops this process
+def _work(connection, trainer_end, collector: Collector, policy: LanePolicy, gamma: float, n_steps: int) -> None:
+    """The worker: for each request, set ε and the weights (in place: the policy acts on those arrays), fly a batch, send it.
+
+    It ends with the trainer, however the trainer ends: the trainer's `close`, its death (kill -9 included: Linux's
+    parent-death signal), or, elsewhere, the pipe's end once the trainer's end is closed (it is closed here: forked, this
+    process has a copy).
+    """
+    for signum in (signal.SIGINT, signal.SIGTERM):  # Ctrl-C and a scheduler's SIGTERM are the trainer's to handle; it stops this process
+        signal.signal(signum, signal.SIG_IGN)
+    _die_with_parent()
+    trainer_end.close()
     # one thread: GNU OpenMP's thread pool does not survive fork, and a parallel region of more than one thread (MultiStep's
     # convolution, where the trainer's process had used two) would wait forever on threads this process does not have
     torch.set_num_threads(1)
@@ -132,6 +144,15 @@ def _work(connection, collector: Collector, policy: LanePolicy, gamma: float, n_
         pass
     except Exception as err:  # noqa: BLE001 - reported to the trainer, which raises it
         connection.send(" ".join(f"{type(err).__name__}: {err}".split()))
+
+
+def _die_with_parent() -> None:
+    """Ask Linux to SIGKILL this process when its parent ends (prctl PR_SET_PDEATHSIG); elsewhere, nothing."""
+    if not sys.platform.startswith("linux"):
+        return
+    ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+    if os.getppid() != multiprocessing.parent_process().pid:  # the parent ended before the request took effect
+        os._exit(1)
 
 
 def _arrays(layers) -> list[np.ndarray]:

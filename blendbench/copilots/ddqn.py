@@ -50,13 +50,14 @@ from blendbench.networks.network import layer_sizes, make_network, numpy_layers
 from blendbench.copilots.collection import Batch, make_collection
 from blendbench.copilots.double_dqn import DoubleDQNLoss
 from blendbench.copilots.greedy_eval import EvalKeeper
-from blendbench.copilots.run_files import checked_out, rounded, this_command
+from blendbench.copilots.interrupts import Interrupts
+from blendbench.copilots.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
 from blendbench.copilots.lane_policy import LanePolicy
 from blendbench.copilots.replay import make_buffer, minibatches
 from blendbench.copilots.settings import TrainSettings
 from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
 from blendbench.copilots.training_log import WINDOW, TrainingLog
-from blendbench.copilots.training_state import load_state, restore, save_state
+from blendbench.copilots.training_state import STATE_SUFFIX, load_state, restore, save_state
 from blendbench.errors import BlendbenchError
 from blendbench.tasks import LANDER
 
@@ -79,6 +80,7 @@ class TrainResult:
     weights: str  # which of those three `state_dict` is
     weights_mean100: float
     weights_episode: int
+    signal: int | None = None  # stopped "interrupted": the signal that stopped it (SIGINT, SIGTERM), if one was caught
 
 
 def epsilon(settings: TrainSettings, episodes: int, env_steps: int = 0) -> float:
@@ -112,8 +114,10 @@ def train_copilot(
     `save_training_state` the state `resume` continues from (.state.pt,
     `training_state.py`). `command` is recorded in the metadata (default: this
     process's command line). Runs on one CPU thread, the fastest for these
-    networks (reference/perf-baselines.md). Ctrl-C stops it early and still
-    writes the files ("stopped": "interrupted").
+    networks (reference/perf-baselines.md). Ctrl-C or SIGTERM stops it early and
+    still writes every file, a second signal included ("stopped": "interrupted",
+    `interrupts.py`); a loss or weight that stops being finite stops it with a
+    one-line error and writes none.
     """
     settings = settings or TrainSettings.defaults()
     check_pilot_in_the_loop(view, pilot, settings.alpha)
@@ -138,41 +142,45 @@ def train_copilot(
     evaluations = EvalKeeper(settings, view, pilot) if settings.keep == "eval" else None  # a resumed run's start anew
     stopped = None
     bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
-    collection = make_collection(collector, policy, network, settings.gamma, settings.n_steps, settings.pipeline)
-    try:
-        collection.request(_exploration(settings, log))
-        while stopped is None:
-            batch = collection.receive()
-            ended = _record_episodes(batch, log)
-            buffer.extend(batch.frames)
-            bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{batch.epsilon:.3f}", steps=str(log.env_steps), refresh=False)
-            bar.update(ended)
+    with Interrupts() as interrupts:
+        collection = make_collection(collector, policy, network, settings.gamma, settings.n_steps, settings.pipeline)
+        try:
+            collection.request(_exploration(settings, log))
+            while stopped is None:
+                batch = collection.receive()
+                ended = _record_episodes(batch, log)
+                buffer.extend(batch.frames)
+                bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{batch.epsilon:.3f}", steps=str(log.env_steps), refresh=False)
+                bar.update(ended)
 
-            # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
-            if log.full_window and log.mean100 > best_mean100:
-                best_mean100, best = log.mean100, (copy.deepcopy(batch.flown_by), log.episodes)
-            stopped = _stop_reason(settings, log, best_mean100)
-            if evaluations and (stopped or evaluations.due(log.env_steps)):
-                evaluations.evaluate(policy.acting, network.state_dict(), log.env_steps, log.episodes)
+                # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
+                if log.full_window and log.mean100 > best_mean100:
+                    best_mean100, best = log.mean100, (copy.deepcopy(batch.flown_by), log.episodes)
+                stopped = _stop_reason(settings, log, best_mean100)
+                if evaluations and (stopped or evaluations.due(log.env_steps)):
+                    evaluations.evaluate(policy.acting, network.state_dict(), log.env_steps, log.episodes)
 
-            if stopped is None:
-                collection.request(_exploration(settings, log))  # pipelined: flown while this batch trains
-                if len(buffer) >= learning_starts and settings.updates_per_batch:
-                    for minibatch in minibatches(buffer, settings):
-                        update(minibatch)
-                        loss.step_target()
-    except KeyboardInterrupt:
-        stopped = "interrupted"
-    finally:
-        collection.close()
-        bar.close()
+                if stopped is None:
+                    collection.request(_exploration(settings, log))  # pipelined: flown while this batch trains
+                    if len(buffer) >= learning_starts and settings.updates_per_batch:
+                        for minibatch in minibatches(buffer, settings):
+                            last_loss = update(minibatch)
+                            loss.step_target()
+                        check_finite(last_loss, network.parameters(), log.env_steps)
+        except KeyboardInterrupt:
+            stopped = "interrupted"
+        finally:
+            interrupts.stop_raising()  # a later signal must not cut the files short
+            collection.close()
+            bar.close()
 
-    result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
-    if out is not None:
-        out, earlier = Path(out), state.get("commands", []) if state else []
-        _write_files(out, result, log, settings, view, name, pilot, command or this_command(), resume, earlier, evaluations)
-        if save_training_state:
-            save_state(out, layers, loss, optimizer, log, best, [*earlier, command or this_command()])
+        result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
+        result.signal = interrupts.signal if stopped == "interrupted" else None
+        if out is not None:
+            out, earlier = Path(out), state.get("commands", []) if state else []
+            _write_files(out, result, log, settings, view, name, pilot, command or this_command(), resume, earlier, evaluations)
+            if save_training_state:
+                save_state(out, layers, loss, optimizer, log, best, [*earlier, command or this_command()])
     return result
 
 
@@ -207,21 +215,27 @@ def _stop_reason(settings: TrainSettings, log: TrainingLog, best_mean100: float)
 
 
 def _make_update(loss: DoubleDQNLoss, optimizer: torch.optim.Optimizer, settings: TrainSettings):
-    """One gradient step on a sampled batch: the loss and its gradient (compiled with `compile`), optional norm clipping, Adam."""
+    """One gradient step on a sampled batch: the loss and its gradient (compiled with `compile`), optional norm clipping, Adam.
+
+    The update returns the batch's loss (detached).
+    """
     parameters = list(loss.network.parameters())
 
-    def backward(batch: TensorDict) -> None:
-        loss(batch).backward()
+    def backward(batch: TensorDict) -> torch.Tensor:
+        value = loss(batch)
+        value.backward()
+        return value.detach()
 
     if settings.compile:
         backward = _compiled(backward)
 
-    def update(batch: TensorDict) -> None:
+    def update(batch: TensorDict) -> torch.Tensor:
         optimizer.zero_grad()
-        backward(batch)
+        value = backward(batch)
         if settings.grad_clip is not None:
             torch.nn.utils.clip_grad_norm_(parameters, settings.grad_clip)
         optimizer.step()
+        return value
 
     return update
 
@@ -234,11 +248,12 @@ def _compiled(backward):
     """
     compiled, calls = torch.compile(backward), 0
 
-    def call(batch: TensorDict) -> None:
+    def call(batch: TensorDict) -> torch.Tensor:
         nonlocal calls
         with torch.compiler.set_stance(skip_guard_eval_unsafe=calls >= WARMUP_CALLS):
-            compiled(batch)
+            value = compiled(batch)
         calls += 1
+        return value
 
     return call
 
@@ -342,6 +357,7 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
     """Train as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`.
 
     An agent with `algorithm: sac` (the continuous copilots) is trained by `sac.py` instead.
+    A run a signal stopped exits, once its files are written, with 128 + the signal's number (130, 143).
     """
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     if values.get("algorithm", "ddqn") == "sac":
@@ -352,12 +368,15 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
     resume = values.get("resume")
     if resume is not None and not isinstance(resume, str):
         raise BlendbenchError(f"resume={resume!r} is not allowed: resume must be the path of a checkpoint written by blendbench-train")
-    return train_copilot(
+    out = checked_out(values.get("out"), STATE_SUFFIX)
+    result = train_copilot(
         settings,
         view=values.get("observation", "paper"),
         name=values.get("name", "paper"),
         pilot=values.get("pilot"),
-        out=checked_out(values.get("out")),
+        out=out,
         resume=resume,
         save_training_state=True,
     )
+    exit_if_interrupted(result.stopped, result.signal, out, resumable=True)
+    return result

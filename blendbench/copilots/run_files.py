@@ -1,28 +1,73 @@
-"""What every training run (DDQN, SAC) needs for its files: the checked output path, its command line, JSON means."""
+"""What every training run (DDQN, SAC) shares: its checked output path, its command line, JSON means, the divergence check
+and the exit status of an interrupted run."""
 
 from __future__ import annotations
 
 import math
 import os
 import shlex
+import signal
 import sys
+from collections.abc import Iterable
 from pathlib import Path
 
+import torch
+
+from blendbench.atomic import check_name_lengths
 from blendbench.errors import BlendbenchError
 
+RUN_SUFFIXES = (".pt", ".json", ".csv")  # every run's files: the checkpoint, its metadata and its training log
 
-def checked_out(out) -> Path:
-    """`out` as a path to a .pt file in a writable folder (made if missing), else a one-line error."""
+
+def checked_out(out, *more_suffixes: str) -> Path:
+    """`out` as the path of a .pt checkpoint whose run files can all be written, else a one-line error.
+
+    Checked before any training, so that a bad `out` loses none: the run's files
+    (`RUN_SUFFIXES` and `more_suffixes` beside the .pt) must have names the file
+    system holds (their temp files' too), none may be an existing folder, and the
+    nearest existing folder on the way must be a writable folder (the missing
+    ones are made when the files are written).
+    """
     if not isinstance(out, str) or not out.endswith(".pt"):
         raise BlendbenchError(f"out={out!r} is not allowed: out must be a path ending in .pt")
     path = Path(out)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise BlendbenchError(f"out={out}: cannot create its folder ({err.strerror})") from None
-    if not path.parent.is_dir() or not os.access(path.parent, os.W_OK):
-        raise BlendbenchError(f"out={out}: its folder {path.parent} is not writable")
+    for file in (path.with_suffix(suffix) for suffix in (*RUN_SUFFIXES, *more_suffixes)):
+        check_name_lengths(file, f"out={out}: its file")
+        if file.exists() and not file.is_file():
+            raise BlendbenchError(f"out={out}: {file} is a folder, where the run writes a file")
+    folder = _nearest_existing(path.parent)
+    if not folder.is_dir():
+        raise BlendbenchError(f"out={out}: {folder} is a file, not a folder, so nothing can be written under it")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise BlendbenchError(f"out={out}: its folder {folder} is not writable")
     return path
+
+
+def _nearest_existing(folder: Path) -> Path:
+    """`folder`, or the nearest of its parents that exists (as a file or a folder)."""
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent
+    return folder
+
+
+def check_finite(loss: torch.Tensor, parameters: Iterable[torch.Tensor], env_steps: int) -> None:
+    """A one-line error, so that no checkpoint is written, once training has diverged: its `loss` or a weight is NaN or inf."""
+    if not (torch.isfinite(loss).all() and all(torch.isfinite(p).all() for p in parameters)):
+        raise BlendbenchError(
+            f"training diverged by env step {env_steps}: its loss or weights are no longer finite (NaN or inf), "
+            "so no checkpoint was written; try a smaller lr"
+        )
+
+
+def exit_if_interrupted(stopped: str, signum: int | None, out: Path, resumable: bool) -> None:
+    """If a signal stopped the run, say where its files are, on one line, and exit with 128 + its number (130 Ctrl-C, 143 SIGTERM)."""
+    if stopped != "interrupted":
+        return
+    signum = signum or signal.SIGINT
+    name = "Ctrl-C" if signum == signal.SIGINT else signal.Signals(signum).name
+    resume = f"; resume={out} continues it" if resumable else ""
+    print(f"blendbench: interrupted ({name}): the run so far is written to {out} and the files beside it{resume}", file=sys.stderr)
+    sys.exit(128 + signum)
 
 
 def this_command() -> str:

@@ -48,7 +48,8 @@ from tqdm import tqdm
 import blendbench
 from blendbench.copilots.continuous_eval import EvalKeeper
 from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes, view_size
-from blendbench.copilots.run_files import checked_out, rounded, this_command
+from blendbench.copilots.interrupts import Interrupts
+from blendbench.copilots.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
 from blendbench.copilots.sac_networks import (
     action_spec,
     checkpoint_state_dict,
@@ -85,13 +86,15 @@ class SACResult:
     state_dict: dict[str, torch.Tensor]
     weights: str  # best eval, criterion, best mean100 or last
     weights_env_steps: int
+    signal: int | None = None  # stopped "interrupted": the signal that stopped it (SIGINT, SIGTERM), if one was caught
 
 
 def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None, command: str | None = None) -> SACResult:
     """Train a continuous copilot on `settings.task`; with `out` (.pt), write its checkpoint, metadata (.json) and log (.csv).
 
-    Runs on one CPU thread (these networks are small). Ctrl-C stops it early and
-    still writes the files ("stopped": "interrupted").
+    Runs on one CPU thread (these networks are small). Ctrl-C or SIGTERM stops it
+    early and still writes the files ("stopped": "interrupted", `interrupts.py`);
+    a loss or weight that stops being finite stops it with a one-line error and writes none.
     """
     s = settings
     commit = git_commit()  # before any file of the run is written (a rewritten shipped checkpoint would read as "-dirty")
@@ -125,39 +128,45 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
     evaluations = EvalKeeper(s) if s.keep == "eval" else None
     stopped = None
     bar = tqdm(total=s.max_env_steps, unit="step", unit_scale=True, mininterval=1.0, disable=not s.progress)
-    try:
-        batches = iter(collector)
-        while stopped is None:
-            batch = next(batches)
-            alpha = float(loss.log_alpha.detach().exp())
-            ended = _record_episodes(batch, log, last100, alpha)
-            buffer.extend(batch.select(*REPLAY_KEYS).transpose(0, 1).reshape(-1))  # time-major: all lanes' first step, then their second, ...
-            bar.update(batch.numel())
-            bar.set_postfix(episodes=log.episodes, mean100=f"{log.mean100:.1f}", alpha=f"{alpha:.3f}", refresh=False)
+    with Interrupts() as interrupts:
+        try:
+            batches = iter(collector)
+            while stopped is None:
+                batch = next(batches)
+                alpha = float(loss.log_alpha.detach().exp())
+                ended = _record_episodes(batch, log, last100, alpha)
+                buffer.extend(batch.select(*REPLAY_KEYS).transpose(0, 1).reshape(-1))  # time-major: all lanes' first step, then their second, ...
+                bar.update(batch.numel())
+                bar.set_postfix(episodes=log.episodes, mean100=f"{log.mean100:.1f}", alpha=f"{alpha:.3f}", refresh=False)
 
-            # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
-            if ended and log.full_window and log.mean100 > best_mean100:
-                best_mean100, best = log.mean100, (checkpoint_state_dict(loss), log.env_steps)
-            stopped = _stop_reason(s, log, best_mean100)
-            if evaluations and (stopped or evaluations.due(log.env_steps)):
-                evaluations.evaluate(act, lambda: checkpoint_state_dict(loss), log.env_steps)
+                # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
+                if ended and log.full_window and log.mean100 > best_mean100:
+                    best_mean100, best = log.mean100, (checkpoint_state_dict(loss), log.env_steps)
+                stopped = _stop_reason(s, log, best_mean100)
+                if evaluations and (stopped or evaluations.due(log.env_steps)):
+                    evaluations.evaluate(act, lambda: checkpoint_state_dict(loss), log.env_steps)
 
-            if stopped is None and len(buffer) >= learning_starts:
-                # one draw of all the round's minibatches (with replacement, as separate draws would be), then one update each
-                for minibatch in buffer.sample(s.updates_per_batch * s.batch_size).split(s.batch_size):
-                    losses = loss(minibatch)
-                    optimizer.zero_grad()
-                    (losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]).backward()
-                    optimizer.step()
-                    target_update.step()
-    except KeyboardInterrupt:
-        stopped = "interrupted"
-    collector.shutdown()
-    bar.close()
+                if stopped is None and len(buffer) >= learning_starts and s.updates_per_batch:
+                    # one draw of all the round's minibatches (with replacement, as separate draws would be), then one update each
+                    for minibatch in buffer.sample(s.updates_per_batch * s.batch_size).split(s.batch_size):
+                        losses = loss(minibatch)
+                        optimizer.zero_grad()
+                        total = losses["loss_actor"] + losses["loss_qvalue"] + losses["loss_alpha"]
+                        total.backward()
+                        optimizer.step()
+                        target_update.step()
+                    check_finite(total.detach(), loss.parameters(), log.env_steps)
+        except KeyboardInterrupt:
+            stopped = "interrupted"
+        finally:
+            interrupts.stop_raising()  # a later signal must not cut the files short
+            collector.shutdown()
+            bar.close()
 
-    result = _result(s, log, last100, stopped, best, evaluations, checkpoint_state_dict(loss))
-    if out is not None:
-        _write_files(Path(out), result, log, s, name, command or this_command(), commit, evaluations)
+        result = _result(s, log, last100, stopped, best, evaluations, checkpoint_state_dict(loss))
+        result.signal = interrupts.signal if stopped == "interrupted" else None
+        if out is not None:
+            _write_files(Path(out), result, log, s, name, command or this_command(), commit, evaluations)
     return result
 
 
@@ -248,7 +257,11 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
 
 
 def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
-    """Train as a composed conf/train.yaml with a SAC agent (`algorithm: sac`) says; write the files to `cfg.out`."""
+    """Train as a composed conf/train.yaml with a SAC agent (`algorithm: sac`) says; write the files to `cfg.out`
+    (a run a signal stopped then exits with 128 + its number)."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = SACSettings.from_mapping(values)
-    return train_sac(settings, name=values.get("name", settings.task), out=checked_out(values.get("out")))
+    out = checked_out(values.get("out"))
+    result = train_sac(settings, name=values.get("name", settings.task), out=out)
+    exit_if_interrupted(result.stopped, result.signal, out, resumable=False)
+    return result

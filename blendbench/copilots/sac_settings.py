@@ -39,7 +39,7 @@ _RULES = {
     "gamma": DDQN_RULES["gamma"],
     "tau": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
     "lr": DDQN_RULES["lr"],
-    "alpha_init": (float, lambda v: v > 0, "a positive number"),
+    "alpha_init": (float, lambda v: v > 0, "a positive finite number"),
     "batch_size": DDQN_RULES["batch_size"],
     "buffer_size": DDQN_RULES["buffer_size"],
     "learning_starts": DDQN_RULES["learning_starts"],

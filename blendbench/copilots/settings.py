@@ -7,12 +7,15 @@ The values live in one place, `conf/train.yaml` (with the source of each);
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
 from importlib.resources import files
 
 from omegaconf import OmegaConf
 
+from blendbench.envs.observations import VIEW_SIZES
 from blendbench.errors import BlendbenchError
+from blendbench.networks.network import MAX_WEIGHTS, layer_sizes, weight_count
 from blendbench.tasks import TASKS
 
 # the train.yaml keys that train_from_config reads itself
@@ -29,17 +32,17 @@ RULES = {
     "task": (str, lambda v: v in DISCRETE_TASKS, f"a task with discrete actions, one of {', '.join(DISCRETE_TASKS)} (DDQN picks one of 6 actions)"),
     "max_env_steps": (int, lambda v: v > 0, "a positive integer"),
     "max_episodes": (int, lambda v: v > 0, "a positive integer"),
-    "target_mean": (float, lambda v: True, "a number, or null for no criterion"),
+    "target_mean": (float, lambda v: True, "a finite number, or null for no criterion"),
     "alpha": (float, lambda v: 0 <= v <= 1, "a number in [0, 1], or null"),
     "eps_init": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "eps_min": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "eps_decay": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
     "eps_decay_steps": (int, lambda v: v > 0, "a positive integer, or null"),
-    "hidden": (list, lambda v: len(v) > 0 and all(type(n) is int and n > 0 for n in v), "a list of positive integers"),
+    "hidden": (list, lambda v: _hidden_ok(v), f"a list of positive integers, a network of at most {MAX_WEIGHTS:,} weights"),
     "loss": (str, lambda v: v in LOSSES, f"one of {', '.join(LOSSES)}"),
-    "grad_clip": (float, lambda v: v > 0, "a positive number, or null"),
+    "grad_clip": (float, lambda v: v > 0, "a positive finite number, or null"),
     "gamma": (float, lambda v: 0 < v <= 1, "a number in (0, 1]"),
-    "lr": (float, lambda v: v > 0, "a positive number"),
+    "lr": (float, lambda v: v > 0, "a positive finite number"),
     "batch_size": (int, lambda v: v > 0, "a positive integer"),
     "buffer_size": (int, lambda v: v > 0, "a positive integer"),
     "learning_starts": (int, lambda v: v >= 0, "an integer >= 0"),
@@ -148,10 +151,19 @@ class TrainSettings:
         return dataclasses.asdict(self)
 
 
+def _hidden_ok(hidden: list) -> bool:
+    """Whether `hidden` is a list of positive widths whose network (on the widest observation) has at most MAX_WEIGHTS weights.
+
+    Checked before anything is allocated: `hidden=[10000000,10000000]` would ask for 10^14 weights.
+    """
+    widths_ok = len(hidden) > 0 and all(type(n) is int and n > 0 for n in hidden)
+    return widths_ok and weight_count(layer_sizes(max(VIEW_SIZES.values()), hidden)) <= MAX_WEIGHTS
+
+
 def checked(name: str, value, kind: type, ok, allowed: str):
-    """`value` as `kind` if it is one and passes `ok`, else a one-line error naming it."""
+    """`value` as `kind` if it is one and passes `ok` (a float: and is finite), else a one-line error naming it."""
     if kind is float and isinstance(value, int) and not isinstance(value, bool):
         value = float(value)
-    if type(value) is not kind or not ok(value):
+    if type(value) is not kind or (kind is float and not math.isfinite(value)) or not ok(value):
         raise BlendbenchError(f"{name}={value!r} is not allowed: {name} must be {allowed}")
     return value

@@ -25,13 +25,14 @@ from blendbench.copilots.training_log import TrainingLog
 from blendbench.errors import BlendbenchError
 
 
+STATE_SUFFIX = ".state.pt"  # x.pt's training state is x.state.pt
 # torchrl DQNLoss's state keys (states written before double_dqn.py) -> DoubleDQNLoss's
 DQNLOSS_PREFIXES = {"value_network_params.module.0.module.": "network.", "target_value_network_params.module.0.module.": "target_network."}
 
 
 def state_path(checkpoint: str | Path) -> Path:
     """The state file of a checkpoint: `x.pt` -> `x.state.pt`."""
-    return Path(checkpoint).with_suffix(".state.pt")
+    return Path(checkpoint).with_suffix(STATE_SUFFIX)
 
 
 def save_state(

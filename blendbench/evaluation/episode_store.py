@@ -6,6 +6,12 @@ conditions replaces the same file atomically. Read back (`read_store`), a
 condition's records come from the newest file that holds it, so a condition
 re-run inside a different set of conditions replaces its older records too.
 The files read with `pandas.read_parquet(folder)` and `pyarrow.dataset.dataset(folder)`.
+
+Each file is checked against `SCHEMA` as it is read: a missing or mistyped
+column, or an empty cell where every record has a value, is refused on one line
+naming the file. A symlinked leaderboard's records go beside its target. The
+records are written before the leaderboard's rows: a run killed between the two
+leaves records without rows, which `restore_rows` (`blendbench-publish --restore-rows`) writes.
 """
 
 from __future__ import annotations
@@ -23,8 +29,10 @@ import pyarrow.parquet as pq
 from blendbench.atomic import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
+from blendbench.evaluation.leaderboard import KEY, read_leaderboard, summary_row, target_of, upsert_rows
 from blendbench.evaluation.metrics import METRICS
-from blendbench.evaluation.records import episode_records
+from blendbench.evaluation.records import episode_records, summaries_of
+from blendbench.leftovers import remove_stale_temps
 
 SCHEMA = pa.schema(
     [("condition_id", pa.string()), ("condition", pa.string()), ("env", pa.string()), ("pilot", pa.string()),
@@ -37,11 +45,15 @@ SCHEMA = pa.schema(
     + [(m, pa.float64()) for m in METRICS]
     + [("written", pa.string())]
 )
+NULLABLE = ("copilot_seed", "beta", "alpha", "last_n")  # empty where a condition has none; every other cell has a value
 
 
 def store_path(leaderboard: str | Path) -> Path:
-    """The per-episode folder of a leaderboard: `leaderboards/lunarlander.csv` -> `leaderboards/lunarlander-episodes/`."""
-    leaderboard = Path(leaderboard)
+    """The per-episode folder of a leaderboard: `leaderboards/lunarlander.csv` -> `leaderboards/lunarlander-episodes/`.
+
+    A symlinked leaderboard's folder is beside its target, where its rows go.
+    """
+    leaderboard = target_of(leaderboard)
     return leaderboard.with_name(f"{leaderboard.stem}-episodes")
 
 
@@ -52,13 +64,17 @@ def run_file(store: Path, results: Sequence[ConditionResult]) -> Path:
 
 
 def write_run(store: str | Path, results: Sequence[ConditionResult]) -> Path:
-    """Write every episode of `results` as one Parquet file in `store` (made if missing); the file's path."""
+    """Write every episode of `results` as one Parquet file in `store` (made if missing); the file's path.
+
+    Temp files that killed runs left in `store` (older than `leftovers.STALE_TMP_S`) are removed first.
+    """
     written = dt.datetime.now(dt.timezone.utc).isoformat(timespec="microseconds")
     records = [rec | {"written": written} for r in results for rec in episode_records(r)]
     table = pa.Table.from_pylist(records, schema=SCHEMA)
     buffer = io.BytesIO()
     pq.write_table(table, buffer)
     path = run_file(Path(store), results)
+    remove_stale_temps(path.with_name("run-*.parquet"))
     atomic_write(path, lambda f: f.write(buffer.getvalue()))
     return path
 
@@ -69,10 +85,7 @@ def read_store(store: str | Path) -> list[dict[str, Any]]:
     files = sorted(store.glob("*.parquet")) if store.is_dir() else []
     newest: dict[str, tuple[str, list[dict[str, Any]]]] = {}
     for path in files:
-        try:
-            table = pq.read_table(path, schema=SCHEMA)
-        except (pa.ArrowException, OSError) as err:
-            raise BlendbenchError(f"per-episode file {path} is unreadable ({type(err).__name__}): expected Parquet written by blendbench") from None
+        table = _read_file(path)
         by_condition: dict[str, list[dict[str, Any]]] = {}
         for record in table.to_pylist():
             by_condition.setdefault(record["condition_id"], []).append(record)
@@ -80,3 +93,35 @@ def read_store(store: str | Path) -> list[dict[str, Any]]:
             if cid not in newest or records[0]["written"] > newest[cid][0]:
                 newest[cid] = (records[0]["written"], records)
     return [rec for cid in sorted(newest) for rec in sorted(newest[cid][1], key=lambda r: r["episode"])]
+
+
+def _read_file(path: Path) -> pa.Table:
+    """A record file's table of `SCHEMA`'s columns, refused on one line unless it holds them all, typed and filled as `SCHEMA` says."""
+    try:
+        schema = pq.read_schema(path)
+        missing = [name for name in SCHEMA.names if name not in schema.names]
+        wrong = [f"{f.name} is {schema.field(f.name).type}, expected {f.type}" for f in SCHEMA if f.name not in missing and schema.field(f.name).type != f.type]
+        table = None if missing or wrong else pq.read_table(path, columns=SCHEMA.names)
+    except (pa.ArrowException, OSError) as err:
+        raise BlendbenchError(f"per-episode file {path} is unreadable ({type(err).__name__}): expected Parquet written by blendbench") from None
+    empty = [] if table is None else [name for name in SCHEMA.names if name not in NULLABLE and table.column(name).null_count]
+    for problem, names in (("lacks the columns", missing), ("has mistyped columns:", wrong), ("has empty cells in the columns", empty)):
+        if names:
+            raise BlendbenchError(f"per-episode file {path} {problem} {', '.join(names)}: not the records blendbench writes; move it aside")
+    return table
+
+
+def restore_rows(board: str | Path) -> int:
+    """Add to `board` the rows of the conditions its records hold and it lacks (a run killed between the two writes); how many.
+
+    A restored row has the numbers its run wrote, the run's commit and version, and no `wall_s` (not recorded).
+    """
+    present = {row[KEY] for row in read_leaderboard(board)}
+    by_condition: dict[str, list[dict[str, Any]]] = {}
+    for record in read_store(store_path(board)):
+        by_condition.setdefault(record["condition_id"], []).append(record)
+    rows = [summary_row(g[0], summaries_of(g, g[0]["seed"], g[0]["bootstrap"]), None, g[0]["commit"], g[0]["version"])
+            for cid, g in by_condition.items() if cid not in present]
+    if rows:
+        upsert_rows(board, rows)
+    return len(rows)

@@ -8,7 +8,9 @@ file (`<csv>.lock`) serialises parallel writers (Hydra multirun jobs). A
 symlinked leaderboard is written through to its target, locked there.
 
 The file is read strictly: a line that is not one CSV record of the header's
-columns is refused with its line number, and the file is left as it was.
+columns, or a second row of one `condition_id`, is refused with its line numbers,
+and the file is left as it was. A byte order mark (as spreadsheet programs save)
+is read past. Numbers are written as `%.6g`, whole numbers (seeds, counts) exactly.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from pathlib import Path
 from filelock import FileLock, Timeout
 
 import blendbench
-from blendbench.atomic import atomic_write
+from blendbench.atomic import atomic_write, check_name_lengths
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS, Summary
@@ -44,20 +46,21 @@ COLUMNS = (
 
 
 def _fmt(value) -> str:
+    """A cell: a float to 6 significant digits, anything else (an int, a text) exactly; None is empty."""
     if value is None:
         return ""
-    return f"{value:.6g}" if isinstance(value, (int, float)) and not isinstance(value, bool) else str(value)
+    return f"{value:.6g}" if isinstance(value, float) else str(value)
 
 
-def summary_row(identity: Mapping, summaries: Mapping[str, Summary], wall_s: float, commit: str, version: str) -> dict[str, str]:
-    """A leaderboard row from a condition's identity columns and summaries."""
+def summary_row(identity: Mapping, summaries: Mapping[str, Summary], wall_s: float | None, commit: str, version: str) -> dict[str, str]:
+    """A leaderboard row from a condition's identity columns and summaries (`wall_s` None: not known, left empty)."""
     row = {k: _fmt(identity[k]) for k in IDENTITY_COLUMNS}
     s = summaries
     row |= {"reward_mean": _fmt(s["reward"].mean), "reward_std": _fmt(s["reward"].std),
             "reward_ci_low": _fmt(s["reward"].ci_low), "reward_ci_high": _fmt(s["reward"].ci_high)}
     for m in _OTHERS:
         row |= {m: _fmt(s[m].mean), f"{m}_std": _fmt(s[m].std), f"{m}_ci_low": _fmt(s[m].ci_low), f"{m}_ci_high": _fmt(s[m].ci_high)}
-    return row | {"wall_s": f"{wall_s:.2f}", "version": version, "commit": commit}
+    return row | {"wall_s": "" if wall_s is None else f"{wall_s:.2f}", "version": version, "commit": commit}
 
 
 def result_row(result: ConditionResult) -> dict[str, str]:
@@ -83,7 +86,19 @@ def _parse(path: Path, text: str) -> list[dict[str, str]]:
             found = len(cells[0]) if len(cells) == 1 else "no"
             raise BlendbenchError(f"leaderboard {path} line {number} has {found} fields, expected {len(header)}: fix or remove that line; the file is unchanged")
         rows.append(dict(zip(header, cells[0])))
+    _refuse_duplicates(path, rows)
     return rows
+
+
+def _refuse_duplicates(path: Path, rows: list[dict[str, str]]) -> None:
+    """A `condition_id` on two rows (a hand edit) is refused with their line numbers (row i is on line i + 2)."""
+    lines: dict[str, list[int]] = {}
+    for number, row in enumerate(rows, start=2):
+        lines.setdefault(row[KEY], []).append(number)
+    for key, numbers in lines.items():
+        if len(numbers) > 1:
+            raise BlendbenchError(f"leaderboard {path} lines {', '.join(map(str, numbers))} have the same {KEY} {key}: "
+                                  "a condition has one row; keep one of them; the file is unchanged")
 
 
 def read_leaderboard(path: str | os.PathLike) -> list[dict[str, str]]:
@@ -92,10 +107,18 @@ def read_leaderboard(path: str | os.PathLike) -> list[dict[str, str]]:
     if not path.exists():
         return []
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")
     except (OSError, UnicodeDecodeError) as err:
         raise BlendbenchError(f"leaderboard {path} is unreadable ({type(err).__name__}: {err})") from None
     return _parse(path, text)
+
+
+def check_path(value: object) -> None:
+    """Refuse, on one line, a `leaderboard.path` that is not a file path, or whose files' names its file system cannot hold."""
+    if not isinstance(value, str) or not value.strip():
+        raise BlendbenchError(f"leaderboard.path={'null' if value is None else value} is not allowed: "
+                              "leaderboard.path must be a file path, e.g. leaderboard.path=leaderboards/lunarlander.csv")
+    check_name_lengths(value, "leaderboard.path")
 
 
 def target_of(path: str | os.PathLike) -> Path:

@@ -3,6 +3,7 @@
     blendbench-publish                        # the discrete lander's full sweeps, then README.md, the paired CSVs and the plots
     blendbench-publish --env lunarreacher     # another task's sweep (`--env` takes a comma-separated list of tasks)
     blendbench-publish --render-only          # only the tables and plots, re-aggregated from the per-episode datasets
+    blendbench-publish --out DIR --restore-rows   # only the rows of conditions whose records have none (a run killed between its writes)
 
 Each task has its board, `leaderboards/<task>.csv`, its per-episode records in
 `<task>-episodes/` and its paired comparisons in `<task>-paired.csv`. README.md
@@ -44,7 +45,7 @@ from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.evaluation.anchor import anchor_section
 from blendbench.evaluation.comparisons import h1_section, paired_rows, task_paired_section, write_paired
 from blendbench.evaluation.copilot_spread import copilot_section
-from blendbench.evaluation.episode_store import read_store, store_path
+from blendbench.evaluation.episode_store import read_store, restore_rows, store_path
 from blendbench.evaluation.leaderboard import read_leaderboard
 from blendbench.evaluation.novice_table1 import novice_section
 from blendbench.evaluation.plots import PANELS, plot_beta_sweep
@@ -379,12 +380,24 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--jobs", type=int, default=2, help="parallel joblib jobs (default: 2)")
     parser.add_argument("--env", default=LANDER.name, help=f"comma-separated tasks to sweep (default: {LANDER.name}; allowed: {', '.join(TASKS)})")
     parser.add_argument("--render-only", action="store_true", help="skip the sweeps; re-aggregate every task's tables and plots from the per-episode records")
+    parser.add_argument("--restore-rows", action="store_true",
+                        help="only give each board in --out the rows of the conditions its per-episode records hold and it lacks (a run killed between its two writes)")
     args = parser.parse_args(argv)
+    if args.restore_rows:
+        restore_boards(args.out)
+        return
     tasks = [get_task(name) for name in args.env.split(",")]
     if not args.render_only:
         for task in tasks:
             _sweep_task(task, args)
     print(f"wrote {render(args.out)}")
+
+
+def restore_boards(out_dir: Path) -> None:
+    """Give each board in `out_dir` with per-episode records the rows they hold and it lacks (`restore_rows`), saying how many."""
+    for board in sorted(out_dir.glob("*.csv")):
+        if store_path(board).is_dir():
+            print(f"{board}: {restore_rows(board)} row(s) restored from {store_path(board)}")
 
 
 def task_pilots(task: Task) -> list[str]:

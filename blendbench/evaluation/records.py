@@ -24,8 +24,8 @@ EPISODE_COLUMNS = ("episode", "episode_seed", "scored", "steps", "outcome", "on_
 
 
 def _params_text(params: Mapping[str, Any]) -> str:
-    """The arbitrator's parameters other than beta and alpha (which have columns of their own), as `k=v` sorted."""
-    return " ".join(f"{k}={v:.6g}" if isinstance(v, (int, float)) else f"{k}={v}" for k, v in sorted(params.items()) if k not in ("beta", "alpha"))
+    """The arbitrator's parameters other than beta and alpha (which have columns of their own), as `k=v` sorted: floats to 6 digits, the rest exact."""
+    return " ".join(f"{k}={v:.6g}" if isinstance(v, float) else f"{k}={v}" for k, v in sorted(params.items()) if k not in ("beta", "alpha"))
 
 
 def identity_columns(result: ConditionResult) -> dict[str, Any]:

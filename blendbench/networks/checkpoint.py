@@ -1,9 +1,11 @@
 """Checkpoints of the DDQN agents: a `.pt` state_dict and, beside it, a `.json` saying how it was made.
 
 Both files are written atomically (a temp file in the same folder, then
-`os.replace`), so a reader never sees half a file. Loading checks everything a
-copilot relies on and turns any problem into a one-line `BlendbenchError` that
-names the file and what was expected.
+`os.replace`), so a reader never sees half a file, and the metadata is strict
+JSON (no bare NaN). Loading checks everything a copilot relies on (finite
+float32 weights, of the shapes and the observation view its metadata names)
+and turns any problem into a one-line `BlendbenchError` that names the file and
+what was expected.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from pathlib import Path
 import torch
 
 from blendbench.atomic import atomic_write
-from blendbench.networks.network import HIDDEN, make_network
+from blendbench.networks.network import HIDDEN, MAX_WEIGHTS, make_network, weight_count
 from blendbench.envs.observations import VIEW_SIZES, check_view
 from blendbench.errors import BlendbenchError
 
@@ -30,12 +32,19 @@ def metadata_path(path: str | os.PathLike) -> Path:
 def save_checkpoint(path: str | os.PathLike, state_dict: StateDict, metadata: dict) -> None:
     """Write the weights to `path` (.pt) and `metadata` to the .json beside it."""
     atomic_write(path, lambda f: torch.save(state_dict, f))
-    atomic_write(metadata_path(path), lambda f: json.dump(metadata, f, indent=2), mode="w")
+    atomic_write(metadata_path(path), lambda f: json.dump(metadata, f, indent=2, allow_nan=False), mode="w")
 
 
 def load_checkpoint(path: str | os.PathLike, view: str) -> tuple[StateDict, dict]:
-    """The weights and metadata at `path`, checked to be a copilot network for observation `view`."""
-    return load_network(path, VIEW_SIZES[check_view(view)], f"the '{view}' observation view")
+    """The weights and metadata at `path`, checked to be a copilot network for observation `view` (its metadata's, if it names one)."""
+    state_dict, metadata = load_network(path, VIEW_SIZES[check_view(view)], f"the '{view}' observation view")
+    trained_on = metadata.get("observation", view)
+    if trained_on != view:
+        raise BlendbenchError(
+            f"copilot checkpoint {path} was trained on the {trained_on!r} observation view (its metadata): "
+            f"it cannot fly with the {view!r} view (copilot.observation)"
+        )
+    return state_dict, metadata
 
 
 def load_network(
@@ -55,11 +64,12 @@ def load_network(
     path = Path(path)
     state_dict = load_weights(path, kind, writer)
     metadata = load_metadata(metadata_path(path), kind, writer)
-    _check_shapes(path, state_dict, in_features, hidden or _hidden(metadata), inputs, kind)
+    _check_shapes(path, state_dict, in_features, hidden or _hidden(metadata, metadata_path(path), kind), inputs, kind)
     return state_dict, metadata
 
 
 def load_weights(path: Path, kind: str, writer: str) -> StateDict:
+    """The state_dict at `path`, checked to hold finite float32 tensors (what every trainer writes)."""
     if not path.is_file():
         raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by {writer}")
     try:
@@ -70,15 +80,33 @@ def load_weights(path: Path, kind: str, writer: str) -> StateDict:
         ) from None
     if not isinstance(state_dict, dict) or not all(isinstance(v, torch.Tensor) for v in state_dict.values()):
         raise BlendbenchError(f"{kind} checkpoint {path} holds a {type(state_dict).__name__}: expected a state_dict of tensors")
+    for key, tensor in state_dict.items():
+        if tensor.dtype != torch.float32:
+            raise BlendbenchError(f"{kind} checkpoint {path} holds {key} as {tensor.dtype}: expected float32 weights, as {writer} writes them")
+        if not torch.isfinite(tensor).all():
+            raise BlendbenchError(f"{kind} checkpoint {path} holds non-finite weights (NaN or inf) in {key}: its training diverged; retrain it")
     return state_dict
 
 
-def _hidden(metadata: dict) -> tuple[int, ...]:
-    """The hidden layer widths the metadata's `layers` ([inputs, *hidden, 6]) names; the paper's without it."""
+def check_widths(path: Path, key: str, widths, kind: str, around: tuple[int, int] | None = None) -> None:
+    """A one-line error unless metadata `key` (`widths`) is a list of positive layer widths of at most MAX_WEIGHTS weights.
+
+    `around` is the (inputs, outputs) to count around them where `widths` are the hidden layers only.
+    """
+    if not (isinstance(widths, list) and widths and all(type(n) is int and n > 0 for n in widths)):
+        raise BlendbenchError(f"{kind} metadata {path} has {key}={widths!r}: expected a list of positive layer widths")
+    sizes = widths if around is None else [around[0], *widths, around[1]]
+    if weight_count(sizes) > MAX_WEIGHTS:
+        raise BlendbenchError(f"{kind} metadata {path} has {key}={widths}: more than the {MAX_WEIGHTS:,} weights a network may have")
+
+
+def _hidden(metadata: dict, path: Path, kind: str) -> tuple[int, ...]:
+    """The hidden layer widths the metadata's `layers` ([inputs, *hidden, 6]) names, checked; the paper's without it."""
     layers = metadata.get("layers")
-    if isinstance(layers, list) and len(layers) >= 3 and all(type(n) is int and n > 0 for n in layers):
-        return tuple(layers[1:-1])
-    return HIDDEN
+    if layers is None:
+        return HIDDEN
+    check_widths(path, "layers", layers, kind)
+    return tuple(layers[1:-1])
 
 
 def _check_shapes(path: Path, state_dict: StateDict, in_features: int, hidden: tuple[int, ...], inputs: str, kind: str) -> None:

@@ -17,6 +17,7 @@ from torch import nn
 from blendbench.actions import N_ACTIONS
 
 HIDDEN = (32, 64, 32, 16)  # Singh & Heard 2023, Sec. III-B-1
+MAX_WEIGHTS = 10_000_000  # the most weights and biases a network may have (the paper's has 5,078): 40 MB of float32
 
 Layers = list[tuple[np.ndarray, np.ndarray]]  # (W transposed, b) per layer: x @ W + b is the torch Linear
 
@@ -24,6 +25,11 @@ Layers = list[tuple[np.ndarray, np.ndarray]]  # (W transposed, b) per layer: x @
 def layer_sizes(in_features: int, hidden: Sequence[int] = HIDDEN) -> list[int]:
     """Every layer's width, input and output included: [in_features, *hidden, 6]."""
     return [in_features, *hidden, N_ACTIONS]
+
+
+def weight_count(sizes: Sequence[int]) -> int:
+    """How many weights and biases fully connected layers of widths `sizes` (inputs first, outputs last) have."""
+    return sum((width_in + 1) * width_out for width_in, width_out in zip(sizes[:-1], sizes[1:]))
 
 
 def make_network(in_features: int, hidden: Sequence[int] = HIDDEN) -> nn.Sequential:

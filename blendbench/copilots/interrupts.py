@@ -1,0 +1,52 @@
+"""Stopping a training run on Ctrl-C (SIGINT) or a scheduler's SIGTERM, with every file of the run still written.
+
+Inside `Interrupts`, the first SIGINT or SIGTERM raises `KeyboardInterrupt`
+where the training loop is (it catches it, stops and writes its files); once
+the loop is over (`stop_raising`), or after that first signal, a signal is only
+noted, so a second Ctrl-C cannot cut the writing short and leave a run that
+cannot be resumed. A signal this process was told to ignore (SIG_IGN, as a
+shell does for a background job) stays ignored. `status` is the exit status of
+a run ended by the signal noted first (128 + its number: 130, 143).
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+
+SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+class Interrupts:
+    """While entered: SIGINT and SIGTERM stop the training loop once, then are only noted; `signal` is the first one."""
+
+    def __init__(self):
+        self.signal: int | None = None
+        self._raising = True
+        self._previous: dict[int, object] = {}
+
+    def __enter__(self) -> Interrupts:
+        if threading.current_thread() is threading.main_thread():  # only the main thread may set handlers
+            for signum in SIGNALS:
+                if signal.getsignal(signum) is not signal.SIG_IGN:
+                    self._previous[signum] = signal.signal(signum, self._handle)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for signum, handler in self._previous.items():
+            signal.signal(signum, handler)
+
+    def stop_raising(self) -> None:
+        """From now on a signal is noted, not raised: the files are being written."""
+        self._raising = False
+
+    @property
+    def status(self) -> int:
+        """The exit status of a run this signal ended: 128 + its number (130 for SIGINT, where none was noted)."""
+        return 128 + (self.signal or signal.SIGINT)
+
+    def _handle(self, signum, frame) -> None:
+        self.signal = self.signal or signum
+        if self._raising:
+            self._raising = False
+            raise KeyboardInterrupt
