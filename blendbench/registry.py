@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import importlib
 from importlib.metadata import entry_points
+from collections.abc import Mapping
 from typing import Callable, ClassVar, Generic, TypeVar
 
 import numpy as np
 
 from blendbench.errors import BlendbenchError
+from blendbench.settings import Setting
 
 T = TypeVar("T")
 
@@ -26,9 +28,12 @@ class Registered:
 
     `name` is the registered name; a class that is not registered goes by
     `module.Class` (so two classes of one name never share a leaderboard row). Randomised behaviour draws only from `self.rng`, which `reset` seeds.
+    `settings` declares the type and range of the constructor's parameters (`settings.py`): the factories check a
+    config's values against it before the class is built, so a bad one is refused before any work.
     """
 
     name: ClassVar[str] = ""
+    settings: ClassVar[Mapping[str, Setting]] = {}
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -37,6 +42,10 @@ class Registered:
 
     def __init__(self) -> None:
         self.rng = np.random.default_rng()
+
+    def setting(self, key: str, value):
+        """`value` checked and normalised by its declared setting (`settings`), for a constructor called directly."""
+        return self.settings[key].check(key, value)
 
     def reset(self, seed: int | np.random.SeedSequence | None = None) -> None:
         """Start an episode; `seed` fixes every random choice made until the next reset.

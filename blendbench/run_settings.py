@@ -65,9 +65,13 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
 
     from blendbench.arbitrators import make_arbitrator  # numpy and the env's constants: no torch
     from blendbench.arbitrators.base import check_supports
+    from blendbench.envs.landers import checked_env
+    from blendbench.pilots.factory import checked_pilot
     from blendbench.tasks import get_task
 
-    task = get_task(cfg["env"]["name"])
+    env = checked_env(OmegaConf.to_container(cfg["env"], resolve=True))  # the settings' types and ranges (settings.py)
+    checked_pilot(OmegaConf.to_container(cfg["pilot"], resolve=True), env["name"])
+    task = get_task(env["name"])
     for condition in conditions_of(cfg):
         _check_condition_numbers(condition)
         arbitrator = make_arbitrator(OmegaConf.to_container(condition, resolve=True))  # its parameters, before any episode

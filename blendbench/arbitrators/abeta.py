@@ -1,8 +1,9 @@
 """Aβ, probabilistic policy blending (the paper's Eq. 1 and 7)."""
 
 from blendbench.actions import ACTION_SPACES
-from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval, select
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, select
 from blendbench.arbitrators.registry import register_arbitrator
+from blendbench.settings import UNIT
 
 
 @register_arbitrator("abeta")
@@ -15,10 +16,11 @@ class ProbabilisticBlending(Arbitrator):
     """
 
     action_spaces = ACTION_SPACES
+    settings = {"beta": UNIT}
 
     def __init__(self, beta: float = 0.5):
         super().__init__()
-        self.beta = check_unit_interval("beta", beta)
+        self.beta = self.setting("beta", beta)
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):

@@ -30,9 +30,10 @@ from collections import deque
 import numpy as np
 
 from blendbench.actions import ACTION_SPACES, NO_INPUT, engine_pattern
-from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, check_unit_interval, select
+from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, select
 from blendbench.arbitrators.registry import register_arbitrator
 from blendbench.errors import BlendbenchError
+from blendbench.settings import PAIR, TEXT, UNIT, number_in, whole_in
 
 INPUT_RATE = "input_rate"
 
@@ -54,22 +55,19 @@ class AdaptiveBlending(Arbitrator):
     """Aβ with β from the team's recent progress and the pilot's workload (module docstring: the rule)."""
 
     action_spaces = ACTION_SPACES
+    settings = {"beta0": UNIT, "rate": number_in(0.0), "window": whole_in(1), "progress_scale": number_in(0.0, open_low=True), "workload": TEXT,
+                "workload_gain": number_in(), "workload_range": PAIR, "beta_min": UNIT, "beta_max": UNIT}
 
     def __init__(self, beta0: float = 0.5, rate: float = 0.005, window: int = 50, progress_scale: float = 10.0,
                  workload: str = INPUT_RATE, workload_gain: float = 0.3, workload_range: tuple[float, float] = (0.0, 1.0),
                  beta_min: float = 0.1, beta_max: float = 0.9):
         super().__init__()
-        self.beta0 = check_unit_interval("beta0", beta0)
-        self.beta_min, self.beta_max = check_unit_interval("beta_min", beta_min), check_unit_interval("beta_max", beta_max)
+        self.beta0, self.beta_min, self.beta_max = (self.setting(k, v) for k, v in (("beta0", beta0), ("beta_min", beta_min), ("beta_max", beta_max)))
         if not self.beta_min <= self.beta0 <= self.beta_max:
             raise BlendbenchError(f"beta_min={beta_min} <= beta0={beta0} <= beta_max={beta_max} does not hold: adaptive needs it")
-        self.rate, self.workload_gain = float(rate), float(workload_gain)
-        if not (isinstance(window, int) and window >= 1) or progress_scale <= 0 or self.rate < 0:
-            raise BlendbenchError(f"adaptive needs window >= 1 (got {window!r}), progress_scale > 0 (got {progress_scale}) and rate >= 0 (got {rate})")
-        low, high = (float(v) for v in workload_range)
-        if not high > low:
-            raise BlendbenchError(f"workload_range={list(workload_range)} is not allowed: it is [low, high] with high > low")
-        self.window, self.progress_scale, self.workload, self.workload_range = window, float(progress_scale), str(workload), (low, high)
+        self.rate, self.workload_gain = self.setting("rate", rate), self.setting("workload_gain", workload_gain)
+        self.window, self.progress_scale = self.setting("window", window), self.setting("progress_scale", progress_scale)
+        self.workload, self.workload_range = self.setting("workload", workload), tuple(self.setting("workload_range", workload_range))
         self.reset()
 
     def reset(self, seed=None):

@@ -163,13 +163,3 @@ def check_states(cls: type[Arbitrator], states, lanes: int):
         raise BlendbenchError(f"arbitrator '{cls.name}' needs each lane's state every step: got {None if states is None else np.shape(states)}, needs ({lanes}, obs size)")
     return states
 
-
-def check_unit_interval(name: str, value: float) -> float:
-    """`value` as a float if it lies in [0, 1], else a one-line error naming it."""
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        raise BlendbenchError(f"{name}={value!r} is not allowed: {name} must be a number in [0, 1]") from None
-    if not 0.0 <= value <= 1.0:
-        raise BlendbenchError(f"{name}={value} is not allowed: {name} must be in [0, 1]")
-    return value

@@ -3,8 +3,9 @@
 import numpy as np
 
 from blendbench.actions import CONTINUOUS
-from blendbench.arbitrators.base import BLEND, Arbitrator, check_unit_interval
+from blendbench.arbitrators.base import BLEND, Arbitrator
 from blendbench.arbitrators.registry import register_arbitrator
+from blendbench.settings import UNIT
 
 
 @register_arbitrator("blend")
@@ -19,9 +20,11 @@ class LinearBlending(Arbitrator):
 
     action_spaces = (CONTINUOUS,)
 
+    settings = {"beta": UNIT}
+
     def __init__(self, beta: float = 0.5):
         super().__init__()
-        self.beta = check_unit_interval("beta", beta)
+        self.beta = self.setting("beta", beta)
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):

@@ -5,7 +5,7 @@ import numpy as np
 from blendbench.actions import ACTION_SPACES, NO_INPUT
 from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, select
 from blendbench.arbitrators.registry import register_arbitrator
-from blendbench.errors import BlendbenchError
+from blendbench.settings import number_in
 
 
 @register_arbitrator("hoai")
@@ -20,11 +20,11 @@ class HumanOverride(Arbitrator):
 
     action_spaces = ACTION_SPACES
 
+    settings = {"deadband": number_in(0.0, 0.5, open_high=True, why="(the side engines fire above 0.5)")}
+
     def __init__(self, deadband: float = 0.1):
         super().__init__()
-        if not isinstance(deadband, (int, float)) or not 0.0 <= deadband < 0.5:
-            raise BlendbenchError(f"deadband={deadband!r} is not allowed: it must be a number in [0, 0.5) (the side engines fire above 0.5)")
-        self.deadband = float(deadband)
+        self.deadband = self.setting("deadband", deadband)
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):

@@ -12,8 +12,9 @@ each row is shifted by its own minimum.)
 
 import numpy as np
 
-from blendbench.arbitrators.base import BLEND, COPILOT, PILOT, Arbitrator, check_unit_interval
+from blendbench.arbitrators.base import BLEND, COPILOT, PILOT, Arbitrator
 from blendbench.arbitrators.registry import register_arbitrator
+from blendbench.settings import UNIT
 
 
 def q_blend(q_values: np.ndarray, pilot_actions: np.ndarray, alpha: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -40,9 +41,11 @@ class QValueBlending(Arbitrator):
 
     needs_q_values = True
 
+    settings = {"alpha": UNIT}
+
     def __init__(self, alpha: float = 0.5):
         super().__init__()
-        self.alpha = check_unit_interval("alpha", alpha)
+        self.alpha = self.setting("alpha", alpha)
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):

@@ -1,16 +1,54 @@
-"""The lander of each task, by name (`tasks.py`)."""
+"""The lander of each task, by name (`tasks.py`), and the settings an env config (`conf/env/<task>.yaml`) gives it."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.envs.lunar_reacher import BlendLunarReacher
+from blendbench.errors import BlendbenchError
+from blendbench.settings import Setting, checked
 from blendbench.tasks import PAD, Task, get_task
 
-LANDER_KEYS = ("flat", "throttle", "max_steps", "scoring")  # a lander's settings in an env config (conf/env/*.yaml)
+LANDER_KEYS = tuple(BlendLunarLander.SETTINGS)  # a lander's settings in an env config (conf/env/*.yaml)
+ENV_KEYS = ("name", "id", "pilot_settings")  # an env config's other keys: the task, its gymnasium id, its pilots' defaults
+
+
+def lander_class(task: Task) -> type[BlendLunarLander]:
+    return BlendLunarLander if task.goal == PAD else BlendLunarReacher
 
 
 def make_lander(task: str | Task, render_mode: str | None = None, **settings) -> BlendLunarLander:
     """The task's lander with `settings` (any of `LANDER_KEYS`)."""
     task = get_task(task)
-    cls = BlendLunarLander if task.goal == PAD else BlendLunarReacher
-    return cls(render_mode=render_mode, continuous=task.continuous, **settings)
+    return lander_class(task)(render_mode=render_mode, continuous=task.continuous, **settings)
+
+
+def lander_settings_of(task: Task) -> dict[str, Setting]:
+    """The settings the task's lander takes from an env config (a continuous task has no `throttle`: its commands set the engines)."""
+    cls = lander_class(task)
+    return {k: s for k, s in cls.SETTINGS.items() if not (task.continuous and k in cls.DISCRETE_SETTINGS)}
+
+
+def checked_env(config: Mapping[str, Any]) -> dict[str, Any]:
+    """An env config as the run flies and identifies it: its lander settings checked and normalised.
+
+    One line, before anything is built, for a value of the wrong type or range, a key the task does not take,
+    an `id` other than the task's gymnasium id, or `pilot_settings` that is not a mapping.
+    """
+    task = get_task(config.get("name", "lunarlander"))
+    declared = lander_settings_of(task)
+    unknown = [k for k in config if k not in ENV_KEYS and k not in declared]
+    if unknown:
+        raise BlendbenchError(f"env.{unknown[0]} is not a setting of env={task.name}: its settings are {', '.join(declared)}")
+    if config.get("id", task.lander_id) != task.lander_id:
+        raise BlendbenchError(f"env.id={config['id']} is not allowed: env={task.name} is {task.lander_id} (pick the task with env=<task>)")
+    if not isinstance(config.get("pilot_settings", {}), Mapping):
+        raise BlendbenchError(f"env.pilot_settings={config['pilot_settings']} is not allowed: it maps pilot settings to their defaults")
+    return checked("env.", declared, config)
+
+
+def lander_settings(config: Mapping[str, Any]) -> dict[str, Any]:
+    """The checked lander settings of an env config, for `make_lander`."""
+    return {k: v for k, v in checked_env(config).items() if k in LANDER_KEYS}

@@ -46,6 +46,7 @@ from Box2D.b2 import edgeShape
 from blendbench.actions import COMMAND_SIZE, N_ACTIONS, NO_INPUT, check_commands, is_action, split_action  # noqa: F401  (re-exported)
 from blendbench.envs.lander_step import DIRECTION_OF, DispersionStream, shaping, step_landers
 from blendbench.errors import BlendbenchError
+from blendbench.settings import FLAG, number_in, one_of, whole_in
 
 CHUNKS = 11
 PAD_CHUNKS = tuple(range(1, CHUNKS - 1))  # the 9 inner chunks
@@ -67,6 +68,13 @@ class BlendLunarLander(LunarLander):
     """gymnasium's Lunar Lander with 6 actions, a random pad and the paper's reward."""
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 50}
+    SETTINGS = {  # an env config's lander settings (conf/env/*.yaml): their types and ranges (settings.py)
+        "flat": FLAG,
+        "throttle": number_in(0.5, 1.0, open_low=True, why="(the side engines fire above 0.5)"),
+        "max_steps": whole_in(1),
+        "scoring": one_of(*END_REWARDS),
+    }
+    DISCRETE_SETTINGS = ("throttle",)  # the engines' magnitude of the 6 actions: a continuous command sets its own
 
     def __init__(
         self,
@@ -77,12 +85,8 @@ class BlendLunarLander(LunarLander):
         continuous: bool = False,
         scoring: str = "blendbench",
     ):
-        if scoring not in END_REWARDS:
-            raise BlendbenchError(f"scoring={scoring!r} is not allowed: allowed are {', '.join(END_REWARDS)}")
-        if not 0.5 < throttle <= 1.0:
-            raise BlendbenchError(f"throttle={throttle} is not allowed: it must be in (0.5, 1] (the side engines fire above 0.5)")
-        if max_steps < 1:
-            raise BlendbenchError(f"max_steps={max_steps} is not allowed: it must be a positive number of steps")
+        given = {"flat": flat, "throttle": throttle, "max_steps": max_steps, "scoring": scoring}
+        flat, throttle, max_steps, scoring = (self.SETTINGS[k].check(k, v) for k, v in given.items())
         super().__init__(render_mode=render_mode, continuous=True)
         self.flat = flat
         self.throttle = throttle

@@ -47,7 +47,7 @@ from pettingzoo import ParallelEnv
 
 from blendbench.arbitrators import Arbitrator, make_arbitrator
 from blendbench.envs.core import SharedControlCore
-from blendbench.envs.landers import LANDER_KEYS
+from blendbench.envs.landers import lander_settings
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.envs.observations import copilot_view_space
 from blendbench.errors import BlendbenchError
@@ -92,7 +92,7 @@ class SharedLunarLander(ParallelEnv):
         """
         if not isinstance(arbitrator, Arbitrator):
             arbitrator = make_arbitrator(arbitrator)
-        settings = {k: env_config[k] for k in LANDER_KEYS if k in env_config}
+        settings = lander_settings(env_config)  # checked: a bad value or a key the task does not take is one line
         task = env_config.get("name", "lunarlander")
         return cls(arbitrator, copilot_obs=copilot_obs, render_mode=render_mode, task=task, **settings)
 

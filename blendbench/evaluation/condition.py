@@ -8,6 +8,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from blendbench.envs.landers import checked_env
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.batched import run_episodes_batched
@@ -15,6 +16,7 @@ from blendbench.evaluation.episode import Episode, QCopilot, run_episode
 from blendbench.evaluation.identity import ConditionIdentity, condition_identity
 from blendbench.evaluation.metrics import METRICS, Summary, episode_metrics, summarize_metrics
 from blendbench.pilots import make_pilot
+from blendbench.pilots.factory import checked_pilot
 from blendbench.provenance import file_sha256
 from blendbench.seeding import episode_seeds
 
@@ -102,10 +104,14 @@ def evaluate_condition(
     same episodes, faster); `lanes=1` flies them one at a time through the
     PettingZoo API, as it always does for a pilot that needs a window (a person
     at the keyboard). `on_episode` is called after every episode (a progress bar, a recorder).
+    The env and pilot configs are checked and normalised first (`checked_env`, `checked_pilot`): the
+    values flown are the ones the identity names.
     """
     check_episode_counts(episodes, last_n)
     if not isinstance(lanes, int) or lanes < 1:
         raise BlendbenchError(f"lanes={lanes!r} is not allowed: it must be a whole number >= 1")
+    env_config = checked_env(env_config)
+    pilot_config = checked_pilot(pilot_config, env_config.get("name", "lunarlander"))
     pilot = make_pilot(pilot_config, env_config.get("name", "lunarlander"))
 
     def make_env() -> SharedLunarLander:

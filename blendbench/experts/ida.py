@@ -37,6 +37,7 @@ from blendbench.actions import CONTINUOUS, DISCRETE
 from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, select
 from blendbench.arbitrators.registry import register_arbitrator
 from blendbench.errors import BlendbenchError
+from blendbench.settings import PATH, number_in
 from blendbench.tasks import LANDER, PAD, TASKS, Task
 
 # the pad centres of envs/lunar_lander.py's 9 inner chunks, (2k - 10) / 10 (not imported: envs imports arbitrators; tests/test_ida.py checks they agree)
@@ -91,15 +92,11 @@ class InterventionalAssistance(Arbitrator):
 
     action_spaces = (DISCRETE, CONTINUOUS)
     needs_state = True
+    settings = {"margin": number_in(-1.0, 1.0, why="(T lies in [-1, 1])"), "expert": PATH}
 
     def __init__(self, margin: float = 0.99, expert: str | None = None):
         super().__init__()
-        try:
-            self.margin = float(margin)
-        except (TypeError, ValueError):
-            raise BlendbenchError(f"margin={margin!r} is not allowed: margin must be a number in [-1, 1]") from None
-        if not -1.0 <= self.margin <= 1.0:
-            raise BlendbenchError(f"margin={self.margin} is not allowed: T lies in [-1, 1], so margin must too")
+        self.margin = self.setting("margin", margin)
         self.expert_override = Path(expert).resolve() if expert else None
         self.task: Task | None = None
         # until a core names the task: the lander whose kind of expert `expert` is (none: the discrete lander's)

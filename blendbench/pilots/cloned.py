@@ -26,6 +26,7 @@ import numpy as np
 from blendbench.actions import N_ACTIONS, NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.settings import PATH
 
 KIND = "blendbench-clone"
 OBSERVATION_SIZE = 9
@@ -50,6 +51,8 @@ def make_clone_network():
 @register_pilot("cloned")
 class ClonedPilot(Pilot):
     """Acts as the person a `blendbench-study clone` model was trained on; `model` is its .pt file."""
+
+    settings = {"model": PATH}
 
     def __init__(self, model: str | None = None):
         super().__init__()

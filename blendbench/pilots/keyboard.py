@@ -30,6 +30,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import EVERY_TASK, Pilot, register_pilot
 from blendbench.pilots.keyboard_hud import KeyboardHud, condition_label
 from blendbench.pilots.real_time import WARN_BELOW, RealTimeMeter
+from blendbench.settings import number_in
 
 
 class WindowClosed(BlendbenchError):
@@ -54,16 +55,13 @@ class KeyboardPilot(Pilot):
 
     needs_window = True
     tasks = EVERY_TASK
+    settings = {"fps": number_in(0.0, open_low=True), "scale": number_in(0.0, open_low=True), "outcome_s": number_in(0.0), "countdown_s": number_in(0.0)}
 
     def __init__(self, fps: float = 50.0, scale: float = 1.0, outcome_s: float = 2.0, countdown_s: float = 3.0):
         super().__init__()
-        if fps <= 0 or scale <= 0:
-            raise BlendbenchError(f"keyboard pilot fps={fps}, scale={scale} are not allowed: both must be > 0")
-        if outcome_s < 0 or countdown_s < 0:
-            raise BlendbenchError(f"keyboard pilot outcome_s={outcome_s}, countdown_s={countdown_s} are not allowed: both must be >= 0")
-        self.fps = fps
-        self.scale = scale
-        self.outcome_s, self.countdown_s = outcome_s, countdown_s
+        self.fps = self.setting("fps", fps)
+        self.scale = self.setting("scale", scale)
+        self.outcome_s, self.countdown_s = self.setting("outcome_s", outcome_s), self.setting("countdown_s", countdown_s)
         self.real_time = RealTimeMeter(fps)
         self.env = None
         self.held: list[int] = []

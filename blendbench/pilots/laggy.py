@@ -1,7 +1,7 @@
 """The `laggy` pilot of Reddy et al.: an optimal pilot that often repeats its last action."""
 
-from blendbench.arbitrators.base import check_unit_interval
 from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, register_pilot
+from blendbench.settings import UNIT
 
 
 @register_pilot("laggy")
@@ -15,11 +15,12 @@ class LaggyPilot(Pilot):
     """
 
     tasks = EVERY_TASK
+    settings = {"lag_prob": UNIT}
 
     def __init__(self, base: Pilot, lag_prob: float = 0.8):
         super().__init__()
         self.base = base
-        self.lag_prob = check_unit_interval("lag_prob", lag_prob)
+        self.lag_prob = self.setting("lag_prob", lag_prob)
         self._last = None
 
     def reset(self, seed=None):

@@ -1,8 +1,8 @@
 """The `noisy` pilot: an optimal pilot whose actions are corrupted at random (Reddy et al.'s, or a uniform random action)."""
 
-from blendbench.arbitrators.base import check_unit_interval
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, random_action, register_pilot
+from blendbench.settings import UNIT, one_of
 
 NOISES = ("reddy", "uniform")
 
@@ -25,13 +25,12 @@ class NoisyPilot(Pilot):
     """
 
     tasks = EVERY_TASK
+    settings = {"noise_prob": UNIT, "noise": one_of(*NOISES)}
 
     def __init__(self, base: Pilot, noise_prob: float = 0.15, noise: str = "reddy"):
         super().__init__()
-        if noise not in NOISES:
-            raise BlendbenchError(f"noisy noise={noise!r} is not allowed: allowed are {', '.join(NOISES)}")
-        self.base, self.noise = base, noise
-        self.noise_prob = check_unit_interval("noise_prob", noise_prob)
+        self.base, self.noise = base, self.setting("noise", noise)
+        self.noise_prob = self.setting("noise_prob", noise_prob)
 
     def check_task(self):
         if self.noise == "reddy" and self.task.continuous:

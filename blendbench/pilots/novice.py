@@ -31,24 +31,23 @@ from collections import deque
 import numpy as np
 
 from blendbench.actions import N_ACTIONS
-from blendbench.arbitrators.base import check_unit_interval
-from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import Pilot, register_pilot
 from blendbench.pilots.optimal import OptimalPilot
+from blendbench.settings import UNIT, number_in, whole_in
 
 
 @register_pilot("novice")
 class NovicePilot(Pilot):
     """The optimal pilot, seen through a reaction delay, held keys, random presses and a misjudged main engine."""
 
+    settings = {"reaction_delay": whole_in(0, 100), "persistence": UNIT, "motor_noise": UNIT, "main_threshold": number_in()}
+
     def __init__(self, reaction_delay: int = 12, persistence: float = 0.9, motor_noise: float = 0.05, main_threshold: float = 0.0):
         super().__init__()
-        if not isinstance(reaction_delay, int) or isinstance(reaction_delay, bool) or not 0 <= reaction_delay <= 100:
-            raise BlendbenchError(f"reaction_delay={reaction_delay!r} is not allowed: it is a whole number of steps, 0..100")
-        self.reaction_delay = reaction_delay
-        self.persistence = check_unit_interval("persistence", persistence)
-        self.motor_noise = check_unit_interval("motor_noise", motor_noise)
-        self.main_threshold = float(main_threshold)
+        self.reaction_delay = self.setting("reaction_delay", reaction_delay)  # steps
+        self.persistence = self.setting("persistence", persistence)
+        self.motor_noise = self.setting("motor_noise", motor_noise)
+        self.main_threshold = self.setting("main_threshold", main_threshold)
         self.base = OptimalPilot(main_threshold=self.main_threshold)
         self.seen: deque = deque(maxlen=reaction_delay + 1)
         self._last: int | None = None

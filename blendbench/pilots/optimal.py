@@ -3,6 +3,7 @@
 import numpy as np
 
 from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, register_pilot
+from blendbench.settings import number_in
 from blendbench.tasks import PAD
 
 
@@ -56,6 +57,7 @@ class OptimalPilot(Pilot):
     """
 
     tasks = EVERY_TASK
+    settings = {"main_threshold": number_in(), "steer_deadband": number_in(0.0)}
 
     def __init__(self, main_threshold: float = -0.5, steer_deadband: float = 0.5):
         super().__init__()

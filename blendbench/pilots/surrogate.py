@@ -1,8 +1,8 @@
 """IDA's `surrogate` pilot (McMahan et al. 2024): the optimal pilot corrupted through a two-state Markov switch."""
 
-from blendbench.arbitrators.base import check_unit_interval
 from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, random_action, register_pilot
+from blendbench.settings import UNIT, one_of
 
 CORRUPTIONS = ("noise", "lag")
 
@@ -21,14 +21,13 @@ class SurrogatePilot(Pilot):
     """
 
     tasks = EVERY_TASK
+    settings = {"corruption": one_of(*CORRUPTIONS), "corruption_prob": UNIT, "restore_prob": UNIT}
 
     def __init__(self, base: Pilot, corruption: str = "noise", corruption_prob: float = 0.1, restore_prob: float = 0.1):
         super().__init__()
-        if corruption not in CORRUPTIONS:
-            raise BlendbenchError(f"surrogate corruption={corruption!r} is not allowed: allowed are {', '.join(CORRUPTIONS)}")
-        self.base, self.corruption = base, corruption
-        self.corruption_prob = check_unit_interval("corruption_prob", corruption_prob)
-        self.restore_prob = check_unit_interval("restore_prob", restore_prob)
+        self.base, self.corruption = base, self.setting("corruption", corruption)
+        self.corruption_prob = self.setting("corruption_prob", corruption_prob)
+        self.restore_prob = self.setting("restore_prob", restore_prob)
         self.corrupted, self._last = False, None
 
     def reset(self, seed=None):

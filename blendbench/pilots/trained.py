@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from blendbench.pilots.base import Pilot, register_pilot
+from blendbench.settings import PATH
 
 SHIPPED = Path(__file__).resolve().parent.parent / "assets" / "trained_pilot.pt"
 OBSERVATION_SIZE = 9
@@ -40,6 +41,8 @@ def _q_values(layers, observations: np.ndarray) -> np.ndarray:
 @register_pilot("trained")
 class TrainedPilot(Pilot):
     """The greedy action of the DDQN at `checkpoint` (None: the shipped one). It is deterministic."""
+
+    settings = {"checkpoint": PATH}
 
     def __init__(self, checkpoint: str | None = None):
         super().__init__()

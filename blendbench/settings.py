@@ -1,0 +1,119 @@
+"""The type and range of each setting of a condition, declared beside the parameter it sets.
+
+A pilot or arbitrator class lists its constructor's parameters in `settings`
+(`registry.Registered`), the lander its env settings in `SETTINGS`
+(`envs/lunar_lander.py`). The factories (`make_pilot`, `make_arbitrator`,
+`envs.landers.lander_settings`) check every given value against its `Setting`
+before anything is built, and the run flies and identifies the value `check`
+returns (an int given for a number is a float), so a mistake is one line naming
+the value and what is allowed, and one condition has one identity.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from blendbench.errors import BlendbenchError
+from blendbench.run_settings import _shown, flag, whole_number
+
+
+@dataclass(frozen=True)
+class Setting:
+    """What one setting takes: `kind` is number, whole, flag, choice, text or pair (an increasing [low, high])."""
+
+    kind: str
+    low: float = -math.inf
+    high: float = math.inf
+    open_low: bool = False  # `low` itself is not allowed
+    open_high: bool = False
+    choices: tuple[str, ...] = ()
+    nullable: bool = False  # null is allowed (a text: "null: the shipped file")
+    why: str = ""  # said after the range: "(the side engines fire above 0.5)"
+
+    def check(self, key: str, value: Any) -> Any:
+        """`value` as the run uses it, or a one-line error naming `key`, the value and what is allowed."""
+        name = key.rsplit(".", 1)[-1]
+        if value is None and self.nullable:
+            return None
+        if self.kind == "flag":
+            return flag(key, value)
+        if self.kind == "whole":
+            return self._whole(key, name, value)
+        if self.kind == "number":
+            return self._number(key, name, value)
+        if self.kind == "pair":
+            return self._pair(key, name, value)
+        if self.kind == "choice" and value not in self.choices:
+            raise BlendbenchError(f"{key}={value!r} is not allowed: allowed are {', '.join(self.choices)}")
+        if self.kind == "text" and (not isinstance(value, str) or not value):
+            raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {name} must be a text{' or null' if self.nullable else ''}")
+        return value
+
+    def _whole(self, key: str, name: str, value: Any) -> int:
+        value = whole_number(key, value, int(self.low))
+        if value > self.high:
+            raise BlendbenchError(f"{key}={value} is not allowed: {name} must be a whole number in {int(self.low)}..{int(self.high)}")
+        return value
+
+    def _number(self, key: str, name: str, value: Any) -> float:
+        if type(value) not in (int, float):
+            raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {name} must be a number{self._span(' ')}{self._why()}")
+        value = float(value)
+        if not (math.isfinite(value) and self._holds(value)):
+            raise BlendbenchError(f"{key}={value} is not allowed: {name} must be {self._span('') or 'finite'}{self._why()}")
+        return value
+
+    def _pair(self, key: str, name: str, value: Any) -> list[float]:
+        pair = list(value) if isinstance(value, (list, tuple)) else []
+        if len(pair) != 2 or any(type(v) not in (int, float) or not math.isfinite(v) for v in pair) or not pair[0] < pair[1]:
+            raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {name} is [low, high], two numbers with high > low")
+        return [float(v) for v in pair]
+
+    def _holds(self, value: float) -> bool:
+        above = value > self.low if self.open_low else value >= self.low
+        below = value < self.high if self.open_high else value <= self.high
+        return above and below
+
+    def _span(self, lead: str) -> str:
+        """The allowed range as the messages say it ('in [0, 1]', '> 0', '' for any finite number), after `lead`."""
+        low, high = math.isfinite(self.low), math.isfinite(self.high)
+        if low and high:
+            return f"{lead}in {'(' if self.open_low else '['}{self.low:g}, {self.high:g}{')' if self.open_high else ']'}"
+        if low:
+            return f"{lead}{'>' if self.open_low else '>='} {self.low:g}"
+        if high:
+            return f"{lead}{'<' if self.open_high else '<='} {self.high:g}"
+        return ""
+
+    def _why(self) -> str:
+        return f" {self.why}" if self.why else ""
+
+
+def number_in(low: float = -math.inf, high: float = math.inf, *, open_low: bool = False, open_high: bool = False, why: str = "") -> Setting:
+    """A finite number in [low, high] (an end left out with `open_low` / `open_high`)."""
+    return Setting("number", low, high, open_low, open_high, why=why)
+
+
+def whole_in(low: int, high: float = math.inf) -> Setting:
+    """A whole number (not a bool, not 2.0) in low..high."""
+    return Setting("whole", low, high)
+
+
+def one_of(*choices: str) -> Setting:
+    return Setting("choice", choices=choices)
+
+
+UNIT = number_in(0.0, 1.0)  # a probability, β, α
+FLAG = Setting("flag")
+TEXT = Setting("text")  # a name
+PATH = Setting("text", nullable=True)  # a file path, or null for the shipped one
+PAIR = Setting("pair")
+
+
+def checked(prefix: str, declared: Mapping[str, Setting], given: Mapping[str, Any]) -> dict[str, Any]:
+    """`given` with each declared setting's value checked and normalised (`prefix` heads the keys the errors name);
+    a setting that is not declared is passed on as it is, for the constructor to take or refuse."""
+    return {key: declared[key].check(f"{prefix}{key}", value) if key in declared else value for key, value in given.items()}

@@ -1,0 +1,166 @@
+"""A condition's settings: a `_target_` is checked before anything is called, every env, pilot and arbitrator
+setting is typed and range-checked in one line before any work, and one condition keeps one identity.
+
+The refusals come in the preflight (no Hydra folder, no torch), so each subprocess costs about two seconds.
+"""
+
+import csv
+import glob
+from pathlib import Path
+
+import pytest
+import yaml
+
+from cli_helpers import run_plain
+from test_cli_mistakes import assert_one_line_refusal
+
+from blendbench.cli_preflight import preflight
+from blendbench.envs.landers import checked_env
+from blendbench.errors import BlendbenchError
+from blendbench.evaluation.identity import condition_identity
+from blendbench.pilots.factory import checked_pilot
+from blendbench.run_settings import check_evaluate
+
+BOARDS = Path(__file__).resolve().parents[1] / "leaderboards"
+
+
+def refused(tmp_path, *args):
+    """The real `blendbench` on `args`, in an empty folder: what it printed, and that it left nothing anywhere."""
+    cwd, state = tmp_path / "cwd", tmp_path / "state"
+    cwd.mkdir(exist_ok=True)
+    out = run_plain(*args, "episodes=2", cwd=cwd, state=state)
+    assert not state.exists()  # refused before Hydra made a folder
+    return out, sorted(p.name for p in cwd.iterdir())
+
+
+TARGETS = [  # item 3: each would have written its marker file before being refused as "None is not an Arbitrator"
+    (["+arbitrator._target_=numpy.save", "+arbitrator.file=marker.npy", "+arbitrator.arr=[1]"],
+     "arbitrator _target_=numpy.save is not an Arbitrator: it must name a subclass of blendbench.arbitrators.Arbitrator"),
+    (["+arbitrator._target_=pathlib.Path.touch", "+arbitrator.self=marker.npy"], "arbitrator _target_=pathlib.Path.touch is not an Arbitrator"),
+    (["+arbitrator=abeta", "+arbitrator.beta._target_=pathlib.Path.touch", "+arbitrator.beta.self=marker.npy"],  # a nested one
+     "arbitrator.beta={'_target_': 'pathlib.Path.touch', 'self': 'marker.npy'} is not allowed: beta must be a number in [0, 1]"),
+    (["+arbitrator._target_=no_such_module.Rule"], "arbitrator _target_=no_such_module.Rule cannot be found"),
+]
+
+
+@pytest.mark.parametrize("args,message", TARGETS, ids=[a[0] if len(a) < 3 else a[1] for a, _ in TARGETS])
+def test_a_target_that_is_not_an_arbitrator_class_is_refused_before_it_is_called(tmp_path, args, message):
+    out, left = refused(tmp_path, *args)
+    assert_one_line_refusal(out, message)
+    assert left == []  # no marker.npy: nothing named was called
+
+
+MISTAKES = [  # item 4 and item 10's typing parts, as the probe typed them, through the real command
+    ("env.flat=maybe", "env.flat=maybe is not allowed: env.flat must be true or false"),
+    ("env.flat=0", "env.flat=0 is not allowed: env.flat must be true or false"),
+    ("env.max_steps=10.5", "env.max_steps=10.5 is not allowed: env.max_steps must be a whole number >= 1"),
+    ("env.max_steps=inf", "env.max_steps=inf is not allowed"),
+    ("env.max_steps=lots", "env.max_steps=lots is not allowed"),
+    ("env.throttle=fast", "env.throttle=fast is not allowed: throttle must be a number in (0.5, 1]"),
+    ("env.id=gym/Nope-v0", "env.id=gym/Nope-v0 is not allowed: env=lunarlander is blendbench/LunarLander-v0"),
+    ("pilot.lag_prob=true", "pilot.lag_prob=true is not allowed: lag_prob must be a number in [0, 1]"),
+    ("pilot=sensor pilot.threshold=nan", "pilot.threshold=nan is not allowed: threshold must be >= 0"),
+]
+
+
+@pytest.mark.parametrize("args,message", MISTAKES, ids=[a for a, _ in MISTAKES])
+def test_a_setting_of_the_wrong_type_or_range_is_one_line_through_the_command(tmp_path, args, message):
+    out, left = refused(tmp_path, *args.split(), "+arbitrator=bl")
+    assert_one_line_refusal(out, message)
+    assert left == []
+
+
+PREFLIGHT_MISTAKES = [  # the same check, in the preflight the command runs (in this process: no subprocess each)
+    ("env.throttle=0.5", "env.throttle=0.5 is not allowed: throttle must be in (0.5, 1]"),
+    ("env.throttle=true", "env.throttle=true is not allowed"),
+    ("env.max_steps=0", "env.max_steps=0 is not allowed"),
+    ("env.max_steps=true", "env.max_steps=true is not allowed"),
+    ("env.scoring=gym", "env.scoring='gym' is not allowed: allowed are blendbench, yoneda"),
+    ("+env.foo=1", "env.foo is not a setting of env=lunarlander: its settings are flat, throttle, max_steps, scoring"),
+    ("env=lunarlander_continuous +env.throttle=0.9", "env.throttle is not a setting of env=lunarlander_continuous"),  # it would change nothing
+    ("env=lunarreacher env.id=blendbench/LunarLander-v0", "env.id=blendbench/LunarLander-v0 is not allowed"),
+    ("env=lunarreacher env.pilot_settings=3", "env.pilot_settings=3 is not allowed"),
+    ("pilot.lag_prob=nan", "pilot.lag_prob=nan is not allowed: lag_prob must be in [0, 1]"),
+    ("pilot.lag_prob='0.5'", "pilot.lag_prob=0.5 is not allowed: lag_prob must be a number in [0, 1]"),  # a quoted text
+    ("pilot=noisy pilot.noise_prob=1.5", "pilot.noise_prob=1.5 is not allowed"),
+    ("pilot=noisy pilot.noise=gauss", "pilot.noise='gauss' is not allowed: allowed are reddy, uniform"),
+    ("pilot=surrogate pilot.restore_prob=true", "pilot.restore_prob=true is not allowed"),
+    ("pilot=surrogate pilot.corruption=1", "pilot.corruption=1 is not allowed"),
+    ("pilot=novice pilot.reaction_delay=2.0", "pilot.reaction_delay=2.0 is not allowed"),
+    ("pilot=novice pilot.reaction_delay=101", "pilot.reaction_delay=101 is not allowed: reaction_delay must be a whole number in 0..100"),
+    ("pilot=novice pilot.main_threshold=-inf", "pilot.main_threshold=-inf is not allowed: main_threshold must be finite"),
+    ("pilot=optimal pilot.steer_deadband=-1", "pilot.steer_deadband=-1.0 is not allowed"),
+    ("pilot=sensor pilot.threshold=false", "pilot.threshold=false is not allowed"),
+    ("pilot=trained pilot.checkpoint=7", "pilot.checkpoint=7 is not allowed: checkpoint must be a text or null"),
+    ("pilot=keyboard pilot.fps=0", "pilot.fps=0.0 is not allowed: fps must be > 0"),
+    ("pilot.base=3", "pilot.base=3 is not allowed: a pilot is a name or a config"),
+    ("pilot.base={name:noisy,noise_prob:true,base:optimal}", "pilot.base.noise_prob=true is not allowed"),  # the pilot it corrupts, too
+    ("pilot.base=laggy", "pilot 'laggy' does not take these parameters: missing a required argument: 'base'"),  # it needs a base of its own
+    ("+arbitrator=hoai +arbitrator.deadband=0.5", "arbitrator.deadband=0.5 is not allowed: deadband must be in [0, 0.5)"),
+    ("+arbitrator=ida arbitrator.margin=nan", "arbitrator.margin=nan is not allowed"),
+    ("+arbitrator=adaptive arbitrator.rate=true", "arbitrator.rate=true is not allowed: rate must be a number >= 0"),
+    ("+arbitrator=adaptive arbitrator.window=2.5", "arbitrator.window=2.5 is not allowed"),
+    ("+arbitrator=adaptive arbitrator.progress_scale=0", "arbitrator.progress_scale=0.0 is not allowed: progress_scale must be > 0"),
+    ("+arbitrator=adaptive arbitrator.workload_gain=inf", "arbitrator.workload_gain=inf is not allowed"),
+    ("+arbitrator=adaptive arbitrator.workload_range=[1,true]", "arbitrator.workload_range=[1, True] is not allowed"),
+    ("+arbitrator=adaptive arbitrator.workload=5", "arbitrator.workload=5 is not allowed"),
+    ("+arbitrator=adaptive arbitrator.beta_max=true", "arbitrator.beta_max=true is not allowed"),
+    ("+arbitrator=blend env=lunarlander_continuous beta=nan", "arbitrator.beta=nan is not allowed"),
+    ("+arbitrator=qblend alpha=inf", "arbitrator.alpha=inf is not allowed"),
+]
+
+
+@pytest.mark.parametrize("args,message", PREFLIGHT_MISTAKES, ids=[a for a, _ in PREFLIGHT_MISTAKES])
+def test_every_env_pilot_and_arbitrator_setting_is_typed_and_range_checked_in_the_preflight(args, message):
+    with pytest.raises(BlendbenchError) as err:
+        preflight("config", [*args.split(), "episodes=2"], check_evaluate)
+    assert message in str(err.value) and "\n" not in str(err.value)
+
+
+def test_a_valid_value_is_flown_as_the_setting_s_type():
+    env = checked_env({"name": "lunarlander", "flat": False, "throttle": 1, "max_steps": 1000, "scoring": "blendbench"})
+    assert type(env["throttle"]) is float and env["throttle"] == 1.0
+    pilot = checked_pilot({"name": "laggy", "lag_prob": 1, "base": {"name": "noisy", "noise_prob": 0, "base": "optimal"}})
+    assert pilot == {"name": "laggy", "lag_prob": 1.0, "base": {"name": "noisy", "noise_prob": 0.0, "base": "optimal"}}
+    assert type(pilot["lag_prob"]) is float and type(pilot["base"]["noise_prob"]) is float
+
+
+def published_rows(every=6):
+    """Every `every`th row of each published leaderboard, with its condition's terms."""
+    for path in sorted(glob.glob(str(BOARDS / "*.csv"))):
+        with open(path, newline="") as f:
+            for row in list(csv.DictReader(f))[::every]:
+                if "condition_id" in row:
+                    yield row, dict(t.split("=", 1) for t in row["condition"].split(" "))
+
+
+def configs_of(terms):
+    """The env, pilot and arbitrator configs of a condition's terms, as Hydra composes them: `conf/env/<env>.yaml` and
+    `conf/pilot/<pilot>.yaml` with the terms' `env.` and `pilot.` settings over them, the pilot's interpolations resolved."""
+    from omegaconf import OmegaConf
+
+    conf = Path(__file__).resolve().parents[1] / "conf"
+    root = OmegaConf.create({"env": yaml.safe_load((conf / "env" / f"{terms['env']}.yaml").read_text()),
+                             "pilot": yaml.safe_load((conf / "pilot" / f"{terms['pilot']}.yaml").read_text())})
+    for key, value in terms.items():
+        if key.startswith(("env.", "pilot.")):
+            OmegaConf.update(root, key, yaml.safe_load(value))
+    plain = OmegaConf.to_container(root, resolve=True)
+    arbitrator = {"name": terms["arbitrator"]} | {k.split(".", 1)[1]: yaml.safe_load(v) for k, v in terms.items() if k.startswith("arbitrator.")}
+    return plain["env"], plain["pilot"], arbitrator
+
+
+def test_published_rows_keep_their_condition_id():
+    """The published leaderboards' condition_id column is the reference: a sample of every board's rows, each condition's
+    configs checked and normalised as a run checks them, keep their condition text and id."""
+    checked = 0
+    for row, terms in published_rows():
+        env, pilot, arbitrator = configs_of(terms)
+        env = checked_env(env)
+        pilot = checked_pilot(pilot, env["name"])
+        identity = condition_identity(env, pilot, row["copilot"], int(row["copilot_seed"]) if row["copilot_seed"] else None,
+                                      row["copilot_sha"], None, arbitrator, int(row["seed"]), int(row["episodes"]),
+                                      int(row["last_n"]) if row["last_n"] else None, int(row["bootstrap"]))
+        assert (identity.condition, identity.condition_id) == (row["condition"], row["condition_id"])
+        checked += 1
+    assert checked > 250
