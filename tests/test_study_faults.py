@@ -54,6 +54,11 @@ def test_an_endless_break_or_stream_timeout_is_refused_before_anything_is_made(t
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_command_line_left_to_hydra_is_checked_inside_the_job(tmp_path):
+    out = study("run", "--config-path", "pkg://blendbench.conf", "participant=S01", "break_s=inf", cwd=tmp_path)
+    assert_one_line(out, "break_s=inf is not allowed")  # preflight does not follow --config-path: the job checks again
+
+
 SECONDS = [
     ("break_s=nan", "break_s=nan is not allowed: break_s must be a finite number of seconds >= 0"),
     ("break_s=-0.5", "break_s=-0.5 is not allowed: break_s must be a finite number of seconds >= 0"),
