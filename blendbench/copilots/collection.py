@@ -110,8 +110,8 @@ class PipelinedCollection:
         return Batch(done, returns, TensorDict(frames, batch_size=[size]).unflatten_keys(SEPARATOR), epsilon, weights)
 
     def close(self) -> None:
-        """Stop the worker (SIGKILL: it ignores the signals that stop training); it holds nothing to save (a batch it may be flying is dropped)."""
-        self.worker.kill()
+        """Stop the worker; it holds nothing to save (a batch it may be flying is dropped)."""
+        self.worker.terminate()
         self.worker.join()
         self.connection.close()
 
@@ -123,8 +123,8 @@ def _work(connection, trainer_end, collector: Collector, policy: LanePolicy, gam
     parent-death signal), or, elsewhere, the pipe's end once the trainer's end is closed (it is closed here: forked, this
     process has a copy).
     """
-    for signum in (signal.SIGINT, signal.SIGTERM):  # Ctrl-C and a scheduler's SIGTERM are the trainer's to handle; it stops this process
-        signal.signal(signum, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the trainer's to handle; it stops this process
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the trainer's handler (forked with it): SIGTERM ends this process
     _die_with_parent()
     trainer_end.close()
     # one thread: GNU OpenMP's thread pool does not survive fork, and a parallel region of more than one thread (MultiStep's
