@@ -14,6 +14,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from blendbench.atomic import check_name_lengths
 from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.evaluation.preflight import check_writable_file
 from blendbench.run_settings import number, seed_number, whole_number
@@ -38,7 +39,8 @@ def parse(argv: list[str]) -> dict:
     settings["seed"] = seed_number("seed", _read(settings["seed"], int))
     settings["throttle"] = number("throttle", _read(settings["throttle"], float))
     settings["out"] = Path(settings["out"] or f"{settings['pilot']}.yaml")
-    check_writable_file(settings["out"], "out")  # before the grid search, not after it
+    check_name_lengths(settings["out"], "out")  # before the grid search, not after it
+    check_writable_file(settings["out"], "out")
     return settings
 
 
@@ -57,7 +59,7 @@ def target_rates(target: str) -> tuple[dict, str]:
     if target == "paper_bl1":
         return dict(PAPER_BL1), "the paper's Table I, BL1 (six people alone, the last 30 of 100 episodes)"
     folder = Path(target)
-    if not folder.is_dir():
+    if not _is_folder(folder):
         raise BlendbenchError(f"target={target} is neither paper_bl1 nor a study folder")
     from blendbench.study.analysis import BASELINE, per_participant
     from blendbench.study.study_data import load_study
@@ -68,6 +70,14 @@ def target_rates(target: str) -> tuple[dict, str]:
         raise BlendbenchError(f"study folder {folder} has no {BASELINE} trial to calibrate to")
     rates = {k: float(bl1[k].mean()) for k in ("crash_rate", "success_rate", "pad_rate", "reward")}
     return rates, f"{len(bl1)} participants' {BASELINE} trials in {folder} (the last 30 episodes each)"
+
+
+def _is_folder(path: Path) -> bool:
+    """Whether `path` is a folder (a name too long for the file system is none)."""
+    try:
+        return path.is_dir()
+    except OSError:
+        return False
 
 
 def yaml_text(settings: dict, fit, target: dict, source: str, command: str) -> str:

@@ -53,9 +53,14 @@ def _in_launch_dir(path: str) -> Path:
 
 
 def _recording_path(cfg: DictConfig) -> Path | None:
-    """The Rerun file the run will write (None: no file)."""
+    """The Rerun file the run will write (None: no file), once its name is known to fit the file system."""
+    from blendbench.atomic import check_name_lengths
+
     logger = cfg.logger
-    return _in_launch_dir(logger.path) if logger.name != "none" and logger.get("sink") == "file" else None
+    if logger.name == "none" or logger.get("sink") != "file":
+        return None
+    check_name_lengths(_in_launch_dir(logger.path), "logger.path")
+    return _in_launch_dir(logger.path)
 
 
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")

@@ -125,10 +125,11 @@ def _compose(config_name: str, overrides: list[str], multirun: bool = False) -> 
 
 
 def _check_run_folder(hydra: DictConfig, multirun: bool) -> None:
-    """Refuse a `hydra.run.dir` (`hydra.sweep.dir` for `-m`) that cannot be made, e.g. one under a file.
+    """Refuse a `hydra.run.dir` (`hydra.sweep.dir` for `-m`) that cannot be made: under a file, a name too long.
 
     One that names Hydra's run (`${hydra:job.name}`) is left to the job, which alone can resolve it.
     """
+    from blendbench.atomic import check_name_lengths
     from blendbench.evaluation.preflight import check_writable_folder
     from blendbench.run_dirs import note_existing_above, register_resolver
 
@@ -136,7 +137,9 @@ def _check_run_folder(hydra: DictConfig, multirun: bool) -> None:
     if "${hydra:" in OmegaConf.to_container(hydra[key], resolve=False)["dir"]:
         return
     register_resolver()
-    check_writable_folder(hydra[key].dir, f"Hydra's run folder (hydra.{key}.dir)")
+    what = f"Hydra's run folder (hydra.{key}.dir)"
+    check_name_lengths(hydra[key].dir, what)
+    check_writable_folder(hydra[key].dir, what)
     note_existing_above(hydra[key].dir)  # a refused job removes what Hydra makes below it (run_dirs.py)
 
 

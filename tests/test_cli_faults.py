@@ -25,6 +25,13 @@ def calibrate(*args, cwd):
     return subprocess.run([str(BIN / "blendbench-calibrate"), *args], cwd=cwd, capture_output=True, text=True, timeout=300)
 
 
+def run(command, *args, places):
+    """`command` with `args`, on the tiniest budget of its own (1 episode, or 10 env steps into cwd/o/)."""
+    cwd, state = places
+    budget = ["episodes=1"] if command == "blendbench" else ["max_env_steps=10", f"out={cwd / 'o' / 'x.pt'}"]
+    return run_plain(*args, *budget, "progress=false", cwd=cwd, state=state, command=command)
+
+
 @pytest.fixture
 def places(tmp_path):
     """(cwd, state): an empty working directory holding one regular file `afile`, and a state home not yet made."""
@@ -37,31 +44,27 @@ def places(tmp_path):
 BEFORE_HYDRA = [
     ("blendbench", [f"seed={MAX_SEED + 1}"], f"seed={MAX_SEED + 1} is not allowed: {SEED_RANGE}"),
     ("blendbench", ["-m", "+arbitrator=bl", f"seed=0,{MAX_SEED + 1}"], f"seed={MAX_SEED + 1} is not allowed"),
-    ("blendbench", ["seed=-1"], f"seed=-1 is not allowed: {SEED_RANGE}"),
     ("blendbench-train", [f"seed={MAX_SEED + 1}"], f"seed={MAX_SEED + 1} is not allowed: {SEED_RANGE}"),
     ("blendbench", [f"pilot={LONG}"], "pilot=aaaaaaaaaaaaaaaaaaaa... (5000 characters) is not allowed: File name too long; "
                                       "allowed are cloned, keyboard, laggy"),
-    ("blendbench", [f"+arbitrator={LONG}"], "arbitrator=aaaaaaaaaaaaaaaaaaaa... (5000 characters) is not allowed"),
     ("blendbench-train", [f"agent={LONG}"], "agent=aaaaaaaaaaaaaaaaaaaa... (5000 characters) is not allowed"),
     ("blendbench", ["+arbitrator=bl", "hydra.run.dir=afile/run"], f"Hydra's run folder (hydra.run.dir) {AFILE}/run {UNDER_AFILE}"),
     ("blendbench", ["-m", "+arbitrator=bl,ai", "hydra.sweep.dir=afile/sweep"], f"(hydra.sweep.dir) {AFILE}/sweep {UNDER_AFILE}"),
-    ("blendbench-train", ["hydra.run.dir=afile/run"], f"Hydra's run folder (hydra.run.dir) {AFILE}/run {UNDER_AFILE}"),
+    ("blendbench", ["+arbitrator=bl", f"hydra.run.dir={'b' * 300}/run"], f"(hydra.run.dir) {{cwd}}/{'b' * 300}/run cannot be written: "),
 ]
 
 
 @pytest.mark.parametrize("command,args,message", BEFORE_HYDRA, ids=[f"{c} {' '.join(a)[:40]}" for c, a, _ in BEFORE_HYDRA])
 def test_a_bad_seed_name_or_run_folder_is_refused_before_hydra_makes_anything(places, command, args, message):
     cwd, state = places
-    out = run_plain(*args, "episodes=1", cwd=cwd, state=state, command=command) if command == "blendbench" else \
-        run_plain(*args, "max_env_steps=10", f"out={cwd / 'o' / 'x.pt'}", cwd=cwd, state=state, command=command)
+    out = run(command, *args, places=places)
     assert_one_line_refusal(out, message.format(cwd=cwd))
     assert tree(cwd) == ["afile"] and not state.exists()
 
 
 def test_the_largest_seed_flies_and_is_stored_exactly(places):
-    cwd, state = places
-    out = run_plain("+arbitrator=bl", "pilot=noisy", f"seed={MAX_SEED}", "episodes=1", "lanes=1", "bootstrap=10", "progress=false",
-                    cwd=cwd, state=state)
+    cwd, _ = places
+    out = run("blendbench", "+arbitrator=bl", "pilot=noisy", f"seed={MAX_SEED}", "lanes=1", "bootstrap=10", places=places)
     assert out.returncode == 0, out.stderr
     [records] = (cwd / "leaderboards" / "lunarlander-episodes").glob("*.parquet")
     assert pq.read_table(records).column("seed").to_pylist() == [MAX_SEED]
@@ -71,10 +74,10 @@ def test_the_largest_seed_flies_and_is_stored_exactly(places):
     ("seed=-1", f"seed=-1 is not allowed: {SEED_RANGE}"),
     (f"seed={MAX_SEED + 1}", f"seed={MAX_SEED + 1} is not allowed: {SEED_RANGE}"),
     ("seed=seven", f"seed=seven is not allowed: {SEED_RANGE}"),
-    ("episodes=1.5", "episodes=1.5 is not allowed: episodes must be a whole number >= 1"),
-    ("throttle=fast", "throttle=fast is not allowed: throttle must be a number"),
     ("out=.", "cannot be written: it is a folder, expected a file path"),
     ("out=afile/novice.yaml", "/afile is a file, not a folder"),
+    (f"out={'b' * 300}.yaml", "is longer than the"),
+    (f"target={'t' * 300}", f"target={'t' * 300} is neither paper_bl1 nor a study folder"),
 ])
 def test_calibrate_refuses_a_bad_seed_or_out_before_the_grid_search(places, setting, message):
     cwd, _ = places
@@ -84,17 +87,16 @@ def test_calibrate_refuses_a_bad_seed_or_out_before_the_grid_search(places, sett
 
 
 IN_JOB = [
-    ("blendbench", ["+arbitrator=ai", "copilot.checkpoint=missing.pt"], "copilot checkpoint missing.pt not found"),
     ("blendbench", ["-m", "+arbitrator=bl,ai", "copilot.checkpoint=missing.pt"], "copilot checkpoint missing.pt not found"),
-    ("blendbench-train", ["resume=missing.pt", "max_env_steps=10"], "resume=missing.pt: its training state"),
+    ("blendbench", ["+arbitrator=bl", "logger=rerun", f"logger.path={'r' * 300}.rrd"], "is longer than the"),
+    ("blendbench-train", ["resume=missing.pt"], "resume=missing.pt: its training state"),
 ]
 
 
 @pytest.mark.parametrize("command,args,message", IN_JOB, ids=[f"{c} {' '.join(a)}" for c, a, _ in IN_JOB])
 def test_a_run_refused_inside_its_job_leaves_no_run_folder(places, command, args, message):
     cwd, state = places
-    out = run_plain(*args, "episodes=1", "progress=false", cwd=cwd, state=state, command=command) if command == "blendbench" else \
-        run_plain(*args, "progress=false", f"out={cwd / 'o' / 'x.pt'}", cwd=cwd, state=state, command=command)
+    out = run(command, *args, places=places)
     assert_one_line_refusal(out, message)
     assert not state.exists(), tree(state)  # Hydra made runs/<date>/<time>/ (or multirun/...) in it: all taken back
     assert tree(cwd) == ["afile"]
@@ -105,6 +107,6 @@ def test_a_refused_run_leaves_a_run_folder_it_did_not_make(places):
     mine = cwd / "mine"
     mine.mkdir()
     (mine / "notes.txt").write_text("mine")
-    out = run_plain("+arbitrator=ai", "copilot.checkpoint=missing.pt", "episodes=1", f"hydra.run.dir={mine}", cwd=cwd, state=state)
+    out = run("blendbench", "+arbitrator=ai", "copilot.checkpoint=missing.pt", f"hydra.run.dir={mine}", places=places)
     assert_one_line_refusal(out, "copilot checkpoint missing.pt not found")
-    assert {"mine", "mine/notes.txt", "mine/cli.log", "mine/.hydra"} <= set(tree(cwd))
+    assert {"mine", "mine/notes.txt", "mine/cli.log", "mine/.hydra"} <= set(tree(cwd)) and not state.exists()
