@@ -17,14 +17,16 @@ from pathlib import Path
 from blendbench.atomic import check_name_lengths
 from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.evaluation.preflight import check_writable_file
-from blendbench.run_settings import number, seed_number, whole_number
+from blendbench.run_settings import seed_number, whole_number
 
 DEFAULTS = {"pilot": "novice", "target": "paper_bl1", "episodes": "500", "seed": "7", "grid": "full", "out": None, "throttle": "0.75"}
 GRIDS = ("full", "tiny")
 
 
 def parse(argv: list[str]) -> dict:
-    """key=value words into the settings, every key known, numbers numbers."""
+    """key=value words into the settings, every key known, numbers numbers, and `out` writable."""
+    from blendbench.envs.lunar_lander import BlendLunarLander  # the throttle's range
+
     settings = dict(DEFAULTS)
     for word in argv:
         key, eq, value = word.partition("=")
@@ -37,7 +39,7 @@ def parse(argv: list[str]) -> dict:
         raise BlendbenchError(f"grid={settings['grid']} is not allowed: allowed are {', '.join(GRIDS)}")
     settings["episodes"] = whole_number("episodes", _read(settings["episodes"], int), 1)
     settings["seed"] = seed_number("seed", _read(settings["seed"], int))
-    settings["throttle"] = number("throttle", _read(settings["throttle"], float))
+    settings["throttle"] = BlendLunarLander.SETTINGS["throttle"].check("throttle", _read(settings["throttle"], float))
     settings["out"] = Path(settings["out"] or f"{settings['pilot']}.yaml")
     check_name_lengths(settings["out"], "out")  # before the grid search, not after it
     check_writable_file(settings["out"], "out")

@@ -74,12 +74,13 @@ def test_the_largest_seed_flies_and_is_stored_exactly(places):
     ("seed=-1", f"seed=-1 is not allowed: {SEED_RANGE}"),
     (f"seed={MAX_SEED + 1}", f"seed={MAX_SEED + 1} is not allowed: {SEED_RANGE}"),
     ("seed=seven", f"seed=seven is not allowed: {SEED_RANGE}"),
+    ("throttle=nan", "throttle=nan is not allowed: throttle must be in (0.5, 1]"),
     ("out=.", "cannot be written: it is a folder, expected a file path"),
     ("out=afile/novice.yaml", "/afile is a file, not a folder"),
     (f"out={'b' * 300}.yaml", "is longer than the"),
     (f"target={'t' * 300}", f"target={'t' * 300} is neither paper_bl1 nor a study folder"),
 ])
-def test_calibrate_refuses_a_bad_seed_or_out_before_the_grid_search(places, setting, message):
+def test_calibrate_refuses_a_bad_setting_or_out_before_the_grid_search(places, setting, message):
     cwd, _ = places
     out = calibrate("grid=tiny", "episodes=2", setting, cwd=cwd)
     assert_one_line_refusal(out, message, prog="blendbench-calibrate")
