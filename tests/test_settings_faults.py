@@ -14,12 +14,14 @@ import yaml
 from cli_helpers import run_plain
 from test_cli_mistakes import assert_one_line_refusal
 
+from blendbench.arbitrators import PILOT, Arbitrator, Decision, make_arbitrator
 from blendbench.cli_preflight import preflight
 from blendbench.envs.landers import checked_env
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.identity import condition_identity
 from blendbench.pilots.factory import checked_pilot
 from blendbench.run_settings import check_evaluate
+from blendbench.settings import number_in
 
 BOARDS = Path(__file__).resolve().parents[1] / "leaderboards"
 
@@ -60,6 +62,7 @@ MISTAKES = [  # item 4 and item 10's typing parts, as the probe typed them, thro
     ("env.id=gym/Nope-v0", "env.id=gym/Nope-v0 is not allowed: env=lunarlander is blendbench/LunarLander-v0"),
     ("pilot.lag_prob=true", "pilot.lag_prob=true is not allowed: lag_prob must be a number in [0, 1]"),
     ("pilot=sensor pilot.threshold=nan", "pilot.threshold=nan is not allowed: threshold must be >= 0"),
+    ("copilot.checkpoint=5", "copilot.checkpoint=5 is not allowed: checkpoint must be a text or null"),  # a traceback; in the job (torch)
 ]
 
 
@@ -123,6 +126,29 @@ def test_a_valid_value_is_flown_as_the_setting_s_type():
     pilot = checked_pilot({"name": "laggy", "lag_prob": 1, "base": {"name": "noisy", "noise_prob": 0, "base": "optimal"}})
     assert pilot == {"name": "laggy", "lag_prob": 1.0, "base": {"name": "noisy", "noise_prob": 0.0, "base": "optimal"}}
     assert type(pilot["lag_prob"]) is float and type(pilot["base"]["noise_prob"]) is float
+
+
+class Gentle(Arbitrator):
+    """A third-party rule declaring its parameter's range, as docs/adding-an-arbitrator.md shows."""
+
+    settings = {"margin": number_in(0.0)}
+    built = 0
+
+    def __init__(self, margin=1.0):
+        super().__init__()
+        Gentle.built += 1
+        self.margin = margin
+
+    def decide(self, pilot_action, copilot_action, q_values=None):
+        return Decision(int(pilot_action), PILOT)
+
+
+def test_a_third_party_arbitrator_s_declared_settings_are_checked_before_it_is_built():
+    for bad, says in ((-1, "arbitrator.margin=-1.0 is not allowed: margin must be >= 0"), (True, "arbitrator.margin=true is not allowed")):
+        with pytest.raises(BlendbenchError, match=says):
+            make_arbitrator({"_target_": f"{__name__}.Gentle", "margin": bad})
+    assert Gentle.built == 0
+    assert make_arbitrator({"_target_": f"{__name__}.Gentle", "margin": 2}).margin == 2.0 and Gentle.built == 1  # given as 2: flown as 2.0
 
 
 def published_rows(every=6):

@@ -7,15 +7,19 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from blendbench.copilots.copilot import Copilot, shipped_checkpoint
+from blendbench.envs.observations import VIEW_SIZES
 from blendbench.errors import BlendbenchError
+from blendbench.settings import PATH, TEXT, checked, one_of, whole_in
 from blendbench.tasks import Task, get_task
 
 CONTINUOUS_ALGORITHMS = ("sac",)  # a checkpoint's metadata `algorithm` that proposes continuous commands
+SETTINGS = {"name": TEXT, "observation": one_of(*VIEW_SIZES), "seed": whole_in(0), "checkpoint": PATH}  # a copilot config's (settings.py)
 
 
 def load_copilot(cfg: Mapping, task: str | Task):
     """A DDQN `Copilot` for a discrete task, a `ContinuousCopilot` for a continuous one; a mismatch is one line."""
     task = get_task(task)
+    cfg = checked("copilot.", SETTINGS, dict(cfg))  # before any file is looked at; the keys are the loaders' to check
     continuous = _is_continuous(cfg)
     if continuous != task.continuous:
         kind, needed = ("continuous", "discrete") if continuous else ("discrete", "continuous")
