@@ -128,6 +128,14 @@ def test_a_valid_value_is_flown_as_the_setting_s_type():
     assert type(pilot["lag_prob"]) is float and type(pilot["base"]["noise_prob"]) is float
 
 
+def test_a_base_pilot_given_by_name_or_as_a_config_of_its_name_is_one_condition():
+    spellings = [{"name": "laggy", "base": base} for base in ("optimal", {"name": "optimal"})]
+    env = checked_env({"name": "lunarlander"})
+    ids = {condition_identity(env, checked_pilot(p), "paper", 0, "abc", None, {"name": "bl"}, 0, 100, None, 10_000).condition_id
+           for p in spellings}
+    assert len(ids) == 1
+
+
 class Gentle(Arbitrator):
     """A third-party rule declaring its parameter's range, as docs/adding-an-arbitrator.md shows."""
 

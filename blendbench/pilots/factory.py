@@ -30,7 +30,8 @@ def make_pilot(config: Mapping[str, Any] | str, task: str | Task = "lunarlander"
 
 def checked_pilot(config: Mapping[str, Any] | str, task: str | Task = "lunarlander", prefix: str = "pilot.") -> dict[str, Any]:
     """The pilot config as the run flies and identifies it: its class's declared settings checked and normalised,
-    its `base` (the pilot it corrupts) likewise; one line for a bad one, before anything is built."""
+    its `base` (the pilot it corrupts) likewise, a base given as `{name: <pilot>}` alone as its name (the same pilot,
+    one identity); one line for a bad one, before anything is built."""
     task = get_task(task)
     if not isinstance(config, (str, Mapping)):
         raise BlendbenchError(f"{prefix[:-1]}={config} is not allowed: a pilot is a name or a config {{name: ..., ...}}")
@@ -41,7 +42,7 @@ def checked_pilot(config: Mapping[str, Any] | str, task: str | Task = "lunarland
     check_flies(cls, task)
     if "base" in params:
         base = checked_pilot(params["base"], task, f"{prefix}base.")
-        params["base"] = params["base"] if isinstance(params["base"], str) else base  # a name stays as it was typed
+        params["base"] = base["name"] if set(base) == {"name"} else base
     try:
         inspect.signature(cls).bind(**{k: v for k, v in params.items() if k != "name"})  # a missing or unknown parameter
     except TypeError as err:
