@@ -45,11 +45,14 @@ def preflight(config_name: str, args: Sequence[str], check: Check, check_sweep: 
         return []
     config_name, overrides, multirun = parsed[0] or config_name, parsed[1], parsed[2]
     try:
-        jobs = [_compose(config_name, job, multirun) for job in _jobs(overrides, multirun)]
+        composed = [_compose(config_name, job, multirun) for job in _jobs(overrides, multirun)]
+        jobs = [cfg for cfg, _ in composed]
         for cfg in jobs:
             check(cfg)
         if check_sweep is not None:
             check_sweep(jobs, overrides)
+        for _, folder in composed:  # after the settings' own checks, which name a bad setting better than its folder does
+            _check_run_folder(folder, multirun)
     except (HydraException, OmegaConfBaseException) as err:
         raise one_line(err, lambda path: _keys_at(config_name, path)) from None
     finally:
@@ -103,8 +106,8 @@ def _jobs(overrides: list[str], multirun: bool) -> list[list[str]]:
     return batch
 
 
-def _compose(config_name: str, overrides: list[str], multirun: bool = False) -> DictConfig:
-    """The job's config, less Hydra's own settings, once the folder Hydra will make for it is known to be makeable."""
+def _compose(config_name: str, overrides: list[str], multirun: bool = False) -> tuple[DictConfig, str | None]:
+    """The job's config, less Hydra's own settings, and the folder Hydra will make for it (`_run_folder`)."""
     from hydra import compose, initialize_config_module
     from hydra.core.global_hydra import GlobalHydra
     from hydra.errors import HydraException
@@ -117,30 +120,45 @@ def _compose(config_name: str, overrides: list[str], multirun: bool = False) -> 
         raise
     except OSError as err:  # a config group's option too long to be a file name (`pilot=<5,000 characters>`)
         raise _unreadable_option(err, overrides) from None
-    _check_run_folder(cfg.hydra, multirun)
+    folder = _run_folder(cfg.hydra, multirun)
     with open_dict(cfg):
         del cfg["hydra"]
     OmegaConf.resolve(_without_hydra_resolvers(cfg))
-    return cfg
+    return cfg, folder
 
 
-def _check_run_folder(hydra: DictConfig, multirun: bool) -> None:
-    """Refuse a `hydra.run.dir` (`hydra.sweep.dir` for `-m`) that cannot be made: under a file, a name too long.
+def _run_folder(hydra: DictConfig, multirun: bool) -> str | None:
+    """`hydra.run.dir` (`hydra.sweep.dir` for `-m`) resolved; None where only the job can resolve it.
 
-    One that names Hydra's run (`${hydra:job.name}`) is left to the job, which alone can resolve it.
+    That is one naming Hydra's run (`${hydra:job.name}`), or a setting still to be given (the study's
+    `participant`, which the command's own check asks for).
     """
-    from blendbench.atomic import check_name_lengths
-    from blendbench.evaluation.preflight import check_writable_folder
-    from blendbench.run_dirs import note_existing_above, register_resolver
+    from omegaconf.errors import InterpolationToMissingValueError, MissingMandatoryValue
+
+    from blendbench.run_dirs import register_resolver
 
     key = "sweep" if multirun else "run"
     if "${hydra:" in OmegaConf.to_container(hydra[key], resolve=False)["dir"]:
-        return
+        return None
     register_resolver()
-    what = f"Hydra's run folder (hydra.{key}.dir)"
-    check_name_lengths(hydra[key].dir, what)
-    check_writable_folder(hydra[key].dir, what)
-    note_existing_above(hydra[key].dir)  # a refused job removes what Hydra makes below it (run_dirs.py)
+    try:
+        return hydra[key].dir
+    except (MissingMandatoryValue, InterpolationToMissingValueError):
+        return None
+
+
+def _check_run_folder(folder: str | None, multirun: bool) -> None:
+    """Refuse a run folder (`_run_folder`) that cannot be made: under a file, a name too long."""
+    from blendbench.atomic import check_name_lengths
+    from blendbench.evaluation.preflight import check_writable_folder
+    from blendbench.run_dirs import note_existing_above
+
+    if folder is None:
+        return
+    what = f"Hydra's run folder (hydra.{'sweep' if multirun else 'run'}.dir)"
+    check_name_lengths(folder, what)
+    check_writable_folder(folder, what)
+    note_existing_above(folder)  # a refused job removes what Hydra makes below it (run_dirs.py)
 
 
 def _unreadable_option(err: OSError, overrides: list[str]) -> BlendbenchError:
@@ -172,7 +190,7 @@ def _drop_hydra(node):
 
 def _keys_at(config_name: str, path: str) -> list[str]:
     """The settings under `path` of the config composed without overrides."""
-    node = _compose(config_name, [])
+    node, _ = _compose(config_name, [])
     for part in filter(None, path.split(".")):
         node = node.get(part) if isinstance(node, DictConfig) else None
     return list(node.keys()) if isinstance(node, DictConfig) else []
