@@ -28,7 +28,7 @@ def test_a_malformed_line_is_refused_with_its_number_and_the_file_is_unchanged(t
     assert board.read_bytes() == before and not (tmp_path / "leaderboards" / "lunarlander-episodes").exists()
 
 
-def test_a_symlinked_leaderboard_stays_a_link_and_its_target_gets_the_rows(tmp_path):
+def test_a_symlinked_leaderboard_stays_a_link_and_its_target_gets_the_rows_and_the_records_beside_it(tmp_path):
     target = tmp_path / "shared" / "board.csv"
     link = tmp_path / "leaderboards" / "lunarlander.csv"
     link.parent.mkdir()
@@ -39,6 +39,8 @@ def test_a_symlinked_leaderboard_stays_a_link_and_its_target_gets_the_rows(tmp_p
     assert link.is_symlink() and os.readlink(link) == str(target)
     assert len(leaderboard.read_leaderboard(target)) == 1
     assert f"written to {target}" in out.stdout
+    assert len(list((tmp_path / "shared" / "board-episodes").glob("run-*.parquet"))) == 1  # issue 28: not beside the link
+    assert not (tmp_path / "leaderboards" / "lunarlander-episodes").exists()
 
 
 @pytest.mark.parametrize("where", ["folder", "under_a_file", "read_only"])

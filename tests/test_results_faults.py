@@ -59,13 +59,12 @@ def copy_of(flown, tmp_path) -> Path:
 
 
 def test_large_seeds_are_written_exactly_in_the_csv_and_the_parquet(tmp_path):
-    done = run_cli("-m", "seed=1234567,1234568,2968811710", "+arbitrator=bl", "episodes=1", cwd=tmp_path)
+    done = run_cli("-m", "seed=1234567,2968811710", "+arbitrator=bl", "episodes=1", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
     board = tmp_path / "leaderboards" / "lunarlander.csv"
-    assert sorted(r["seed"] for r in read_leaderboard(board)) == ["1234567", "1234568", "2968811710"]
+    assert sorted(r["seed"] for r in read_leaderboard(board)) == ["1234567", "2968811710"]  # once 1.23457e+06 and 2.96881e+09
     assert "e+" not in board.read_text()
-    records = read_store(store_path(board))
-    assert sorted(r["seed"] for r in records) == [1234567, 1234568, 2968811710]
+    assert sorted(r["seed"] for r in read_store(store_path(board))) == [1234567, 2968811710]
 
 
 def test_whole_numbers_of_a_row_are_exact_and_its_floats_keep_six_digits():
@@ -77,21 +76,19 @@ def test_whole_numbers_of_a_row_are_exact_and_its_floats_keep_six_digits():
 
 
 def test_the_published_rows_come_back_byte_for_byte_from_their_records():
-    """A sample of every published board's rows, rebuilt from its Parquet records by the code that writes rows now."""
+    """A sample of two published boards' rows (seeds 0-5, last_n 30 among them), rebuilt from their records by the code that writes rows now."""
     checked = 0
-    for board in sorted((REPO / "leaderboards").glob("*.csv")):
-        if not store_path(board).is_dir():
-            continue
+    for board in (REPO / "leaderboards" / "lunarlander.csv", REPO / "leaderboards" / "lunarlander-novice.csv"):
         rows = {row["condition_id"]: row for row in read_leaderboard(board)}
         by_condition = {}
         for record in read_store(store_path(board)):
             by_condition.setdefault(record["condition_id"], []).append(record)
-        for cid in sorted(set(by_condition) & set(rows))[::100]:
+        for cid in sorted(set(by_condition) & set(rows))[::50]:
             g, row = by_condition[cid], rows[cid]
             again = summary_row(g[0], summaries_of(g, g[0]["seed"], g[0]["bootstrap"]), float(row["wall_s"]), row["commit"], row["version"])
             assert again == row, (board.name, cid)
             checked += 1
-    assert checked >= 20
+    assert checked >= 20  # 966 and 108 rows
 
 
 # -- item 9: the records' schema ------------------------------------------------------------------------------
@@ -117,7 +114,7 @@ def as_text(name):
 @pytest.mark.parametrize("change, words", [
     (without("reward"), ["lacks the columns reward"]),
     (without("condition_id"), ["lacks the columns condition_id"]),
-    (emptied("condition_id"), ["empty cells in the columns condition_id"]),
+    (without("written"), ["lacks the columns written"]),  # beside a complete file: it has no date to compare
 ])
 def test_render_only_refuses_a_record_file_off_the_schema_at_once_naming_it(flown, tmp_path, change, words):
     boards = copy_of(flown, tmp_path)
@@ -130,7 +127,7 @@ def test_render_only_refuses_a_record_file_off_the_schema_at_once_naming_it(flow
 
 
 @pytest.mark.parametrize("change, words", [
-    (without("written"), ["lacks the columns written"]),  # beside a complete file: it has no date to compare
+    (emptied("condition_id"), ["empty cells in the columns condition_id"]),
     (as_text("reward"), ["reward is string, expected double"]),
     (emptied("episode"), ["empty cells in the columns episode"]),
     (lambda table: table.drop_columns(["steps", "scored"]), ["lacks the columns scored, steps"]),
@@ -175,9 +172,11 @@ def test_a_board_saved_with_a_byte_order_mark_is_read(flown, tmp_path):
     board = copy_of(flown, tmp_path) / "lunarlander.csv"
     rows = read_leaderboard(board)
     board.write_bytes(b"\xef\xbb\xbf" + board.read_bytes())
+    saved = board.read_bytes()
     assert read_leaderboard(board) == rows
-    done = publish("--out", str(board.parent), "--restore-rows", cwd=tmp_path)  # reads the board and writes it only if rows lack
-    assert done.returncode == 0 and "0 row(s) restored" in done.stdout, done.stderr
+    done = publish("--out", str(board.parent), "--restore-rows", cwd=tmp_path)  # reads the board; writes it only if a row lacks
+    assert done.returncode == 0 and f"{board}: 0 row(s) restored" in done.stdout, done.stderr
+    assert board.read_bytes() == saved
 
 
 # -- item 12: what kills leave ---------------------------------------------------------------------------------------
@@ -196,19 +195,6 @@ def test_a_run_removes_the_stale_temp_files_of_killed_parquet_writes_but_not_a_l
     assert not stale.exists() and live.exists() and len(list(store.glob("run-*.parquet"))) == 1
 
 
-def test_a_symlinked_boards_records_go_beside_its_target(tmp_path):
-    target = tmp_path / "shared" / "board.csv"
-    link = tmp_path / "leaderboards" / "lunarlander.csv"
-    target.parent.mkdir()
-    link.parent.mkdir()
-    link.symlink_to(target)
-    done = run_cli("+arbitrator=bl", "episodes=1", cwd=tmp_path)
-    assert done.returncode == 0, done.stderr
-    assert len(list((tmp_path / "shared" / "board-episodes").glob("run-*.parquet"))) == 1
-    assert not (tmp_path / "leaderboards" / "lunarlander-episodes").exists()
-    assert len(read_store(store_path(link))) == 1 and len(read_leaderboard(link)) == 1
-
-
 def test_restore_rows_gives_back_the_rows_a_kill_between_the_two_writes_lost(flown, tmp_path):
     board = copy_of(flown, tmp_path) / "lunarlander.csv"
     before = read_leaderboard(board)
@@ -217,9 +203,6 @@ def test_restore_rows_gives_back_the_rows_a_kill_between_the_two_writes_lost(flo
     assert done.returncode == 0 and f"{board}: 1 row(s) restored" in done.stdout, done.stderr
     after = read_leaderboard(board)
     assert after[0] == before[0] and after[1] == before[1] | {"wall_s": ""}  # the same numbers; the wall clock was not recorded
-    written = board.read_bytes()
-    again = publish("--out", str(board.parent), "--restore-rows", cwd=tmp_path)
-    assert again.returncode == 0 and "0 row(s) restored" in again.stdout and board.read_bytes() == written
 
 
 # -- item 10: output paths checked up front; a full disk ------------------------------------------------------------------

@@ -85,30 +85,46 @@ def read_store(store: str | Path) -> list[dict[str, Any]]:
     files = sorted(store.glob("*.parquet")) if store.is_dir() else []
     newest: dict[str, tuple[str, list[dict[str, Any]]]] = {}
     for path in files:
-        table = _read_file(path)
-        by_condition: dict[str, list[dict[str, Any]]] = {}
-        for record in table.to_pylist():
-            by_condition.setdefault(record["condition_id"], []).append(record)
-        for cid, records in by_condition.items():
+        for cid, records in _by_condition(_read_file(path).to_pylist()).items():
             if cid not in newest or records[0]["written"] > newest[cid][0]:
                 newest[cid] = (records[0]["written"], records)
     return [rec for cid in sorted(newest) for rec in sorted(newest[cid][1], key=lambda r: r["episode"])]
 
 
 def _read_file(path: Path) -> pa.Table:
-    """A record file's table of `SCHEMA`'s columns, refused on one line unless it holds them all, typed and filled as `SCHEMA` says."""
+    """A record file's `SCHEMA` columns (others ignored), refused on one line naming it unless each is there, typed and filled."""
     try:
-        schema = pq.read_schema(path)
-        missing = [name for name in SCHEMA.names if name not in schema.names]
-        wrong = [f"{f.name} is {schema.field(f.name).type}, expected {f.type}" for f in SCHEMA if f.name not in missing and schema.field(f.name).type != f.type]
-        table = None if missing or wrong else pq.read_table(path, columns=SCHEMA.names)
+        problem = _schema_problem(pq.read_schema(path))
+        table = None if problem else pq.read_table(path, columns=SCHEMA.names)
     except (pa.ArrowException, OSError) as err:
         raise BlendbenchError(f"per-episode file {path} is unreadable ({type(err).__name__}): expected Parquet written by blendbench") from None
-    empty = [] if table is None else [name for name in SCHEMA.names if name not in NULLABLE and table.column(name).null_count]
-    for problem, names in (("lacks the columns", missing), ("has mistyped columns:", wrong), ("has empty cells in the columns", empty)):
-        if names:
-            raise BlendbenchError(f"per-episode file {path} {problem} {', '.join(names)}: not the records blendbench writes; move it aside")
+    problem = problem or _empty_cells(table)
+    if problem:
+        raise BlendbenchError(f"per-episode file {path} {problem}: not the records blendbench writes; move it aside")
     return table
+
+
+def _schema_problem(schema: pa.Schema) -> str:
+    """What keeps a file of `schema` from holding records: columns of `SCHEMA` missing or of another type ('' if none)."""
+    missing = [name for name in SCHEMA.names if name not in schema.names]
+    if missing:
+        return f"lacks the columns {', '.join(missing)}"
+    wrong = [f"{f.name} is {schema.field(f.name).type}, expected {f.type}" for f in SCHEMA if schema.field(f.name).type != f.type]
+    return f"has mistyped columns: {', '.join(wrong)}" if wrong else ""
+
+
+def _empty_cells(table: pa.Table) -> str:
+    """The columns outside `NULLABLE` with an empty cell, as a problem ('' if none)."""
+    empty = [name for name in SCHEMA.names if name not in NULLABLE and table.column(name).null_count]
+    return f"has empty cells in the columns {', '.join(empty)}" if empty else ""
+
+
+def _by_condition(records: Sequence[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
+    """`records` grouped by `condition_id`, each group in their order."""
+    groups: dict[str, list[dict[str, Any]]] = {}
+    for record in records:
+        groups.setdefault(record["condition_id"], []).append(record)
+    return groups
 
 
 def restore_rows(board: str | Path) -> int:
@@ -117,11 +133,8 @@ def restore_rows(board: str | Path) -> int:
     A restored row has the numbers its run wrote, the run's commit and version, and no `wall_s` (not recorded).
     """
     present = {row[KEY] for row in read_leaderboard(board)}
-    by_condition: dict[str, list[dict[str, Any]]] = {}
-    for record in read_store(store_path(board)):
-        by_condition.setdefault(record["condition_id"], []).append(record)
     rows = [summary_row(g[0], summaries_of(g, g[0]["seed"], g[0]["bootstrap"]), None, g[0]["commit"], g[0]["version"])
-            for cid, g in by_condition.items() if cid not in present]
+            for cid, g in _by_condition(read_store(store_path(board))).items() if cid not in present]
     if rows:
         upsert_rows(board, rows)
     return len(rows)
