@@ -30,7 +30,7 @@ def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
         config = {"name": config}
     params = dict(config)
     if "_target_" in params:
-        cls = target_class(params.pop("_target_"))
+        cls = _target_class(params.pop("_target_"))
         name = params.pop("name", None)
     elif "name" in params:
         cls, name = arbitrator_registry.get(params.pop("name")), None
@@ -42,7 +42,7 @@ def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
     return arbitrator
 
 
-def target_class(target: Any) -> type[Arbitrator]:
+def _target_class(target: Any) -> type[Arbitrator]:
     """The class a `_target_` names, imported but not called: a one-line error unless it is an Arbitrator subclass.
 
     (Hydra's `instantiate` would call whatever it names, `numpy.save` or `pathlib.Path.touch` included, before the
