@@ -19,7 +19,7 @@ from blendbench.copilots.training_env import TrainingLanes
 from blendbench.errors import BlendbenchError
 from blendbench.networks.network import make_network, numpy_layers
 
-from training_helpers import tiny_settings
+from training_helpers import forked_children, running, tiny_settings
 
 
 def _collection(kind, network, settings, seed=0):
@@ -96,31 +96,12 @@ print(train_copilot(settings, out="c.pt").stopped, flush=True)
 """
 
 
-def _forked_children(pid):
-    """The child processes running `pid`'s own command line (forked from it, as the worker is; not multiprocessing's helpers)."""
-    command = Path(f"/proc/{pid}/cmdline").read_bytes()
-    children = Path(f"/proc/{pid}/task/{pid}/children").read_text().split()
-    return [child for child in children if _read(f"/proc/{child}/cmdline", bytes) == command]
-
-
-def _running(pid) -> bool:
-    status = _read(f"/proc/{pid}/status", str)
-    return status is not None and "State:\tZ" not in status  # a zombie has ended
-
-
-def _read(path, kind):
-    try:
-        return Path(path).read_bytes() if kind is bytes else Path(path).read_text()
-    except (FileNotFoundError, ProcessLookupError):
-        return None
-
-
 @pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="reads the process tree from /proc (Linux)")
 def test_ctrl_c_stops_a_pipelined_run_writes_its_files_and_leaves_no_worker(tmp_path):
     run = subprocess.Popen([sys.executable, "-c", TRAIN_UNTIL_STOPPED], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                            text=True, start_new_session=True)  # its own process group, as a terminal's Ctrl-C reaches
     deadline = time.time() + 120
-    while not (workers := _forked_children(run.pid)) and time.time() < deadline:
+    while not (workers := forked_children(run.pid)) and time.time() < deadline:
         time.sleep(0.1)
     assert workers, "the worker never started"
     time.sleep(2)  # into the batches
@@ -128,4 +109,4 @@ def test_ctrl_c_stops_a_pipelined_run_writes_its_files_and_leaves_no_worker(tmp_
     stdout, stderr = run.communicate(timeout=60)
     assert run.returncode == 0, stderr
     assert stdout.split()[-1] == "interrupted" and (tmp_path / "c.json").exists() and (tmp_path / "c.csv").exists()
-    assert not any(_running(worker) for worker in workers)
+    assert not any(running(worker) for worker in workers)

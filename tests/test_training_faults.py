@@ -30,7 +30,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.networks.checkpoint import load_network, save_checkpoint
 from blendbench.networks.network import MAX_WEIGHTS
 from cli_helpers import BIN, run_cli
-from training_helpers import tiny_settings
+from training_helpers import children, forked_children, running, tiny_settings
 
 TINY_OVERRIDES = ["num_envs=2", "frames_per_batch=64", "learning_starts=64", "batch_size=32", "progress=false"]
 SAC_TINY = dict(max_env_steps=256, num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, updates_per_batch=2,
@@ -235,9 +235,9 @@ def test_an_out_of_a_name_that_leaves_no_room_for_its_state_file_is_refused(tmp_
 
 def test_an_out_through_an_existing_file_or_onto_a_folder_is_refused_before_training(tmp_path):
     (tmp_path / "f").write_text("a file")
-    assert f"{tmp_path / 'f'} is a file, not a folder" in _train(tmp_path, tmp_path / "f" / "x.pt")
+    assert f"cannot be written: {tmp_path / 'f'} is a file, not a folder" in _train(tmp_path, tmp_path / "f" / "x.pt")
     (tmp_path / "c.csv").mkdir()
-    assert f"{tmp_path / 'c.csv'} is a folder, where the run writes a file" in _train(tmp_path, tmp_path / "c.pt")
+    assert f"its file {tmp_path / 'c.csv'} cannot be written: it is a folder" in _train(tmp_path, tmp_path / "c.pt")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["c.csv", "f"]
 
 
@@ -245,7 +245,7 @@ def test_an_out_through_an_existing_file_or_onto_a_folder_is_refused_before_trai
 def test_an_out_in_an_unwritable_folder_is_refused_before_training(tmp_path):
     folder = tmp_path / "ro"
     folder.mkdir(mode=0o555)
-    assert "is not writable" in _train(tmp_path, folder / "sub" / "x.pt")
+    assert f"no write permission in {folder}" in _train(tmp_path, folder / "sub" / "x.pt")
 
 
 def test_an_out_that_is_not_a_pt_path_is_refused(tmp_path):
@@ -264,39 +264,20 @@ def _train_until_stopped(folder: Path) -> subprocess.Popen:
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
-def _children(pid) -> list[str]:
-    return _read(f"/proc/{pid}/task/{pid}/children").split()
-
-
 def _worker(pid) -> str:
-    """The forked collector worker of trainer `pid` (a child running the trainer's own command line), once it runs."""
+    """The forked collector worker of trainer `pid`, once it runs."""
     deadline = time.time() + 180
-    while time.time() < deadline:
-        command = _read(f"/proc/{pid}/cmdline")
-        workers = [child for child in _children(pid) if _read(f"/proc/{child}/cmdline") == command]
-        if workers:
-            return workers[0]
+    while not (workers := forked_children(pid)) and time.time() < deadline:
         time.sleep(0.1)
-    raise AssertionError("the worker never started")
-
-
-def _running(pid) -> bool:
-    status = _read(f"/proc/{pid}/status")
-    return status != "" and "State:\tZ" not in status  # a zombie has ended
-
-
-def _read(path) -> str:
-    try:
-        return Path(path).read_text()
-    except (FileNotFoundError, ProcessLookupError):
-        return ""
+    assert workers, "the worker never started"
+    return workers[0]
 
 
 def _ended(pids, within_s=20.0) -> bool:
     deadline = time.time() + within_s
-    while any(_running(pid) for pid in pids) and time.time() < deadline:
+    while any(running(pid) for pid in pids) and time.time() < deadline:
         time.sleep(0.1)
-    return not any(_running(pid) for pid in pids)
+    return not any(running(pid) for pid in pids)
 
 
 LINUX = pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="reads the process tree from /proc (Linux)")
@@ -311,7 +292,7 @@ LINUX = pytest.mark.skipif(not Path("/proc/self/task").exists(), reason="reads t
 def test_a_signal_stops_training_with_every_file_written_even_when_a_second_follows(tmp_path, first, second, status, named):
     run = _train_until_stopped(tmp_path)
     worker = _worker(run.pid)
-    time.sleep(1.5)  # into the batches
+    time.sleep(0.5)  # into the batches
     os.killpg(run.pid, first)
     time.sleep(0.05)
     os.killpg(run.pid, second)  # while the files are written
@@ -331,8 +312,8 @@ def test_a_signal_stops_training_with_every_file_written_even_when_a_second_foll
 def test_kill_9_of_the_trainer_takes_its_worker_and_the_resource_tracker_with_it(tmp_path):
     run = _train_until_stopped(tmp_path)
     worker = _worker(run.pid)
-    children = _children(run.pid)  # the worker and multiprocessing's resource tracker
-    assert worker in children
+    trainers_children = children(run.pid)  # the worker and multiprocessing's resource tracker
+    assert worker in trainers_children
     run.kill()
     run.communicate(timeout=60)
-    assert _ended(children), [_read(f"/proc/{pid}/cmdline") for pid in children if _running(pid)]
+    assert _ended(trainers_children), [pid for pid in trainers_children if running(pid)]

@@ -1,6 +1,7 @@
-"""Tiny training budgets and the CSV reader shared by the training tests."""
+"""Tiny training budgets, the CSV reader and the process-tree readers (Linux /proc) shared by the training tests."""
 
 import csv
+from pathlib import Path
 
 from blendbench.copilots.settings import TrainSettings
 
@@ -16,3 +17,26 @@ def tiny_settings(**changes) -> TrainSettings:
 def csv_rows(path) -> list[dict[str, str]]:
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def children(pid) -> list[str]:
+    """The ids of process `pid`'s children."""
+    return (_read(f"/proc/{pid}/task/{pid}/children") or b"").decode().split()
+
+
+def forked_children(pid) -> list[str]:
+    """The children running `pid`'s own command line (forked from it, as the collector's worker is; not multiprocessing's helpers)."""
+    command = _read(f"/proc/{pid}/cmdline")
+    return [child for child in children(pid) if _read(f"/proc/{child}/cmdline") == command]
+
+
+def running(pid) -> bool:
+    status = _read(f"/proc/{pid}/status")
+    return status is not None and b"State:\tZ" not in status  # a zombie has ended
+
+
+def _read(path) -> bytes | None:
+    try:
+        return Path(path).read_bytes()
+    except (FileNotFoundError, ProcessLookupError):
+        return None

@@ -5,8 +5,8 @@ where the training loop is (it catches it, stops and writes its files); once
 the loop is over (`stop_raising`), or after that first signal, a signal is only
 noted, so a second Ctrl-C cannot cut the writing short and leave a run that
 cannot be resumed. A signal this process was told to ignore (SIG_IGN, as a
-shell does for a background job) stays ignored. `status` is the exit status of
-a run ended by the signal noted first (128 + its number: 130, 143).
+shell does for a background job) stays ignored, and one whose handler was not
+set from Python is left to it.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ class Interrupts:
     def __enter__(self) -> Interrupts:
         if threading.current_thread() is threading.main_thread():  # only the main thread may set handlers
             for signum in SIGNALS:
-                if signal.getsignal(signum) is not signal.SIG_IGN:
+                if signal.getsignal(signum) not in (signal.SIG_IGN, None):  # None: a handler not set from Python, which could not be put back
                     self._previous[signum] = signal.signal(signum, self._handle)
         return self
 
@@ -39,11 +39,6 @@ class Interrupts:
     def stop_raising(self) -> None:
         """From now on a signal is noted, not raised: the files are being written."""
         self._raising = False
-
-    @property
-    def status(self) -> int:
-        """The exit status of a run this signal ended: 128 + its number (130 for SIGINT, where none was noted)."""
-        return 128 + (self.signal or signal.SIGINT)
 
     def _handle(self, signum, frame) -> None:
         self.signal = self.signal or signum

@@ -4,7 +4,6 @@ and the exit status of an interrupted run."""
 from __future__ import annotations
 
 import math
-import os
 import shlex
 import signal
 import sys
@@ -15,6 +14,7 @@ import torch
 
 from blendbench.atomic import check_name_lengths
 from blendbench.errors import BlendbenchError
+from blendbench.evaluation.preflight import check_writable_file
 
 RUN_SUFFIXES = (".pt", ".json", ".csv")  # every run's files: the checkpoint, its metadata and its training log
 
@@ -22,32 +22,18 @@ RUN_SUFFIXES = (".pt", ".json", ".csv")  # every run's files: the checkpoint, it
 def checked_out(out, *more_suffixes: str) -> Path:
     """`out` as the path of a .pt checkpoint whose run files can all be written, else a one-line error.
 
-    Checked before any training, so that a bad `out` loses none: the run's files
-    (`RUN_SUFFIXES` and `more_suffixes` beside the .pt) must have names the file
-    system holds (their temp files' too), none may be an existing folder, and the
-    nearest existing folder on the way must be a writable folder (the missing
-    ones are made when the files are written).
+    Checked before any training, so that a bad `out` loses none: each of the
+    run's files (`RUN_SUFFIXES` and `more_suffixes` beside the .pt) must have a
+    name the file system holds (its temp file's too), must not be a folder, and
+    must lie in a folder this process may write in or create. Nothing is made here.
     """
     if not isinstance(out, str) or not out.endswith(".pt"):
         raise BlendbenchError(f"out={out!r} is not allowed: out must be a path ending in .pt")
     path = Path(out)
     for file in (path.with_suffix(suffix) for suffix in (*RUN_SUFFIXES, *more_suffixes)):
         check_name_lengths(file, f"out={out}: its file")
-        if file.exists() and not file.is_file():
-            raise BlendbenchError(f"out={out}: {file} is a folder, where the run writes a file")
-    folder = _nearest_existing(path.parent)
-    if not folder.is_dir():
-        raise BlendbenchError(f"out={out}: {folder} is a file, not a folder, so nothing can be written under it")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise BlendbenchError(f"out={out}: its folder {folder} is not writable")
+        check_writable_file(file, f"out={out}: its file")
     return path
-
-
-def _nearest_existing(folder: Path) -> Path:
-    """`folder`, or the nearest of its parents that exists (as a file or a folder)."""
-    while not folder.exists() and folder != folder.parent:
-        folder = folder.parent
-    return folder
 
 
 def check_finite(loss: torch.Tensor, parameters: Iterable[torch.Tensor], env_steps: int) -> None:
@@ -63,6 +49,8 @@ def exit_if_interrupted(stopped: str, signum: int | None, out: Path, resumable: 
     """If a signal stopped the run, say where its files are, on one line, and exit with 128 + its number (130 Ctrl-C, 143 SIGTERM)."""
     if stopped != "interrupted":
         return
+    for later in (signal.SIGINT, signal.SIGTERM):  # the run is over: a signal still coming must not cut its exit short
+        signal.signal(later, signal.SIG_IGN)
     signum = signum or signal.SIGINT
     name = "Ctrl-C" if signum == signal.SIGINT else signal.Signals(signum).name
     resume = f"; resume={out} continues it" if resumable else ""
