@@ -85,7 +85,7 @@ def test_copilot_metadata_naming_huge_layers_is_refused_before_allocating(tmp_pa
     metadata["layers"] = [7, 100_000_000, 100_000_000, 6]  # 40 GB of float32, were it built
     copilot.with_suffix(".json").write_text(json.dumps(metadata))
     out = run_plain(f"copilot.checkpoint={copilot}", "+arbitrator=ai", "episodes=1", cwd=tmp_path, state=tmp_path / "state")
-    assert_one_line_refusal(out, f"copilot checkpoint {copilot} is not a 100000000-100000000 network")
+    assert_one_line_refusal(out, f"copilot metadata {copilot.with_suffix('.json')} has layers=[7, 100000000, 100000000, 6]: more than the 10,000,000 weights")
 
 
 def test_a_plugin_refusing_its_parameter_is_one_line(tmp_path):
