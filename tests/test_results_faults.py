@@ -111,22 +111,19 @@ def as_text(name):
     return lambda table: table.set_column(table.schema.get_field_index(name), name, table.column(name).cast(pa.string()))
 
 
-@pytest.mark.parametrize("change, words", [
-    (without("reward"), ["lacks the columns reward"]),
-    (without("condition_id"), ["lacks the columns condition_id"]),
-    (without("written"), ["lacks the columns written"]),  # beside a complete file: it has no date to compare
-])
-def test_render_only_refuses_a_record_file_off_the_schema_at_once_naming_it(flown, tmp_path, change, words):
+def test_render_only_refuses_a_record_file_without_reward_at_once_naming_it(flown, tmp_path):
     boards = copy_of(flown, tmp_path)
     [bad, _] = sorted(store_path(boards / "lunarlander.csv").glob("*.parquet"))
-    rewrite(bad, change)
+    rewrite(bad, without("reward"))
     start = time.monotonic()
-    done = publish("--out", str(boards), "--render-only", cwd=tmp_path)
-    one_line_refusal(done, str(bad), *words)
+    done = publish("--out", str(boards), "--render-only", cwd=tmp_path)  # it once ran 28 s into a TypeError
+    one_line_refusal(done, str(bad), "lacks the columns reward")
     assert time.monotonic() - start < 30 and not (boards / "README.md").exists()
 
 
 @pytest.mark.parametrize("change, words", [
+    (without("condition_id"), ["lacks the columns condition_id"]),  # once read as the id None
+    (without("written"), ["lacks the columns written"]),  # beside a complete file: once a TypeError comparing dates
     (emptied("condition_id"), ["empty cells in the columns condition_id"]),
     (as_text("reward"), ["reward is string, expected double"]),
     (emptied("episode"), ["empty cells in the columns episode"]),
