@@ -150,6 +150,12 @@ def test_blendbench_refuses_a_diverged_copilot_before_any_episode_or_leaderboard
     assert not (tmp_path / "leaderboards").exists()
 
 
+def test_a_checkpoint_name_too_long_for_the_file_system_is_one_line(tmp_path):
+    with pytest.raises(BlendbenchError) as error:
+        Copilot.load(tmp_path / ("x" * 300 + ".pt"))
+    assert "cannot be looked for (File name too long)" in one_line(error)
+
+
 # -- training that diverges: item 2 ----------------------------------------------------------------------------------------
 
 

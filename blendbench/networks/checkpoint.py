@@ -70,7 +70,11 @@ def load_network(
 
 def load_weights(path: Path, kind: str, writer: str) -> StateDict:
     """The state_dict at `path`, checked to hold finite float32 tensors (what every trainer writes)."""
-    if not path.is_file():
+    try:
+        found = path.is_file()
+    except OSError as err:  # a name too long for the file system, say
+        raise BlendbenchError(f"{kind} checkpoint {path} cannot be looked for ({err.strerror}): expected a .pt file written by {writer}") from None
+    if not found:
         raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by {writer}")
     try:
         state_dict = torch.load(path, map_location="cpu", weights_only=True)
