@@ -18,7 +18,7 @@ from pathlib import Path
 
 CODE = r"""
 import time
-from blendbench.copilots.copilot import Copilot
+from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.evaluation.condition import evaluate_condition
 copilot = Copilot.load()
 env = {"name": "lunarlander", "flat": False, "throttle": 0.75, "max_steps": 1000}

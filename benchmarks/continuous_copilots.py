@@ -29,8 +29,8 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from blendbench.copilots.actor import ContinuousCopilot, ContinuousExpert, shipped_continuous_checkpoint, shipped_continuous_expert  # noqa: E402
-from blendbench.copilots.continuous_eval import greedy_episodes  # noqa: E402
+from blendbench.copilots.sac.actor import ContinuousCopilot, ContinuousExpert, shipped_continuous_checkpoint, shipped_continuous_expert  # noqa: E402
+from blendbench.copilots.sac.greedy import greedy_episodes  # noqa: E402
 from blendbench.evaluation.intervals import bootstrap_mean, wilson  # noqa: E402
 from blendbench.provenance import git_commit  # noqa: E402
 

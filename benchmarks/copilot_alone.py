@@ -21,7 +21,7 @@ from datetime import datetime, timezone  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 from reddy_tables import config  # noqa: E402  (this folder is on sys.path when run as a script)
-from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
 
 RESULTS = Path(__file__).parent / "results"

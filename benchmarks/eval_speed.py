@@ -42,7 +42,7 @@ import numpy as np  # noqa: E402
 from gymnasium.envs.box2d.lunar_lander import LunarLander  # noqa: E402
 
 from blendbench.arbitrators import make_arbitrator  # noqa: E402
-from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.envs.core import SharedControlCore  # noqa: E402
 from blendbench.envs.lander_step import step_landers  # noqa: E402
 from blendbench.envs.landers import make_lander  # noqa: E402

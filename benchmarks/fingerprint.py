@@ -21,9 +21,9 @@ import numpy as np  # noqa: E402
 
 import blendbench  # noqa: E402
 
-from blendbench.copilots.copilot import Copilot  # noqa: E402
-from blendbench.copilots.ddqn import train_copilot  # noqa: E402
-from blendbench.copilots.settings import TrainSettings  # noqa: E402
+from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn.train import train_copilot  # noqa: E402
+from blendbench.copilots.ddqn.settings import TrainSettings  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
 
 LAGGY = {"name": "laggy", "base": {"name": "optimal"}, "lag_prob": 0.8}

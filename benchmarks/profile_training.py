@@ -22,8 +22,8 @@ import io  # noqa: E402
 import pstats  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from blendbench.copilots.ddqn import train_copilot  # noqa: E402
-from blendbench.copilots.settings import TrainSettings  # noqa: E402
+from blendbench.copilots.ddqn.train import train_copilot  # noqa: E402
+from blendbench.copilots.ddqn.settings import TrainSettings  # noqa: E402
 
 
 def main() -> None:

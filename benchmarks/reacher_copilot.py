@@ -27,7 +27,7 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from blendbench.arbitrators import make_arbitrator  # noqa: E402
-from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.envs.core import SharedControlCore  # noqa: E402
 from blendbench.envs.observations import copilot_views  # noqa: E402
 

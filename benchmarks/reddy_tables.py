@@ -34,7 +34,7 @@ from pathlib import Path  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
 from blendbench.evaluation.episode_store import store_path, write_run  # noqa: E402
 from blendbench.evaluation.leaderboard import upsert  # noqa: E402

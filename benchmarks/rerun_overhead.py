@@ -59,7 +59,7 @@ class LinearCopilot:
 
 def load_copilot():
     if SHIPPED_COPILOT.is_file():
-        from blendbench.copilots.copilot import Copilot
+        from blendbench.copilots.ddqn.copilot import Copilot
 
         return Copilot.load(None)
     return LinearCopilot()

@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 from blendbench.actions import check_actions  # noqa: E402
 from blendbench.arbitrators import make_arbitrator  # noqa: E402
 from blendbench.arbitrators.base import check_q_values  # noqa: E402
-from blendbench.copilots.copilot import Copilot  # noqa: E402
+from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.envs.core import SharedControlCore  # noqa: E402
 from blendbench.envs.lander_step import POSITION_ITERATIONS, TIME_STEP, VELOCITY_ITERATIONS, _reward_and_outcome, _state, fire_engines  # noqa: E402
 from blendbench.envs.shared_control import SharedLunarLander  # noqa: E402

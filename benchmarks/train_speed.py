@@ -71,8 +71,8 @@ PREVIOUS_FAST = dict(n_steps=3, num_envs=32, frames_per_batch=256, updates_per_b
 def run_blendbench(seed: int, max_steps: int, loss: str, preset: str, one_core: bool = False) -> dict:
     import torch
 
-    from blendbench.copilots.ddqn import train_copilot
-    from blendbench.copilots.settings import TrainSettings
+    from blendbench.copilots.ddqn.train import train_copilot
+    from blendbench.copilots.ddqn.settings import TrainSettings
 
     torch.set_num_threads(1)
     settings = TrainSettings.defaults(preset).replace(seed=seed, max_env_steps=max_steps, progress=False)
@@ -93,7 +93,7 @@ def run_sb3(seed: int, max_steps: int, loss: str, preset: str, previous: bool = 
     from stable_baselines3.common.callbacks import BaseCallback
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from blendbench.copilots.settings import TrainSettings
+    from blendbench.copilots.ddqn.settings import TrainSettings
     from blendbench.envs.lunar_lander import BlendLunarLander
     from blendbench.envs.observations import copilot_view_space, copilot_views
 

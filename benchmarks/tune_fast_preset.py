@@ -90,8 +90,8 @@ CANDIDATES = {
 
 def run(changes: dict, seed: int, max_steps: int) -> dict:
     """One training of the candidate `changes` on `seed`: its wall clock, env steps and whether it met the criterion."""
-    from blendbench.copilots.ddqn import train_copilot
-    from blendbench.copilots.settings import TrainSettings
+    from blendbench.copilots.ddqn.train import train_copilot
+    from blendbench.copilots.ddqn.settings import TrainSettings
 
     from blendbench.errors import BlendbenchError
 

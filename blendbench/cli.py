@@ -71,7 +71,7 @@ def _evaluate(cfg: DictConfig) -> None:
 
     from blendbench.arbitrators import make_arbitrator
     from blendbench.console import print_whole
-    from blendbench.copilots.loading import load_copilot
+    from blendbench.copilots.common.loading import load_copilot
     from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
     from blendbench.evaluation.episode_store import store_path, write_run
     from blendbench.evaluation.leaderboard import upsert
@@ -145,7 +145,7 @@ TRAIN_INTERRUPTED = "training stopped; the checkpoint files are as the last comp
 @one_line_errors("blendbench", TRAIN_INTERRUPTED)
 @leave_no_folder_when_refused
 def _train(cfg: DictConfig) -> None:
-    from blendbench.copilots.ddqn import train_from_config
+    from blendbench.copilots.ddqn.train import train_from_config
 
     check_train(cfg)
     _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / str(cfg.out))  # str: a bad out (5, null) is refused by train_from_config

@@ -7,7 +7,7 @@ import pytest
 from gymnasium.envs.box2d.lunar_lander import heuristic
 
 from blendbench.arbitrators import make_arbitrator
-from blendbench.copilots.copilot import Copilot
+from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.evaluation.batched import run_episodes_batched
 from blendbench.evaluation.episode import run_episode

@@ -77,7 +77,7 @@ def test_training_mistakes_are_one_line_too(tmp_path):
 
 
 def test_copilot_metadata_naming_huge_layers_is_refused_before_allocating(tmp_path):
-    from blendbench.copilots.copilot import SHIPPED
+    from blendbench.copilots.ddqn.copilot import SHIPPED
 
     copilot = tmp_path / "huge.pt"
     shutil.copy(SHIPPED, copilot)

@@ -12,11 +12,11 @@ import torch
 from omegaconf import OmegaConf
 
 from blendbench.networks.checkpoint import load_checkpoint, metadata_path, save_checkpoint
-from blendbench.copilots.copilot import SHIPPED, Copilot
-from blendbench.copilots.double_dqn import DoubleDQNLoss
-from blendbench.copilots.ddqn import _make_update, epsilon, train_copilot
+from blendbench.copilots.ddqn.copilot import SHIPPED, Copilot
+from blendbench.copilots.ddqn.loss import DoubleDQNLoss
+from blendbench.copilots.ddqn.train import _make_update, epsilon, train_copilot
 from blendbench.networks.network import make_network
-from blendbench.copilots.settings import TrainSettings
+from blendbench.copilots.ddqn.settings import TrainSettings
 from blendbench.envs import LANDER_ID
 from blendbench.envs.observations import copilot_views
 from blendbench.errors import BlendbenchError

@@ -10,8 +10,8 @@ from torchrl.data import Categorical
 from torchrl.modules import QValueActor
 from torchrl.objectives import DQNLoss, HardUpdate
 
-from blendbench.copilots.double_dqn import DoubleDQNLoss
-from blendbench.copilots.training_state import restore
+from blendbench.copilots.ddqn.loss import DoubleDQNLoss
+from blendbench.copilots.ddqn.state import restore
 from blendbench.networks.network import make_network
 
 ASSETS = Path(__file__).resolve().parents[1] / "blendbench" / "assets"

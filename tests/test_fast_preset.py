@@ -7,10 +7,10 @@ import pytest
 import torch
 from tensordict import TensorDict
 
-from blendbench.copilots.copilot import Copilot
-from blendbench.copilots.ddqn import train_copilot
-from blendbench.copilots.replay import replay_frames
-from blendbench.copilots.settings import TrainSettings
+from blendbench.copilots.ddqn.copilot import Copilot
+from blendbench.copilots.ddqn.train import train_copilot
+from blendbench.copilots.ddqn.replay import replay_frames
+from blendbench.copilots.ddqn.settings import TrainSettings
 from blendbench.errors import BlendbenchError
 
 from cli_helpers import run_cli

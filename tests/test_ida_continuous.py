@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from blendbench.arbitrators import make_arbitrator
-from blendbench.copilots.actor import ContinuousExpert, shipped_continuous_expert
-from blendbench.copilots.sac import train_sac
-from blendbench.copilots.sac_settings import SACSettings
+from blendbench.copilots.sac.actor import ContinuousExpert, shipped_continuous_expert
+from blendbench.copilots.sac.train import train_sac
+from blendbench.copilots.sac.settings import SACSettings
 from blendbench.envs.core import SharedControlCore
 from blendbench.errors import BlendbenchError
 from blendbench.experts.ida import CANDIDATE_PADS, InterventionalAssistance, command_advantage

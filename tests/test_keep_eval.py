@@ -5,9 +5,9 @@ import json
 import numpy as np
 import torch
 
-from blendbench.copilots.copilot import Copilot
-from blendbench.copilots.ddqn import train_copilot
-from blendbench.copilots.greedy_eval import greedy_returns
+from blendbench.copilots.ddqn.copilot import Copilot
+from blendbench.copilots.ddqn.train import train_copilot
+from blendbench.copilots.ddqn.greedy import greedy_returns
 from blendbench.networks.network import numpy_layers
 
 from training_helpers import tiny_settings

@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 import torch
 
-from blendbench.copilots.collection import InlineCollection, PipelinedCollection
-from blendbench.copilots.ddqn import _make_collector, train_copilot
-from blendbench.copilots.lane_policy import LanePolicy
-from blendbench.copilots.settings import TrainSettings
-from blendbench.copilots.training_env import TrainingLanes
+from blendbench.copilots.ddqn.collection import InlineCollection, PipelinedCollection
+from blendbench.copilots.ddqn.train import _make_collector, train_copilot
+from blendbench.copilots.ddqn.policy import LanePolicy
+from blendbench.copilots.ddqn.settings import TrainSettings
+from blendbench.copilots.ddqn.lanes import TrainingLanes
 from blendbench.errors import BlendbenchError
 from blendbench.networks.network import make_network, numpy_layers
 
@@ -89,8 +89,8 @@ def test_the_fast_preset_pipelines_and_the_paper_preset_does_not():
 TRAIN_UNTIL_STOPPED = """
 import signal
 signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal, even where this test's runner ignores Ctrl-C
-from blendbench.copilots.ddqn import train_copilot
-from blendbench.copilots.settings import TrainSettings
+from blendbench.copilots.ddqn.train import train_copilot
+from blendbench.copilots.ddqn.settings import TrainSettings
 settings = TrainSettings.defaults("fast").replace(target_mean=None, max_env_steps=10**8, progress=False)
 print(train_copilot(settings, out="c.pt").stopped, flush=True)
 """

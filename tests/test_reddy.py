@@ -8,13 +8,13 @@ from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
 from blendbench.arbitrators.qblend import q_blend
-from blendbench.copilots.copilot import Copilot, shipped_checkpoint
-from blendbench.copilots.ddqn import _make_collector, train_copilot
-from blendbench.copilots.lane_policy import LanePolicy
-from blendbench.copilots.replay import replay_frames
+from blendbench.copilots.ddqn.copilot import Copilot, shipped_checkpoint
+from blendbench.copilots.ddqn.train import _make_collector, train_copilot
+from blendbench.copilots.ddqn.policy import LanePolicy
+from blendbench.copilots.ddqn.replay import replay_frames
 from blendbench.networks.network import forward, make_network, numpy_layers
-from blendbench.copilots.settings import TrainSettings
-from blendbench.copilots.training_env import TrainingLanes
+from blendbench.copilots.ddqn.settings import TrainSettings
+from blendbench.copilots.ddqn.lanes import TrainingLanes
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import NoopPilot, SensorPilot, register_pilot
 from cli_helpers import run_cli

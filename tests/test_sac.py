@@ -8,12 +8,12 @@ import torch
 from tensordict import TensorDict
 from torchrl.envs.utils import ExplorationType, check_env_specs, set_exploration_type
 
-from blendbench.copilots.actor import ContinuousCopilot
-from blendbench.copilots.continuous_eval import greedy_episodes
-from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes
-from blendbench.copilots.sac import train_sac
-from blendbench.copilots.sac_networks import make_actor, make_qvalue
-from blendbench.copilots.sac_settings import SACSettings
+from blendbench.copilots.sac.actor import ContinuousCopilot
+from blendbench.copilots.sac.greedy import greedy_episodes
+from blendbench.copilots.sac.lanes import OUTCOMES, ContinuousLanes
+from blendbench.copilots.sac.train import train_sac
+from blendbench.copilots.sac.networks import make_actor, make_qvalue
+from blendbench.copilots.sac.settings import SACSettings
 from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli
 from training_helpers import csv_rows

@@ -2,7 +2,7 @@
 
 import pytest
 
-from blendbench.copilots.copilot import ASSETS, Copilot, shipped_checkpoint
+from blendbench.copilots.ddqn.copilot import ASSETS, Copilot, shipped_checkpoint
 from blendbench.errors import BlendbenchError
 
 

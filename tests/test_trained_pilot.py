@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from blendbench.networks.checkpoint import save_checkpoint
-from blendbench.copilots.ddqn import train_copilot
+from blendbench.copilots.ddqn.train import train_copilot
 from blendbench.networks.network import make_network
-from blendbench.copilots.settings import TrainSettings
-from blendbench.copilots.copilot import Copilot
+from blendbench.copilots.ddqn.settings import TrainSettings
+from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import evaluate_condition

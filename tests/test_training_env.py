@@ -5,7 +5,7 @@ import pytest
 import torch
 from torchrl.envs.utils import check_env_specs
 
-from blendbench.copilots.training_env import TrainingLanes
+from blendbench.copilots.ddqn.lanes import TrainingLanes
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.envs.observations import copilot_views
 

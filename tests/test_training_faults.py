@@ -20,12 +20,12 @@ import pytest
 import torch
 from hydra import compose, initialize_config_module
 
-from blendbench.copilots.actor import ContinuousCopilot, ContinuousExpert
-from blendbench.copilots.copilot import ASSETS, SHIPPED, Copilot
-from blendbench.copilots.ddqn import train_from_config
-from blendbench.copilots.sac import train_sac
-from blendbench.copilots.sac_settings import SACSettings
-from blendbench.copilots.training_state import load_state
+from blendbench.copilots.sac.actor import ContinuousCopilot, ContinuousExpert
+from blendbench.copilots.ddqn.copilot import ASSETS, SHIPPED, Copilot
+from blendbench.copilots.ddqn.train import train_from_config
+from blendbench.copilots.sac.train import train_sac
+from blendbench.copilots.sac.settings import SACSettings
+from blendbench.copilots.ddqn.state import load_state
 from blendbench.errors import BlendbenchError
 from blendbench.networks.checkpoint import load_network, save_checkpoint
 from blendbench.networks.network import MAX_WEIGHTS

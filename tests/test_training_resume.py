@@ -5,9 +5,9 @@ import json
 import pytest
 import torch
 
-from blendbench.copilots.ddqn import epsilon, train_copilot
-from blendbench.copilots.settings import TrainSettings
-from blendbench.copilots.training_state import state_path
+from blendbench.copilots.ddqn.train import epsilon, train_copilot
+from blendbench.copilots.ddqn.settings import TrainSettings
+from blendbench.copilots.ddqn.state import state_path
 from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli
 from training_helpers import csv_rows as rows, tiny_settings

@@ -3,7 +3,7 @@
 import csv
 from pathlib import Path
 
-from blendbench.copilots.settings import TrainSettings
+from blendbench.copilots.ddqn.settings import TrainSettings
 
 # a few hundred env steps: 2 landers, updates from the 2nd batch on
 TINY = dict(max_env_steps=300, num_envs=2, frames_per_batch=64, learning_starts=64, batch_size=32, progress=False)

@@ -75,13 +75,13 @@ def command_advantage(critic: Callable, states: np.ndarray, pilot_commands: np.n
 @functools.cache
 def load_continuous_expert(path: Path):
     """The `ContinuousExpert` at `path`, read once per process: a condition's lanes share it (one critic call a step)."""
-    from blendbench.copilots.actor import ContinuousExpert
+    from blendbench.copilots.sac.actor import ContinuousExpert
 
     return ContinuousExpert.load(path)
 
 
 def _is_continuous(checkpoint: Path) -> bool:
-    from blendbench.copilots.loading import is_continuous_checkpoint
+    from blendbench.copilots.common.loading import is_continuous_checkpoint
 
     return is_continuous_checkpoint(checkpoint)
 
@@ -113,7 +113,7 @@ class InterventionalAssistance(Arbitrator):
             return
         self._check_expert_kind(task)
         if task.continuous:
-            from blendbench.copilots.actor import shipped_continuous_expert
+            from blendbench.copilots.sac.actor import shipped_continuous_expert
 
             self.expert = self.expert_override or shipped_continuous_expert()
             self._critic = load_continuous_expert(self.expert)

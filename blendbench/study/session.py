@@ -232,7 +232,7 @@ def run_session(cfg: DictConfig, study_dir: Path, copilot: QCopilot | None = Non
     """
     with held(study_dir / cfg.participant, cfg.participant):
         if copilot is None:
-            from blendbench.copilots.loading import load_copilot
+            from blendbench.copilots.common.loading import load_copilot
 
             copilot = load_copilot(cfg.copilot, cfg.env.name)
         session = Session(cfg, study_dir, copilot, ask)

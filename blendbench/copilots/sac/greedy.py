@@ -23,7 +23,7 @@ from collections.abc import Callable
 import numpy as np
 import torch
 
-from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes
+from blendbench.copilots.sac.lanes import OUTCOMES, ContinuousLanes
 
 MAX_STEPS = 1000  # an episode's time limit
 

@@ -6,7 +6,7 @@ import json
 from collections.abc import Mapping
 from pathlib import Path
 
-from blendbench.copilots.copilot import Copilot, shipped_checkpoint
+from blendbench.copilots.ddqn.copilot import Copilot, shipped_checkpoint
 from blendbench.envs.observations import VIEW_SIZES
 from blendbench.errors import BlendbenchError
 from blendbench.settings import PATH, TEXT, checked, one_of, whole_in
@@ -28,7 +28,7 @@ def load_copilot(cfg: Mapping, task: str | Task):
             f"leave copilot= out (the task's own, conf/copilot/{task.name}.yaml) or pick a {needed} copilot"
         )
     if continuous:
-        from blendbench.copilots.actor import ContinuousCopilot
+        from blendbench.copilots.sac.actor import ContinuousCopilot
 
         return ContinuousCopilot.from_config(cfg)
     return Copilot.from_config(cfg)

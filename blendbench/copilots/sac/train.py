@@ -46,11 +46,11 @@ from torchrl.objectives import SACLoss, SoftUpdate
 from tqdm import tqdm
 
 import blendbench
-from blendbench.copilots.continuous_eval import EvalKeeper
-from blendbench.copilots.continuous_lanes import OUTCOMES, ContinuousLanes, view_size
-from blendbench.copilots.interrupts import Interrupts
-from blendbench.copilots.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
-from blendbench.copilots.sac_networks import (
+from blendbench.copilots.sac.greedy import EvalKeeper
+from blendbench.copilots.sac.lanes import OUTCOMES, ContinuousLanes, view_size
+from blendbench.copilots.common.interrupts import Interrupts
+from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
+from blendbench.copilots.sac.networks import (
     action_spec,
     checkpoint_state_dict,
     deterministic_actions,
@@ -58,8 +58,8 @@ from blendbench.copilots.sac_networks import (
     make_actor,
     make_qvalue,
 )
-from blendbench.copilots.sac_settings import SACSettings
-from blendbench.copilots.training_log import COLUMNS, WINDOW, TrainingLog
+from blendbench.copilots.sac.settings import SACSettings
+from blendbench.copilots.common.training_log import COLUMNS, WINDOW, TrainingLog
 from blendbench.networks.checkpoint import save_checkpoint
 from blendbench.provenance import git_commit
 

@@ -25,7 +25,7 @@ from torchrl.data import Bounded
 from torchrl.modules import MLP, ProbabilisticActor, TanhNormal, ValueOperator
 from torchrl.objectives import SACLoss
 
-from blendbench.copilots.continuous_lanes import ACTION_SIZE, OBSERVATION_SIZE
+from blendbench.copilots.sac.lanes import ACTION_SIZE, OBSERVATION_SIZE
 
 Layers = list[tuple[np.ndarray, np.ndarray]]  # (W transposed, b) per Linear: x @ W + b
 Q_HEADS = 2

@@ -18,8 +18,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from blendbench.copilots.lane_policy import LanePolicy
-from blendbench.copilots.training_env import TrainingLanes
+from blendbench.copilots.ddqn.policy import LanePolicy
+from blendbench.copilots.ddqn.lanes import TrainingLanes
 from blendbench.networks.network import Layers
 from blendbench.tasks import LANDER, Task
 

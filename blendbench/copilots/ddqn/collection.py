@@ -32,8 +32,8 @@ from tensordict import TensorDict
 from torch import nn
 from torchrl.collectors import Collector
 
-from blendbench.copilots.lane_policy import LanePolicy
-from blendbench.copilots.replay import replay_frames
+from blendbench.copilots.ddqn.policy import LanePolicy
+from blendbench.copilots.ddqn.replay import replay_frames
 from blendbench.errors import BlendbenchError
 from blendbench.networks.checkpoint import StateDict
 from blendbench.networks.network import numpy_layers

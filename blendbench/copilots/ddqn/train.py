@@ -47,17 +47,17 @@ from tqdm import tqdm
 import blendbench
 from blendbench.networks.checkpoint import StateDict, save_checkpoint
 from blendbench.networks.network import layer_sizes, make_network, numpy_layers
-from blendbench.copilots.collection import Batch, make_collection
-from blendbench.copilots.double_dqn import DoubleDQNLoss
-from blendbench.copilots.greedy_eval import EvalKeeper
-from blendbench.copilots.interrupts import Interrupts
-from blendbench.copilots.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
-from blendbench.copilots.lane_policy import LanePolicy
-from blendbench.copilots.replay import make_buffer, minibatches
-from blendbench.copilots.settings import TrainSettings
-from blendbench.copilots.training_env import TrainingLanes, check_pilot_in_the_loop, observation_size
-from blendbench.copilots.training_log import WINDOW, TrainingLog
-from blendbench.copilots.training_state import STATE_SUFFIX, load_state, restore, save_state
+from blendbench.copilots.ddqn.collection import Batch, make_collection
+from blendbench.copilots.ddqn.loss import DoubleDQNLoss
+from blendbench.copilots.ddqn.greedy import EvalKeeper
+from blendbench.copilots.common.interrupts import Interrupts
+from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
+from blendbench.copilots.ddqn.policy import LanePolicy
+from blendbench.copilots.ddqn.replay import make_buffer, minibatches
+from blendbench.copilots.ddqn.settings import TrainSettings
+from blendbench.copilots.ddqn.lanes import TrainingLanes, check_pilot_in_the_loop, observation_size
+from blendbench.copilots.common.training_log import WINDOW, TrainingLog
+from blendbench.copilots.ddqn.state import STATE_SUFFIX, load_state, restore, save_state
 from blendbench.errors import BlendbenchError
 from blendbench.tasks import LANDER
 
@@ -361,7 +361,7 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
     """
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     if values.get("algorithm", "ddqn") == "sac":
-        from blendbench.copilots.sac import train_from_config as train_sac_from_config
+        from blendbench.copilots.sac.train import train_from_config as train_sac_from_config
 
         return train_sac_from_config(values)
     settings = TrainSettings.from_mapping(values)

@@ -21,7 +21,7 @@ import torch
 from torch import nn
 
 from blendbench.atomic import atomic_write
-from blendbench.copilots.training_log import TrainingLog
+from blendbench.copilots.common.training_log import TrainingLog
 from blendbench.errors import BlendbenchError
 
 

@@ -17,8 +17,8 @@ from importlib.resources import files
 
 from omegaconf import OmegaConf
 
-from blendbench.copilots.continuous_lanes import TASKS, VIEWS
-from blendbench.copilots.settings import NOT_SETTINGS, RULES as DDQN_RULES, checked
+from blendbench.copilots.sac.lanes import TASKS, VIEWS
+from blendbench.copilots.ddqn.settings import NOT_SETTINGS, RULES as DDQN_RULES, checked
 from blendbench.errors import BlendbenchError
 
 KEEP = ("eval", "best", "last")  # the weights kept: the best greedy evaluation's, the best 100-episode mean's, or the last
