@@ -145,11 +145,18 @@ TRAIN_INTERRUPTED = "training stopped; the checkpoint files are as the last comp
 @one_line_errors("blendbench", TRAIN_INTERRUPTED)
 @leave_no_folder_when_refused
 def _train(cfg: DictConfig) -> None:
-    from blendbench.copilots.ddqn.train import train_from_config
-
     check_train(cfg)
-    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / str(cfg.out))  # str: a bad out (5, null) is refused by train_from_config
-    train_from_config(cfg)
+    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / str(cfg.out))  # str: a bad out (5, null) is refused by the trainer
+    trainer_of(cfg.get("algorithm", "ddqn"))(cfg)
+
+
+def trainer_of(algorithm: str):
+    """The `train_from_config` of `algorithm` (checked by check_train): DDQN's (copilots/ddqn/) or SAC's (copilots/sac/)."""
+    if algorithm == "sac":
+        from blendbench.copilots.sac.train import train_from_config
+    else:
+        from blendbench.copilots.ddqn.train import train_from_config
+    return train_from_config
 
 
 def _clean_train_leftovers(out: Path) -> None:

@@ -13,7 +13,7 @@ from typing import Any
 
 from blendbench.errors import BlendbenchError
 
-ALGORITHMS = ("ddqn", "sac")  # blendbench-train's: DDQN (copilots/ddqn.py), SAC for the continuous copilots (copilots/sac.py)
+ALGORITHMS = ("ddqn", "sac")  # blendbench-train's: DDQN (copilots/ddqn/), SAC for the continuous copilots (copilots/sac/)
 MAX_SEED = 2**63 - 1  # the Parquet store's seed columns are int64 (evaluation/episode_store.py); SeedSequence takes any int >= 0
 
 

@@ -10,7 +10,8 @@ from torchrl.envs.utils import check_env_specs
 from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.copilots.ddqn.train import train_copilot, train_from_config
 from blendbench.copilots.ddqn.settings import TrainSettings
-from blendbench.copilots.ddqn.lanes import TrainingLanes, observation_size
+from blendbench.copilots.ddqn.lanes import TrainingLanes
+from blendbench.envs.observations import observation_size
 from blendbench.errors import BlendbenchError
 
 from training_helpers import tiny_settings

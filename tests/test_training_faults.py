@@ -22,7 +22,7 @@ from hydra import compose, initialize_config_module
 
 from blendbench.copilots.sac.actor import ContinuousCopilot, ContinuousExpert
 from blendbench.copilots.ddqn.copilot import ASSETS, SHIPPED, Copilot
-from blendbench.copilots.ddqn.train import train_from_config
+from blendbench.cli import trainer_of
 from blendbench.copilots.sac.train import train_sac
 from blendbench.copilots.sac.settings import SACSettings
 from blendbench.copilots.ddqn.state import load_state
@@ -218,13 +218,13 @@ def test_metadata_is_strict_json_a_nan_is_refused_and_nothing_written(tmp_path):
 
 
 def _train(tmp_path, out, agent="paper_copilot"):
-    """train_from_config (blendbench-train's job) on a huge budget and a missing resume state: only a refusal of `out`,
+    """The agent's trainer (blendbench-train's job, `trainer_of` its algorithm) on a huge budget and a missing resume state: only a refusal of `out`,
     which must come first, lets it return at once (a check after the training would answer the resume instead)."""
     with initialize_config_module("blendbench.conf", version_base="1.3"):
         overrides = [f"agent={agent}", f"out={out}", "max_env_steps=100000000", *TINY_OVERRIDES]
         cfg = compose("train", overrides=overrides + ([f"resume={tmp_path / 'missing.pt'}"] if agent == "paper_copilot" else []))
     with pytest.raises(BlendbenchError) as error:
-        train_from_config(cfg)
+        trainer_of(cfg.algorithm)(cfg)
     return one_line(error)
 
 

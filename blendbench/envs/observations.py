@@ -6,7 +6,9 @@
 | `reddy` | 15 | the 9 values with the pad's x set to 0, then a one-hot of the pilot's action | Reddy et al. 2018 |
 
 `paper` is the same 7 values in every task (the goal's values come after them);
-`reddy` is the discrete lander's alone.
+`reddy` is the discrete lander's alone. A trained agent may also see `full`, the
+pilot's own observation, the goal included (the trained pilot, IDA's experts):
+`observation_size` and `agent_views` give every view, this one too.
 """
 
 from __future__ import annotations
@@ -16,9 +18,10 @@ from gymnasium import spaces
 
 from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
-from blendbench.tasks import LANDER, Task
+from blendbench.tasks import LANDER, Task, get_task
 
 VIEW_SIZES = {"paper": 7, "reddy": 9 + N_ACTIONS}
+FULL = "full"  # an agent that sees all the task's values (9, or 10 on the reacher): never a copilot's view
 
 
 def check_view(view: str) -> str:
@@ -42,6 +45,17 @@ def copilot_views(view: str, observations: np.ndarray, pilot_actions: np.ndarray
     out[:, :8] = observations[:, :8]
     out[np.arange(len(observations)), 9 + np.asarray(pilot_actions, dtype=np.int64)] = 1.0
     return out
+
+
+def observation_size(view: str, task: str | Task = LANDER) -> int:
+    """How many values an agent of `view` (a copilot's, or `full`) observes on `task`."""
+    return get_task(task).obs_size if view == FULL else VIEW_SIZES[check_view(view)]
+
+
+def agent_views(view: str, observations: np.ndarray, pilot_actions: np.ndarray | None = None) -> np.ndarray:
+    """What an agent of `view` sees of the pilots' `observations`, as a new float32 array (never a view of them)."""
+    seen = observations if view == FULL else copilot_views(view, observations, pilot_actions)
+    return np.array(seen, dtype=np.float32)
 
 
 def copilot_view_space(view: str, pilot_space: spaces.Box) -> spaces.Box:

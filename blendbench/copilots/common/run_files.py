@@ -1,5 +1,5 @@
-"""What every training run (DDQN, SAC) shares: its checked output path, its command line, JSON means, the divergence check
-and the exit status of an interrupted run."""
+"""What every training run (DDQN, SAC) shares: its checked output path, its command line, the divergence check
+and the exit status of an interrupted run (its metadata: `metadata.py`)."""
 
 from __future__ import annotations
 
@@ -62,7 +62,3 @@ def this_command() -> str:
     """This process's command line, with the program's name only (`blendbench-train seed=0`)."""
     return shlex.join([Path(sys.argv[0]).name, *sys.argv[1:]])
 
-
-def rounded(mean: float) -> float | None:
-    """`mean` to 2 decimals for JSON; None (null) for nan, a mean of no episodes."""
-    return None if math.isnan(mean) else round(mean, 2)

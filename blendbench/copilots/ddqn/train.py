@@ -14,15 +14,15 @@ One loop, read top to bottom, CleanRL-style. It trains every DDQN agent of blend
 Every agent trains on one task with discrete actions (`task`: the lander, by default, or the reacher).
 
 torchrl supplies the parts: its `Collector` runs the landers, stepped in lockstep
-as one batched env (`training_env.py`), in this process or, with `pipeline`, in a
+as one batched env (`lanes.py`), in this process or, with `pipeline`, in a
 forked worker that flies the next batch while this one trains (`collection.py`),
-with a policy acting in numpy on views of the network's weights (`network.py`:
+with a policy acting in numpy on views of the network's weights (`policy.py`, `networks/network.py`:
 ~10 µs against ~70 µs in torch at these sizes); a replay buffer on
 `LazyTensorStorage` keeps the frames, one-step or n-step (torchrl's `MultiStep`; `replay.py`); Double DQN's loss and
-target copies learn (`double_dqn.py`: torchrl's `DQNLoss(double_dqn=True)` and
+target copies learn (`loss.py`: torchrl's `DQNLoss(double_dqn=True)` and
 `HardUpdate` to the bit, without their TensorDict plumbing). `preset`
 (conf/preset/) picks how fast it learns; `keep=eval` picks the kept weights by
-greedy evaluation (`greedy_eval.py`).
+greedy evaluation (`greedy.py`, `common/keeper.py`). The SAC agents train in `sac/train.py`.
 """
 
 from __future__ import annotations
@@ -32,33 +32,32 @@ import dataclasses
 import json
 import math
 from collections.abc import Mapping
-from datetime import datetime, timezone
 from pathlib import Path
 
-import gymnasium
 import numpy as np
 import torch
-import torchrl
 from omegaconf import DictConfig, OmegaConf
 from tensordict import TensorDict
 from torchrl.collectors import Collector
 from tqdm import tqdm
 
-import blendbench
-from blendbench.networks.checkpoint import StateDict, save_checkpoint
-from blendbench.networks.network import layer_sizes, make_network, numpy_layers
-from blendbench.copilots.ddqn.collection import Batch, make_collection
-from blendbench.copilots.ddqn.loss import DoubleDQNLoss
-from blendbench.copilots.ddqn.greedy import EvalKeeper
 from blendbench.copilots.common.interrupts import Interrupts
-from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
+from blendbench.copilots.common.keeper import EvalKeeper
+from blendbench.copilots.common.metadata import rounded, write_run_files
+from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, this_command
+from blendbench.copilots.common.training_log import WINDOW, TrainingLog
+from blendbench.copilots.ddqn.collection import Batch, make_collection
+from blendbench.copilots.ddqn.greedy import eval_keeper
+from blendbench.copilots.ddqn.lanes import TrainingLanes, check_pilot_in_the_loop
+from blendbench.copilots.ddqn.loss import DoubleDQNLoss
 from blendbench.copilots.ddqn.policy import LanePolicy
 from blendbench.copilots.ddqn.replay import make_buffer, minibatches
 from blendbench.copilots.ddqn.settings import TrainSettings
-from blendbench.copilots.ddqn.lanes import TrainingLanes, check_pilot_in_the_loop, observation_size
-from blendbench.copilots.common.training_log import WINDOW, TrainingLog
 from blendbench.copilots.ddqn.state import STATE_SUFFIX, load_state, restore, save_state
+from blendbench.envs.observations import observation_size
 from blendbench.errors import BlendbenchError
+from blendbench.networks.checkpoint import StateDict
+from blendbench.networks.network import layer_sizes, make_network, numpy_layers
 from blendbench.tasks import LANDER
 
 
@@ -139,7 +138,7 @@ def train_copilot(
 
     log, best = restore(state, loss, optimizer) if state else (TrainingLog(), None)
     best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
-    evaluations = EvalKeeper(settings, view, pilot) if settings.keep == "eval" else None  # a resumed run's start anew
+    evaluations = eval_keeper(settings, view, pilot) if settings.keep == "eval" else None  # a resumed run's start anew
     stopped = None
     bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
     with Interrupts() as interrupts:
@@ -158,7 +157,7 @@ def train_copilot(
                     best_mean100, best = log.mean100, (copy.deepcopy(batch.flown_by), log.episodes)
                 stopped = _stop_reason(settings, log, best_mean100)
                 if evaluations and (stopped or evaluations.due(log.env_steps)):
-                    evaluations.evaluate(policy.acting, network.state_dict(), log.env_steps, log.episodes)
+                    evaluations.evaluate(policy.acting, network.state_dict, log.env_steps, log.episodes)
 
                 if stopped is None:
                     collection.request(_exploration(settings, log))  # pipelined: flown while this batch trains
@@ -313,10 +312,8 @@ def _write_files(
     out: Path, result: TrainResult, log: TrainingLog, settings: TrainSettings, view: str, name: str, pilot, command: str, resume, earlier,
     evaluations: EvalKeeper | None = None,
 ) -> None:
-    """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
-    log_path = out.with_suffix(".csv")
-    log.write_csv(log_path)
-    metadata = {
+    """Write the run's files (`common/metadata.py`) with DDQN's fields."""
+    fields = {
         "name": name,
         "command": command,
         "seed": settings.seed,
@@ -331,7 +328,7 @@ def _write_files(
         "weights_episode": result.weights_episode,
         "weights_mean100": rounded(result.weights_mean100),
         "wall_s": round(result.wall_s, 1),
-        "evaluation": None if evaluations is None else evaluations.metadata(),  # keep=eval: the greedy evaluations (greedy_eval.py)
+        "evaluation": None if evaluations is None else evaluations.metadata(),  # keep=eval: the greedy evaluations (common/keeper.py)
         "task": settings.task,  # what it flew (tasks.py); checkpoints written before tasks existed have none: lunarlander
         "observation": view,
         "layers": layer_sizes(observation_size(view, settings.task), settings.hidden),
@@ -340,30 +337,16 @@ def _write_files(
         "alpha": settings.alpha,  # the Q-value blending tolerance during training, else null
         "resumed_from": None if resume is None else str(resume),
         "earlier_commands": earlier,  # the commands of the run this one resumed, oldest first
-        "versions": {
-            "torch": torch.__version__,
-            "torchrl": torchrl.__version__,
-            "gymnasium": gymnasium.__version__,
-            "blendbench": blendbench.__version__,
-        },
-        "settings": settings.as_dict(),
-        "log": log_path.name,
-        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    save_checkpoint(out, result.state_dict, metadata)
+    write_run_files(out, result.state_dict, log, fields, settings.as_dict())
 
 
 def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
-    """Train as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`.
+    """Train a DDQN agent as conf/train.yaml (composed by Hydra, `agent=` choosing the recipe) says; write the files to `cfg.out`.
 
-    An agent with `algorithm: sac` (the continuous copilots) is trained by `sac.py` instead.
     A run a signal stopped exits, once its files are written, with 128 + the signal's number (130, 143).
     """
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
-    if values.get("algorithm", "ddqn") == "sac":
-        from blendbench.copilots.sac.train import train_from_config as train_sac_from_config
-
-        return train_sac_from_config(values)
     settings = TrainSettings.from_mapping(values)
     resume = values.get("resume")
     if resume is not None and not isinstance(resume, str):

@@ -13,7 +13,7 @@ the goal included (`agent=lander_continuous_expert`: the real continuous lander,
 random pads and terrain; IDA's expert, `experts/ida.py`).
 
 torchrl supplies the parts: its `Collector` runs `num_envs` landers, stepped in
-lockstep in this process as one batched env (`continuous_lanes.py`), with the
+lockstep in this process as one batched env (`lanes.py`), with the
 stochastic actor (`ProbabilisticActor`, `TanhNormal`) and uniform random actions
 for the first `learning_starts` frames; a `TensorDictReplayBuffer` on
 `LazyTensorStorage` keeps the frames; `SACLoss` (two Q heads, clipped double-Q,
@@ -22,7 +22,8 @@ the entropy coefficient α tuned to a target entropy of -2) and `SoftUpdate`
 Updates run between batches: `updates_per_batch` of them after each
 `frames_per_batch` frames. Training stops when the last 100 episodes' mean
 return reaches `target_mean` or at `max_env_steps`; `keep=eval` keeps the
-weights of the best greedy evaluation (`continuous_eval.py`).
+weights of the best greedy evaluation (`greedy.py`, `common/keeper.py`).
+The DDQN agents train in `ddqn/train.py`.
 """
 
 from __future__ import annotations
@@ -31,13 +32,10 @@ import math
 from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
-from datetime import datetime, timezone
 from pathlib import Path
 
-import gymnasium
 import numpy as np
 import torch
-import torchrl
 from omegaconf import DictConfig, OmegaConf
 from tensordict import TensorDict
 from torchrl.collectors import Collector
@@ -45,11 +43,13 @@ from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
 from torchrl.objectives import SACLoss, SoftUpdate
 from tqdm import tqdm
 
-import blendbench
-from blendbench.copilots.sac.greedy import EvalKeeper
-from blendbench.copilots.sac.lanes import OUTCOMES, ContinuousLanes, view_size
 from blendbench.copilots.common.interrupts import Interrupts
-from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, rounded, this_command
+from blendbench.copilots.common.keeper import EvalKeeper
+from blendbench.copilots.common.metadata import rounded, write_run_files
+from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, this_command
+from blendbench.copilots.common.training_log import COLUMNS, WINDOW, TrainingLog
+from blendbench.copilots.sac.greedy import eval_keeper
+from blendbench.copilots.sac.lanes import OUTCOMES, ContinuousLanes, view_size
 from blendbench.copilots.sac.networks import (
     action_spec,
     checkpoint_state_dict,
@@ -59,8 +59,6 @@ from blendbench.copilots.sac.networks import (
     make_qvalue,
 )
 from blendbench.copilots.sac.settings import SACSettings
-from blendbench.copilots.common.training_log import COLUMNS, WINDOW, TrainingLog
-from blendbench.networks.checkpoint import save_checkpoint
 from blendbench.provenance import git_commit
 
 REPLAY_KEYS = ("observation", "action", ("next", "observation"), ("next", "reward"), ("next", "done"), ("next", "terminated"))
@@ -125,7 +123,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
 
     log, last100 = SACLog(), deque(maxlen=WINDOW)
     best_mean100, best = -math.inf, None  # best: (state_dict, env_steps) of the best 100-episode mean
-    evaluations = EvalKeeper(s) if s.keep == "eval" else None
+    evaluations = eval_keeper(s) if s.keep == "eval" else None
     stopped = None
     bar = tqdm(total=s.max_env_steps, unit="step", unit_scale=True, mininterval=1.0, disable=not s.progress)
     with Interrupts() as interrupts:
@@ -144,7 +142,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
                     best_mean100, best = log.mean100, (checkpoint_state_dict(loss), log.env_steps)
                 stopped = _stop_reason(s, log, best_mean100)
                 if evaluations and (stopped or evaluations.due(log.env_steps)):
-                    evaluations.evaluate(act, lambda: checkpoint_state_dict(loss), log.env_steps)
+                    evaluations.evaluate(act, lambda: checkpoint_state_dict(loss), log.env_steps, log.env_steps)
 
                 if stopped is None and len(buffer) >= learning_starts and s.updates_per_batch:
                     # one draw of all the round's minibatches (with replacement, as separate draws would be), then one update each
@@ -218,10 +216,8 @@ def _result(s: SACSettings, log: TrainingLog, last100: deque, stopped: str, best
 
 
 def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings, name: str, command: str, commit: str, evaluations) -> None:
-    """Write the training log (.csv), then the checkpoint (.pt) and, last, its metadata (.json)."""
-    log_path = out.with_suffix(".csv")
-    log.write_csv(log_path)
-    metadata = {
+    """Write the run's files (`common/metadata.py`) with SAC's fields."""
+    fields = {
         "name": name,
         "algorithm": "sac",
         "command": command,
@@ -243,22 +239,13 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
         "hidden": s.hidden,
         "shapes": {key: list(shape) for key, shape in expected_shapes(s.hidden, view_size(s.task, s.observation)).items()},
         "env": {"task": s.task, "flat": s.flat, "continuous": True},
-        "versions": {
-            "torch": torch.__version__,
-            "torchrl": torchrl.__version__,
-            "gymnasium": gymnasium.__version__,
-            "blendbench": blendbench.__version__,
-        },
-        "settings": s.as_dict(),
-        "log": log_path.name,
-        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
     }
-    save_checkpoint(out, result.state_dict, metadata)
+    write_run_files(out, result.state_dict, log, fields, s.as_dict())
 
 
 def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
-    """Train as a composed conf/train.yaml with a SAC agent (`algorithm: sac`) says; write the files to `cfg.out`
-    (a run a signal stopped then exits with 128 + its number)."""
+    """Train as a composed SAC agent's config (`algorithm: sac`, conf/sac_train.yaml under it) says; write the files to
+    `cfg.out` (a run a signal stopped then exits with 128 + its number)."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = SACSettings.from_mapping(values)
     out = checked_out(values.get("out"))
