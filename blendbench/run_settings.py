@@ -84,9 +84,9 @@ def check_train(cfg: Mapping[str, Any]) -> None:
     algorithm = cfg.get("algorithm", "ddqn")
     if algorithm not in ALGORITHMS:
         raise BlendbenchError(f"algorithm={_shown(algorithm)} is not allowed: algorithm must be one of {', '.join(ALGORITHMS)}")
-    flag("progress", cfg["progress"])
-    flag("compile", cfg["compile"])
-    flag("flat", cfg["flat"])
+    for name in ("progress", "compile", "flat"):
+        if name in cfg:  # compile: DDQN's alone (conf/trainer/ddqn.yaml)
+            flag(name, cfg[name])
 
 
 def conditions_of(cfg: Mapping[str, Any]) -> Sequence[Mapping[str, Any]]:

@@ -1,31 +1,12 @@
 # @package _global_
-# The goal-blind continuous lander copilot: SAC (torchrl's SACLoss, blendbench/copilots/sac.py) on the continuous
+# The goal-blind continuous lander copilot: SAC (torchrl's SACLoss, blendbench/copilots/sac/train.py) on the continuous
 # lander's flat training variant (flat ground, distance term -100|y|), seeing the paper view (7 values: no lander x, no pad),
-# so that it learns to land anywhere, as the paper's DDQN copilot. Every SAC setting is set here (sac_settings.py);
-# train.yaml's DDQN-only keys (eps_*, loss, n_steps, preset, ...) do not apply and are refused if changed.
+# so that it learns to land anywhere, as the paper's DDQN copilot. The recipe is conf/trainer/sac.yaml's.
 #   blendbench-train agent=lander_continuous_copilot     writes blendbench/assets/lander_continuous_copilot.{pt,json,csv}
-# Sources: [cleanrl] CleanRL's sac_continuous_action.py defaults; [zoo] rl-baselines3-zoo hyperparams/sac.yml,
-# LunarLanderContinuous; [ours] chosen here (measured on this machine, docs/copilot.md).
-algorithm: sac
+defaults:
+  - override /trainer: sac
 task: lunarlander_continuous   # blendbench/tasks.py: the lander with continuous actions
 name: lander_continuous
-observation: paper
-out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt   # the checkpoint; its .json metadata and .csv log go beside it
 flat: true                # the training variant
 max_env_steps: 160000     # [ours] cap: 40k updates, 5-15 minutes on one (shared) core here
 target_mean: 200.0        # [ours] criterion: the last 100 training episodes (stochastic actions, flat variant) average 200
-hidden: [64, 64]          # [ours] actor and each Q head: 2x64 ReLU (2x128 was 25% slower an update here)
-gamma: 0.99               # [cleanrl, zoo]
-tau: 0.01                 # [zoo] Polyak factor of the target Q heads, every update
-lr: 0.001                 # [ours] Adam, actor, Q heads and alpha (zoo: 7.3e-4; CleanRL: 3e-4 / 1e-3)
-alpha_init: 1.0           # [zoo, cleanrl] initial entropy coefficient, then tuned to the target entropy -2 (torchrl's "auto")
-batch_size: 512           # [ours] transitions per update (CleanRL, zoo: 256): as cheap an update here, fewer of them
-buffer_size: 300000       # [ours] every frame of the run
-learning_starts: 5120     # [ours] uniform random actions for the first frames (a multiple of frames_per_batch); updates start then
-num_envs: 8               # landers stepped in lockstep
-frames_per_batch: 64      # 8 steps of each lander between update rounds
-updates_per_batch: 16     # [ours] 0.25 updates per env step (SB3's DQN train_freq 4): the 15-minute budget
-keep: eval                # keep the weights of the best greedy evaluation (continuous_eval.py) ...
-eval_interval: 10000      # ... every 10k env steps, and once at the end ...
-eval_episodes: 20         # ... of 20 greedy episodes of the training variant ...
-eval_seed: 1000000        # ... episode k reset with seed 1000000 + k (never a training episode's)

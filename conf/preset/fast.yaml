@@ -13,4 +13,4 @@ frames_per_batch: 512    # 8 steps of each lander
 updates_per_batch: 32    # 1 update per 16 env steps ...
 batch_size: 256          # ... of 256 transitions: 16 sampled transitions per env step (the paper preset: 32)
 lr: 0.003                # Adam
-pipeline: true           # collecting beside learning, on two cores (blendbench/copilots/collection.py)
+pipeline: true           # collecting beside learning, on two cores (blendbench/copilots/ddqn/collection.py)

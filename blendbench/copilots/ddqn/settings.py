@@ -1,6 +1,6 @@
-"""The DDQN training settings: conf/train.yaml's keys, typed and checked.
+"""The DDQN training settings: conf/trainer/ddqn.yaml's keys (conf/train.yaml picks that schema), typed and checked.
 
-The values live in one place, `conf/train.yaml` (with the source of each);
+The values live in one place, `conf/trainer/ddqn.yaml` (with the source of each);
 `TrainSettings.defaults()` reads them from there for use without Hydra.
 """
 
@@ -18,7 +18,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.networks.network import MAX_WEIGHTS, layer_sizes, weight_count
 from blendbench.tasks import TASKS
 
-# the train.yaml keys that train_from_config reads itself
+# the composed config's keys that train_from_config reads itself (conf/train.yaml's, and `algorithm`)
 NOT_SETTINGS = ("defaults", "algorithm", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 KEEP = ("best", "last", "eval")  # the weights kept: the best 100-episode mean's, the last, or the best greedy evaluation's
@@ -69,7 +69,7 @@ NULLABLE = ("target_mean", "alpha", "eps_decay_steps", "grad_clip")  # null: no 
 
 @dataclasses.dataclass
 class TrainSettings:
-    """Seed, budget, stopping criterion, exploration and DDQN hyperparameters (see conf/train.yaml)."""
+    """Seed, budget, stopping criterion, exploration and DDQN hyperparameters (see conf/trainer/ddqn.yaml)."""
 
     seed: int
     flat: bool
@@ -122,7 +122,7 @@ class TrainSettings:
 
     @classmethod
     def from_mapping(cls, values: Mapping) -> TrainSettings:
-        """Settings from a mapping with exactly the settings' keys (plus train.yaml's NOT_SETTINGS; those ADDED_LATER may be missing)."""
+        """Settings from a mapping with exactly the settings' keys (plus NOT_SETTINGS; those ADDED_LATER may be missing)."""
         values = {**ADDED_LATER, **values}
         given = set(values) - set(NOT_SETTINGS)
         unknown, missing = given - set(RULES), set(RULES) - given
@@ -134,8 +134,9 @@ class TrainSettings:
 
     @classmethod
     def defaults(cls, preset: str = "paper") -> TrainSettings:
-        """The settings in the packaged conf/train.yaml (the paper copilot's), with conf/preset/<preset>.yaml's on top."""
-        cfg = OmegaConf.load(files("blendbench.conf").joinpath("train.yaml"))
+        """The settings in the packaged conf/train.yaml and conf/trainer/ddqn.yaml (the paper copilot's), with conf/preset/<preset>.yaml's on top."""
+        conf = files("blendbench.conf")
+        cfg = OmegaConf.merge(OmegaConf.load(conf.joinpath("train.yaml")), OmegaConf.load(conf.joinpath("trainer", "ddqn.yaml")))
         path = files("blendbench.conf").joinpath("preset", f"{preset}.yaml")
         if not path.is_file():
             known = sorted(p.name.removesuffix(".yaml") for p in files("blendbench.conf").joinpath("preset").iterdir() if p.name.endswith(".yaml"))

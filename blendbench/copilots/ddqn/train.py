@@ -105,17 +105,17 @@ def train_copilot(
     resume: str | Path | None = None,
     save_training_state: bool = False,
 ) -> TrainResult:
-    """Train an agent (settings: conf/train.yaml's by default); with `out`, write its files there.
+    """Train a DDQN agent (settings: conf/trainer/ddqn.yaml's by default); with `out`, write its files there.
 
     `view` is what it observes (`paper`, `reddy`, `full`); `pilot` the config of
     the pilot in the loop (Reddy's view only). `out` is the checkpoint (.pt); its
     metadata (.json) and training log (.csv) go beside it, and with
     `save_training_state` the state `resume` continues from (.state.pt,
-    `training_state.py`). `command` is recorded in the metadata (default: this
+    `state.py`). `command` is recorded in the metadata (default: this
     process's command line). Runs on one CPU thread, the fastest for these
     networks (reference/perf-baselines.md). Ctrl-C or SIGTERM stops it early and
     still writes every file, a second signal included ("stopped": "interrupted",
-    `interrupts.py`); a loss or weight that stops being finite stops it with a
+    `common/interrupts.py`); a loss or weight that stops being finite stops it with a
     one-line error and writes none.
     """
     settings = settings or TrainSettings.defaults()

@@ -1,12 +1,12 @@
-"""The SAC training settings (`algorithm: sac`): the keys of conf/agent/<lander|reacher>_continuous_copilot.yaml, typed and checked.
+"""The SAC training settings (`algorithm: sac`): the keys of conf/trainer/sac.yaml and an agent's on it, typed and checked.
 
-A SAC agent's YAML sets every one of them (on top of conf/train.yaml, whose
-DDQN values it shares the names of where the meaning is the same: seed, lr,
-gamma, batch_size, ...). train.yaml's DDQN-only keys (ε, the target copy,
-n-step and prioritized replay, the preset, ...) mean nothing to SAC: a run that
-changes one of them is refused on one line, rather than run without it.
-`observation` (the agent's view, shared with the DDQN configs) is `paper` for a
-goal-blind copilot and `full` for an expert that sees the goal (IDA's).
+SAC has its own schema (conf/trainer/sac.yaml, which the continuous agents pick),
+so DDQN's settings (conf/trainer/ddqn.yaml: ε, the target copy, n-step and
+prioritized replay, ...) are never composed into a SAC run; one given anyway
+(`+eps_decay=0.5`) is refused on one line, rather than run without it. The
+settings both trainers read (seed, lr, gamma, batch_size, ...) are checked as
+DDQN checks them. `observation` is `paper` for a goal-blind copilot and `full`
+for an expert that sees the goal (IDA's).
 """
 
 from __future__ import annotations
@@ -17,16 +17,12 @@ from importlib.resources import files
 
 from omegaconf import OmegaConf
 
-from blendbench.copilots.sac.lanes import TASKS, VIEWS
 from blendbench.copilots.ddqn.settings import NOT_SETTINGS, RULES as DDQN_RULES, checked
+from blendbench.copilots.sac.lanes import TASKS, VIEWS
 from blendbench.errors import BlendbenchError
 
 KEEP = ("eval", "best", "last")  # the weights kept: the best greedy evaluation's, the best 100-episode mean's, or the last
-# train.yaml's keys that only DDQN reads: a SAC run must leave them as train.yaml has them
-DDQN_ONLY = (
-    "max_episodes", "alpha", "eps_init", "eps_min", "eps_decay", "eps_decay_steps", "loss", "grad_clip", "target_update_interval",
-    "n_steps", "replay", "priority_alpha", "priority_beta", "compile", "pipeline", "preset", "pilot", "resume",
-)
+PRESET = "paper"  # conf/train.yaml's preset group, which every agent composes: a SAC run has no other (its recipe is its agent's)
 
 # name -> (type, check, what is allowed); the settings both trainers read are checked as DDQN checks them
 _RULES = {
@@ -53,6 +49,7 @@ _RULES = {
     "progress": DDQN_RULES["progress"],
 }
 NULLABLE = ("target_mean",)
+DDQN_ONLY = tuple(key for key in (*DDQN_RULES, "pilot", "resume") if key not in _RULES)  # conf/trainer/ddqn.yaml's: refused here
 
 
 @dataclasses.dataclass
@@ -99,14 +96,13 @@ class SACSettings:
 
     @classmethod
     def from_mapping(cls, values: Mapping) -> SACSettings:
-        """Settings from a composed train config: the SAC keys, and train.yaml's DDQN-only keys at train.yaml's values."""
-        ddqn_defaults = _ddqn_defaults()
-        for key in DDQN_ONLY:
-            if key in values and values[key] != ddqn_defaults.get(key):
+        """Settings from a composed SAC config: exactly the SAC keys (plus NOT_SETTINGS, and the paper preset's name)."""
+        for key in values:
+            if key in DDQN_ONLY and not (key == "preset" and values[key] == PRESET):
                 raise BlendbenchError(
                     f"{key}={_shown(values[key])} is not allowed with algorithm=sac: {key} is a DDQN setting (SAC's are {', '.join(_RULES)})"
                 )
-        given = set(values) - set(NOT_SETTINGS) - set(DDQN_ONLY) - {"algorithm"}
+        given = set(values) - set(NOT_SETTINGS) - {"preset"}
         unknown, missing = given - set(_RULES), set(_RULES) - given
         if unknown:
             raise BlendbenchError(f"unknown SAC training settings {sorted(unknown)}: allowed are {', '.join(_RULES)}")
@@ -116,9 +112,10 @@ class SACSettings:
 
     @classmethod
     def defaults(cls, agent: str = "lander_continuous_copilot") -> SACSettings:
-        """The settings of the packaged conf/agent/<agent>.yaml, on top of conf/train.yaml's."""
+        """The settings of the packaged conf/agent/<agent>.yaml, on top of conf/trainer/sac.yaml's and conf/train.yaml's."""
         conf = files("blendbench.conf")
-        cfg = OmegaConf.merge(OmegaConf.load(conf.joinpath("train.yaml")), OmegaConf.load(conf.joinpath("agent", f"{agent}.yaml")))
+        layers = [conf.joinpath("train.yaml"), conf.joinpath("trainer", "sac.yaml"), conf.joinpath("agent", f"{agent}.yaml")]
+        cfg = OmegaConf.merge(*(OmegaConf.load(layer) for layer in layers))
         values = OmegaConf.to_container(cfg)
         return cls.from_mapping({k: v for k, v in values.items() if k in _RULES or k == "observation"})
 
@@ -128,12 +125,6 @@ class SACSettings:
 
     def as_dict(self) -> dict:
         return dataclasses.asdict(self)
-
-
-def _ddqn_defaults() -> dict:
-    """conf/train.yaml's own values (its DDQN-only keys are plain values, never interpolations)."""
-    cfg = OmegaConf.load(files("blendbench.conf").joinpath("train.yaml"))
-    return {key: OmegaConf.to_container(cfg)[key] for key in DDQN_ONLY if key in cfg}
 
 
 def _shown(value) -> str:

@@ -72,7 +72,7 @@ class SACLog(TrainingLog):
 
 @dataclass
 class SACResult:
-    """What a SAC run did, and the weights it kept (a checkpoint state_dict, `sac_networks.py`)."""
+    """What a SAC run did, and the weights it kept (a checkpoint state_dict, `networks.py`)."""
 
     episodes: int
     env_steps: int
@@ -91,7 +91,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
     """Train a continuous copilot on `settings.task`; with `out` (.pt), write its checkpoint, metadata (.json) and log (.csv).
 
     Runs on one CPU thread (these networks are small). Ctrl-C or SIGTERM stops it
-    early and still writes the files ("stopped": "interrupted", `interrupts.py`);
+    early and still writes the files ("stopped": "interrupted", `common/interrupts.py`);
     a loss or weight that stops being finite stops it with a one-line error and writes none.
     """
     s = settings
@@ -244,7 +244,7 @@ def _write_files(out: Path, result: SACResult, log: TrainingLog, s: SACSettings,
 
 
 def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
-    """Train as a composed SAC agent's config (`algorithm: sac`, conf/sac_train.yaml under it) says; write the files to
+    """Train as a composed SAC agent's config (conf/train.yaml with conf/trainer/sac.yaml) says; write the files to
     `cfg.out` (a run a signal stopped then exits with 128 + its number)."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = SACSettings.from_mapping(values)
