@@ -6,7 +6,7 @@ Writes the 45 most expensive calls by cumulative time to
 benchmarks/results/profile_<preset>.txt. The profiler inflates Python calls, so
 read the shares, not the seconds. It sees this process only: with the fast
 preset's pipeline that is the learner, and the time it waits for the worker's
-batches is `collection.py:...(receive)`. `--one-core` profiles the run with
+batches is `ddqn/collection.py:...(receive)`. `--one-core` profiles the run with
 pipeline=false instead (profile_<preset>_one_core.txt), collecting included.
 """
 

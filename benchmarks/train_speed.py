@@ -30,7 +30,7 @@ medians: SB3 configured as well as this search knows how. SB3 has no Double DQN 
 prioritized replay. The fast blendbench run is eager (the preset's compile=false: compiling
 costs more than it saves at its update count); the paper run compiles, as before.
 
-The fast preset pipelines (its pipeline=true, blendbench/copilots/collection.py): a forked
+The fast preset pipelines (its pipeline=true, blendbench/copilots/ddqn/collection.py): a forked
 worker process flies the next batch while the trainer learns on this one, so blendbench uses
 the machine's two cores where SB3's DQN, which collects and learns in turn, uses one (with
 torch on two threads SB3 was slower: 20.0 s against 14.7 s on seed 0, benchmarks/README.md).

@@ -49,7 +49,7 @@ CANDIDATES = {
     "lanes64_upd16_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=16, lr=0.003, eps_decay=0.98),
     "lanes64_upd8_b512_lr3e-3_eps0.98": dict(num_envs=64, frames_per_batch=512, updates_per_batch=8, batch_size=512, lr=0.003,
                                             eps_decay=0.98),
-    # round 4, after double_dqn.py made an update ~8x cheaper (collection now ~half the time; rounds 1-3 in
+    # round 4, after ddqn/loss.py made an update ~8x cheaper (collection now ~half the time; rounds 1-3 in
     # results/tune_fast_preset_dqnloss.json): more updates per env step, more lanes, on tuning seeds 10-12
     "lanes32_upd16_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16, lr=0.003, eps_decay=0.98),
     "lanes32_upd16_b128_lr3e-3_eps0.98": dict(num_envs=32, frames_per_batch=256, updates_per_batch=16, batch_size=128, lr=0.003,
@@ -75,7 +75,7 @@ CANDIDATES = {
                                                n_steps=5),
     "lanes128_upd32_b512_lr3e-3_eps0.98_nstep5": dict(num_envs=128, frames_per_batch=1024, updates_per_batch=32, batch_size=512,
                                                      lr=0.003, eps_decay=0.98, n_steps=5),
-    # round 7, pipelined (collection.py: the next batch flown in a second process while this one trains, so the time is
+    # round 7, pipelined (ddqn/collection.py: the next batch flown in a second process while this one trains, so the time is
     # about the larger of collecting and learning): round 5's winner, round 6's closest, and fewer lanes or updates
     "lanes64_upd32_lr3e-3_eps0.98_nstep5_pipelined": dict(num_envs=64, frames_per_batch=512, updates_per_batch=32, lr=0.003,
                                                          eps_decay=0.98, n_steps=5, pipeline=True),

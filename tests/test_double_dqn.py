@@ -18,7 +18,7 @@ ASSETS = Path(__file__).resolve().parents[1] / "blendbench" / "assets"
 
 
 def torchrl_loss(network, loss_function="l2", gamma=0.99, interval=3):
-    """The loss blendbench trained with before double_dqn.py: DQNLoss(double_dqn=True) and its HardUpdate."""
+    """The loss blendbench trained with before ddqn/loss.py: DQNLoss(double_dqn=True) and its HardUpdate."""
     actor = QValueActor(network, in_keys=["observation"], spec=Categorical(6))
     loss = DQNLoss(actor, loss_function=loss_function, delay_value=True, double_dqn=True)
     loss.make_value_estimator(gamma=gamma)
@@ -26,7 +26,7 @@ def torchrl_loss(network, loss_function="l2", gamma=0.99, interval=3):
 
 
 def replay_batch(generator, n=32, size=7, n_steps=False, weights=False):
-    """A minibatch shaped like the replay buffer's (replay.py), optionally with n-step frames and priority weights."""
+    """A minibatch shaped like the replay buffer's (ddqn/replay.py), optionally with n-step frames and priority weights."""
     batch = TensorDict(
         {
             "observation": torch.randn(n, size, generator=generator),

@@ -1,4 +1,4 @@
-"""pipeline=true (collection.py): the Collector in a forked worker, a batch ahead of the learner; seeded, exact, stoppable."""
+"""pipeline=true (ddqn/collection.py): the Collector in a forked worker, a batch ahead of the learner; seeded, exact, stoppable."""
 
 import os
 import signal

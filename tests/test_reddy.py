@@ -8,7 +8,8 @@ from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
 from blendbench.arbitrators.qblend import q_blend
-from blendbench.copilots.ddqn.copilot import Copilot, shipped_checkpoint
+from blendbench.copilots.common.checkpoints import shipped_checkpoint
+from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.copilots.ddqn.train import _make_collector, train_copilot
 from blendbench.copilots.ddqn.policy import LanePolicy
 from blendbench.copilots.ddqn.replay import replay_frames

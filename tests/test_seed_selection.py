@@ -2,7 +2,8 @@
 
 import pytest
 
-from blendbench.copilots.ddqn.copilot import ASSETS, Copilot, shipped_checkpoint
+from blendbench.copilots.common.checkpoints import ASSETS, shipped_checkpoint
+from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.errors import BlendbenchError
 
 

@@ -18,7 +18,7 @@ with `bind_signal` (`observe_batch`, `signal_names`). docs/adding-an-arbitrator.
 Everything that flies steps a core: the PettingZoo env `SharedLunarLander` is a
 core with one lane; batched evaluation joins the one-lane cores of its envs
 into one (`join`); copilot training wraps one in a torchrl `EnvBase`
-(`copilots/training_env.py`). A lane's episode is seeded by its own seed
+(`copilots/ddqn/lanes.py`). A lane's episode is seeded by its own seed
 (`reset`): the lander from it, the arbitrator from its child stream
 (`seeding.py`), so a lane's episode is the same whatever the other lanes fly.
 """

@@ -53,7 +53,7 @@ class ConditionResult:
 
 def copilot_provenance(copilot) -> tuple[int | None, str, str | None]:
     """The copilot's training seed (its metadata's), checkpoint content hash, and its path unless it is a shipped one."""
-    from blendbench.copilots.ddqn.copilot import ASSETS
+    from blendbench.copilots.common.checkpoints import ASSETS
 
     path = getattr(copilot, "checkpoint", None)
     seed = getattr(copilot, "metadata", {}).get("seed")

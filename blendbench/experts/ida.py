@@ -14,7 +14,7 @@ The expert is picked by the task (`for_task`, which the core calls before any st
 | task | expert | Q(s, a, g) |
 |---|---|---|
 | `lunarlander` | the trained pilot (`agent=trained_pilot`, `pilots/trained.py`): a DDQN over the 9 values | its 6 Q-values with obs[8] set to g |
-| `lunarlander_continuous` | the continuous expert (`agent=lander_continuous_expert`, `copilots/actor.py`'s `ContinuousExpert`): SAC over the 9 values | its critic min(Q0, Q1) of (s with obs[8] = g, a) |
+| `lunarlander_continuous` | the continuous expert (`agent=lander_continuous_expert`, `copilots/sac/actor.py`'s `ContinuousExpert`): SAC over the 9 values | its critic min(Q0, Q1) of (s with obs[8] = g, a) |
 
 Both were trained on the real terrain with random pads, seeing the pad. `expert=`
 names another checkpoint of the task's kind. The reachers' goals (targets in the

@@ -6,7 +6,8 @@ import json
 from collections.abc import Mapping
 from pathlib import Path
 
-from blendbench.copilots.ddqn.copilot import Copilot, shipped_checkpoint
+from blendbench.copilots.common.checkpoints import shipped_checkpoint
+from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.envs.observations import VIEW_SIZES
 from blendbench.errors import BlendbenchError
 from blendbench.settings import PATH, TEXT, checked, one_of, whole_in

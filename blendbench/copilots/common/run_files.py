@@ -3,7 +3,6 @@ and the exit status of an interrupted run (its metadata: `metadata.py`)."""
 
 from __future__ import annotations
 
-import math
 import shlex
 import signal
 import sys

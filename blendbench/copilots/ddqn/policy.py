@@ -11,7 +11,7 @@ from blendbench.networks.network import Layers, forward
 
 
 class LanePolicy:
-    """The agent's proposals for all lanes, from the Q-values of the weights `acting` (numpy views, `network.py`).
+    """The agent's proposals for all lanes, from the Q-values of the weights `acting` (numpy views, `networks/network.py`).
 
     Greedy when α > 0 (the env's Q-value blending with the pilot explores), else
     ε-greedy; `epsilon` is set before each batch. It also hands the env its

@@ -4,7 +4,7 @@ The paper preset stores one-step frames and draws a batch's minibatches
 uniformly in one draw. The fast preset (conf/preset/fast.yaml) may store
 n-step frames, made by torchrl's `MultiStep` (the discounted sum of the next n
 rewards, the observation n steps on, `steps_to_next_obs`, which the loss turns
-into γ^k, `double_dqn.py`), and draw from a `TensorDictPrioritizedReplayBuffer`
+into γ^k, `loss.py`), and draw from a `TensorDictPrioritizedReplayBuffer`
 on the TD errors the loss writes into each minibatch.
 """
 

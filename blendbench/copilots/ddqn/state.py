@@ -26,7 +26,7 @@ from blendbench.errors import BlendbenchError
 
 
 STATE_SUFFIX = ".state.pt"  # x.pt's training state is x.state.pt
-# torchrl DQNLoss's state keys (states written before double_dqn.py) -> DoubleDQNLoss's
+# torchrl DQNLoss's state keys (states written before loss.py) -> DoubleDQNLoss's
 DQNLOSS_PREFIXES = {"value_network_params.module.0.module.": "network.", "target_value_network_params.module.0.module.": "target_network."}
 
 
@@ -42,7 +42,7 @@ def save_state(
     state = {
         "layers": layers,
         "commands": commands,
-        "loss": loss.state_dict(),  # DoubleDQNLoss's online and target networks (double_dqn.py)
+        "loss": loss.state_dict(),  # DoubleDQNLoss's online and target networks (loss.py)
         "optimizer": optimizer.state_dict(),
         "log": log.state(),
         "best": None if best is None else {"state_dict": best[0], "episode": best[1]},
