@@ -28,6 +28,7 @@ class Command:
     config: str
     groups: tuple[str, ...]  # the config groups it reads, in the order shown; `+` marks one added with `+group=`
     logs: str = ""  # where Hydra's log and config of a run go; "" for runs_root()'s
+    schemas: tuple[str, ...] = ()  # the configs of its defaults whose settings are listed too (blendbench-train's DDQN schema)
 
 
 COMMANDS = {
@@ -48,6 +49,7 @@ COMMANDS = {
         "or reacher_continuous_copilot, a goal-blind continuous copilot with SAC.",
         "train",
         ("agent", "copilot"),
+        schemas=("trainer/ddqn",),
     ),
     "blendbench-study run": Command(
         "blendbench-study run participant=ID [GROUP=OPTION | KEY=VALUE ...]",
@@ -76,8 +78,11 @@ def help_text(command: str) -> str:
     lines += ["", "Config groups (GROUP=OPTION):"]
     options = _group_options([g.lstrip("+") for g in spec.groups])
     lines += [f"  {group:<12} {_listed(group, options.get(group.lstrip('+'), []))}" for group in spec.groups]
-    lines += ["", f"Settings (KEY=VALUE; the defaults of conf/{spec.config}.yaml):"]
-    lines += [f"  {key + '=' + value:<24} {comment}" for key, value, comment in _settings(text)]
+    configs = [spec.config, *spec.schemas]
+    lines += ["", f"Settings (KEY=VALUE; the defaults of {', '.join(f'conf/{name}.yaml' for name in configs)}):"]
+    for name in configs:
+        config_text = files("blendbench.conf").joinpath(f"{name}.yaml").read_text()
+        lines += [f"  {key + '=' + value:<24} {comment}" for key, value, comment in _settings(config_text)]
     logs = spec.logs or f"Hydra keeps each run's log and config under {_runs_hint()} (docs/quickstart.md)."
     lines += ["", *_wrap(f"{logs} `--cfg job` prints the composed config; `--hydra-help` lists Hydra's own flags."), ""]
     return "\n".join(lines)

@@ -54,7 +54,7 @@ def preflight(config_name: str, args: Sequence[str], check: Check, check_sweep: 
         for _, folder in composed:  # after the settings' own checks, which name a bad setting better than its folder does
             _check_run_folder(folder, multirun)
     except (HydraException, OmegaConfBaseException) as err:
-        raise one_line(err, lambda path: _keys_at(config_name, path)) from None
+        raise one_line(err, lambda path: _keys_at(config_name, path, _group_choices(overrides))) from None
     finally:
         _clear()
     return jobs
@@ -188,9 +188,18 @@ def _drop_hydra(node):
     return node
 
 
-def _keys_at(config_name: str, path: str) -> list[str]:
-    """The settings under `path` of the config composed without overrides."""
-    node, _ = _compose(config_name, [])
+def _group_choices(overrides: Sequence[str]) -> list[str]:
+    """The overrides that pick one option of a config group (`agent=lander_continuous_copilot`): they decide which keys there are."""
+    from importlib.resources import files
+
+    conf = files(CONFIG_MODULE)
+    picks = [override.partition("=") for override in overrides if "=" in override and not override.startswith(("+", "~"))]
+    return [f"{key}={value}" for key, _, value in picks if "," not in value and "." not in key and conf.joinpath(key).is_dir()]
+
+
+def _keys_at(config_name: str, path: str, choices: list[str]) -> list[str]:
+    """The settings under `path` of the config composed with the command line's group `choices` alone."""
+    node, _ = _compose(config_name, choices)
     for part in filter(None, path.split(".")):
         node = node.get(part) if isinstance(node, DictConfig) else None
     return list(node.keys()) if isinstance(node, DictConfig) else []
