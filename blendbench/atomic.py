@@ -1,6 +1,8 @@
 """Writing a file so that a reader never sees half of it, and a crash never leaves a file half-written.
 
 A write that fails (a full disk, `File too large`) is one line naming the file, and the file is as it was.
+The checks below it refuse, before any work, a path that could not be written at all (too long a name, under a
+file, a folder where a file goes, no permission).
 """
 
 from __future__ import annotations
@@ -96,3 +98,42 @@ def _limits(path: Path) -> tuple[int, int]:
         return os.pathconf(folder, "PC_NAME_MAX"), os.pathconf(folder, "PC_PATH_MAX")
     except (OSError, ValueError):
         return 255, 4096
+
+
+def _nearest_existing(path: Path) -> Path:
+    while not path.exists() and path != path.parent:
+        path = path.parent
+    return path
+
+
+def _check_creatable(path: Path, what: str) -> None:
+    """`path` does not exist yet: its nearest existing ancestor must be a folder we may write in."""
+    ancestor = _nearest_existing(path.parent)
+    if not ancestor.is_dir():
+        raise BlendbenchError(f"{what} {path} cannot be written: {ancestor} is a file, not a folder")
+    if not os.access(ancestor, os.W_OK | os.X_OK):
+        raise BlendbenchError(f"{what} {path} cannot be written: no write permission in {ancestor}")
+
+
+def check_writable_file(path: str | os.PathLike, what: str) -> None:
+    """Refuse, on one line, a file path (`what` names it: 'leaderboard', ...) that cannot be created or replaced."""
+    path = Path(os.path.realpath(path))
+    if path.is_dir():
+        raise BlendbenchError(f"{what} {path} cannot be written: it is a folder, expected a file path")
+    if path.exists():
+        if not os.access(path.parent, os.W_OK | os.X_OK):
+            raise BlendbenchError(f"{what} {path} cannot be replaced: no write permission in {path.parent}")
+        return
+    _check_creatable(path, what)
+
+
+def check_writable_folder(path: str | os.PathLike, what: str) -> None:
+    """Refuse, on one line, a folder path (`what` names it) that cannot be created or written in."""
+    path = Path(os.path.realpath(path))
+    if path.exists():
+        if not path.is_dir():
+            raise BlendbenchError(f"{what} {path} cannot be written: it is a file, expected a folder")
+        if not os.access(path, os.W_OK | os.X_OK):
+            raise BlendbenchError(f"{what} {path} cannot be written: no write permission")
+        return
+    _check_creatable(path, what)

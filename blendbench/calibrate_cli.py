@@ -14,10 +14,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from blendbench.atomic import check_name_lengths
+from blendbench.atomic import check_name_lengths, check_writable_file
 from blendbench.errors import BlendbenchError, one_line_errors
-from blendbench.evaluation.preflight import check_writable_file
-from blendbench.run_settings import seed_number, whole_number
+from blendbench.settings import seed_number, whole_number
 
 DEFAULTS = {"pilot": "novice", "target": "paper_bl1", "episodes": "500", "seed": "7", "grid": "full", "out": None, "throttle": "0.75"}
 GRIDS = ("full", "tiny")

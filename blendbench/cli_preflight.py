@@ -149,8 +149,7 @@ def _run_folder(hydra: DictConfig, multirun: bool) -> str | None:
 
 def _check_run_folder(folder: str | None, multirun: bool) -> None:
     """Refuse a run folder (`_run_folder`) that cannot be made: under a file, a name too long."""
-    from blendbench.atomic import check_name_lengths
-    from blendbench.evaluation.preflight import check_writable_folder
+    from blendbench.atomic import check_name_lengths, check_writable_folder
     from blendbench.run_dirs import note_existing_above
 
     if folder is None:

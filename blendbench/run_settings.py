@@ -12,39 +12,9 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from blendbench.errors import BlendbenchError
+from blendbench.settings import flag, number, seed_number, shown, whole_number
 
 ALGORITHMS = ("ddqn", "sac")  # blendbench-train's: DDQN (copilots/ddqn.py), SAC for the continuous copilots (copilots/sac.py)
-MAX_SEED = 2**63 - 1  # the Parquet store's seed columns are int64 (evaluation/episode_store.py); SeedSequence takes any int >= 0
-
-
-def whole_number(key: str, value: Any, minimum: int) -> int:
-    """`value` if it is an int (not a bool) >= `minimum`, else a one-line error naming `key`."""
-    if type(value) is not int or value < minimum:
-        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be a whole number >= {minimum}")
-    return value
-
-
-def number(key: str, value: Any) -> float:
-    """`value` if it is a number (an int or a float, not a bool or a string), else a one-line error."""
-    if type(value) not in (int, float):
-        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be a number, e.g. {key}=0.5")
-    return float(value)
-
-
-def seed_number(key: str, value: Any) -> int:
-    """`value` if it is a whole number in 0..MAX_SEED (what the RNG and the per-episode store take), else a one-line error."""
-    if type(value) is not int or not 0 <= value <= MAX_SEED:
-        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be a whole number >= 0 and <= {MAX_SEED} (2^63 - 1)")
-    return value
-
-
-def flag(key: str, value: Any) -> bool:
-    """`value` if it is true or false, else a one-line error."""
-    if type(value) is not bool:
-        raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {key} must be true or false")
-    return value
-
-
 def check_evaluate(cfg: Mapping[str, Any]) -> None:
     """The settings of `blendbench` (conf/config.yaml) that no later check looks at before the first episode."""
     seed_number("seed", cfg["seed"])
@@ -83,7 +53,7 @@ def check_train(cfg: Mapping[str, Any]) -> None:
     seed_number("seed", cfg["seed"])
     algorithm = cfg.get("algorithm", "ddqn")
     if algorithm not in ALGORITHMS:
-        raise BlendbenchError(f"algorithm={_shown(algorithm)} is not allowed: algorithm must be one of {', '.join(ALGORITHMS)}")
+        raise BlendbenchError(f"algorithm={shown(algorithm)} is not allowed: algorithm must be one of {', '.join(ALGORITHMS)}")
     flag("progress", cfg["progress"])
     flag("compile", cfg["compile"])
     flag("flat", cfg["flat"])
@@ -100,13 +70,4 @@ def _check_condition_numbers(condition: Mapping[str, Any]) -> None:
     """β and α given to an arbitrator are numbers: `true` is not taken for 1."""
     for key in ("beta", "alpha"):
         if key in condition and isinstance(condition[key], (bool, str)):
-            raise BlendbenchError(f"arbitrator.{key}={_shown(condition[key])} is not allowed: {key} must be a number in [0, 1]")
-
-
-def _shown(value: Any) -> str:
-    """A value as the user typed it: `true`, `abc`, `1.5`, `null`."""
-    if isinstance(value, bool):
-        return str(value).lower()
-    if value is None:
-        return "null"
-    return str(value)
+            raise BlendbenchError(f"arbitrator.{key}={shown(condition[key])} is not allowed: {key} must be a number in [0, 1]")

@@ -7,6 +7,9 @@ A pilot or arbitrator class lists its constructor's parameters in `settings`
 before anything is built, and the run flies and identifies the value `check`
 returns (an int given for a number is a float), so a mistake is one line naming
 the value and what is allowed, and one condition has one identity.
+
+The plain checks under it (`whole_number`, `number`, `seed_number`, `flag`) serve
+every command's own settings too (`run_settings`, the study's, calibration's).
 """
 
 from __future__ import annotations
@@ -17,7 +20,45 @@ from dataclasses import dataclass
 from typing import Any
 
 from blendbench.errors import BlendbenchError
-from blendbench.run_settings import _shown, flag, whole_number
+
+MAX_SEED = 2**63 - 1  # the Parquet store's seed columns are int64 (evaluation/episode_store.py); SeedSequence takes any int >= 0
+
+
+def whole_number(key: str, value: Any, minimum: int) -> int:
+    """`value` if it is an int (not a bool) >= `minimum`, else a one-line error naming `key`."""
+    if type(value) is not int or value < minimum:
+        raise BlendbenchError(f"{key}={shown(value)} is not allowed: {key} must be a whole number >= {minimum}")
+    return value
+
+
+def number(key: str, value: Any) -> float:
+    """`value` if it is a number (an int or a float, not a bool or a string), else a one-line error."""
+    if type(value) not in (int, float):
+        raise BlendbenchError(f"{key}={shown(value)} is not allowed: {key} must be a number, e.g. {key}=0.5")
+    return float(value)
+
+
+def seed_number(key: str, value: Any) -> int:
+    """`value` if it is a whole number in 0..MAX_SEED (what the RNG and the per-episode store take), else a one-line error."""
+    if type(value) is not int or not 0 <= value <= MAX_SEED:
+        raise BlendbenchError(f"{key}={shown(value)} is not allowed: {key} must be a whole number >= 0 and <= {MAX_SEED} (2^63 - 1)")
+    return value
+
+
+def flag(key: str, value: Any) -> bool:
+    """`value` if it is true or false, else a one-line error."""
+    if type(value) is not bool:
+        raise BlendbenchError(f"{key}={shown(value)} is not allowed: {key} must be true or false")
+    return value
+
+
+def shown(value: Any) -> str:
+    """A value as the user typed it: `true`, `abc`, `1.5`, `null`."""
+    if isinstance(value, bool):
+        return str(value).lower()
+    if value is None:
+        return "null"
+    return str(value)
 
 
 @dataclass(frozen=True)
@@ -49,7 +90,7 @@ class Setting:
         if self.kind == "choice" and value not in self.choices:
             raise BlendbenchError(f"{key}={value!r} is not allowed: allowed are {', '.join(self.choices)}")
         if self.kind == "text" and (not isinstance(value, str) or not value):
-            raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {name} must be a text{' or null' if self.nullable else ''}")
+            raise BlendbenchError(f"{key}={shown(value)} is not allowed: {name} must be a text{' or null' if self.nullable else ''}")
         return value
 
     def _whole(self, key: str, name: str, value: Any) -> int:
@@ -60,7 +101,7 @@ class Setting:
 
     def _number(self, key: str, name: str, value: Any) -> float:
         if type(value) not in (int, float):
-            raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {name} must be a number{self._span(' ')}{self._why()}")
+            raise BlendbenchError(f"{key}={shown(value)} is not allowed: {name} must be a number{self._span(' ')}{self._why()}")
         value = float(value)
         if not (math.isfinite(value) and self._holds(value)):
             raise BlendbenchError(f"{key}={value} is not allowed: {name} must be {self._span('') or 'finite'}{self._why()}")
@@ -69,7 +110,7 @@ class Setting:
     def _pair(self, key: str, name: str, value: Any) -> list[float]:
         pair = list(value) if isinstance(value, (list, tuple)) else []
         if len(pair) != 2 or any(type(v) not in (int, float) or not math.isfinite(v) for v in pair) or not pair[0] < pair[1]:
-            raise BlendbenchError(f"{key}={_shown(value)} is not allowed: {name} is [low, high], two numbers with high > low")
+            raise BlendbenchError(f"{key}={shown(value)} is not allowed: {name} is [low, high], two numbers with high > low")
         return [float(v) for v in pair]
 
     def _holds(self, value: float) -> bool:

@@ -19,9 +19,10 @@ def study(*args, cwd, typed=None):
                           env={"PATH": str(BIN), "SDL_VIDEODRIVER": "dummy", "OMP_NUM_THREADS": "1", "HOME": str(cwd)}, timeout=300)
 
 
-def assert_one_line(out, message):
+def assert_one_line(out, message, besides=()):
+    """Exit 2 and one error line holding `message`; lines starting with one of `besides` are let be."""
     assert out.returncode == 2, (out.stdout, out.stderr)
-    lines = out.stderr.strip().splitlines()
+    lines = [line for line in out.stderr.strip().splitlines() if not line.startswith(tuple(besides))]
     assert len(lines) == 1 and lines[0].startswith("blendbench-study: error: ") and message in lines[0], out.stderr
 
 
@@ -94,7 +95,8 @@ def test_piped_tlx_answers_keep_one_prompt_a_line_and_the_end_of_input_is_one_li
     out = study("run", "participant=P01", "pilot=keyboard", "break_s=0", "confirm_start=false", "episodes=1",
                 "training_episodes=1", "env.max_steps=10", "progress=false", "tlx.pairwise=false", "pilot.outcome_s=0",
                 "pilot.countdown_s=0", cwd=tmp_path, typed="50\n" * 6)  # BL1's six ratings, then input ends during HoAI's
-    assert_one_line(out, "input ended (Ctrl-D or no terminal) during trial HoAI's questions")
+    behind = "warning: the keyboard window fell behind real time"  # a loaded machine's real-time pacing, not the error
+    assert_one_line(out, "input ended (Ctrl-D or no terminal) during trial HoAI's questions", besides=[behind])
     prompts = [line for line in out.stdout.splitlines() if "(0 " in line]
     assert len(prompts) == 7 and all(line.count("?") == 1 for line in prompts), out.stdout  # each prompt on its own line
     assert (tmp_path / "study" / "P01" / "BL1-v0" / "tlx.json").is_file()

@@ -12,9 +12,8 @@ from pathlib import Path
 
 import torch
 
-from blendbench.atomic import check_name_lengths
+from blendbench.atomic import check_name_lengths, check_writable_file
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation.preflight import check_writable_file
 
 RUN_SUFFIXES = (".pt", ".json", ".csv")  # every run's files: the checkpoint, its metadata and its training log
 

@@ -62,7 +62,7 @@ def check_study(cfg: DictConfig) -> None:
     """The settings a session needs right, checked on the composed config (so `++participant=` is seen too)."""
     from omegaconf import OmegaConf
 
-    from blendbench.run_settings import flag, whole_number
+    from blendbench.settings import flag, whole_number
     from blendbench.study.protocol import participant_index, plan_trials
     from blendbench.study.session import recording_source
     from blendbench.study.state import STATE_FILE, read_planned_state
@@ -89,7 +89,7 @@ def _seconds(key: str, value, allowed: str, within) -> float:
     """`value` if it is a finite number that `within` accepts (inf would wait forever), else a one-line error."""
     import math
 
-    from blendbench.run_settings import number
+    from blendbench.settings import number
 
     seconds = number(key, value)
     if not (math.isfinite(seconds) and within(seconds)):
