@@ -20,6 +20,7 @@ from omegaconf import OmegaConf
 from blendbench.copilots.ddqn.settings import NOT_SETTINGS, RULES as DDQN_RULES, checked
 from blendbench.copilots.sac.lanes import TASKS, VIEWS
 from blendbench.errors import BlendbenchError
+from blendbench.settings import shown
 
 KEEP = ("eval", "best", "last")  # the weights kept: the best greedy evaluation's, the best 100-episode mean's, or the last
 PRESET = "paper"  # conf/train.yaml's preset group, which every agent composes: a SAC run has no other (its recipe is its agent's)
@@ -100,7 +101,7 @@ class SACSettings:
         for key in values:
             if key in DDQN_ONLY and not (key == "preset" and values[key] == PRESET):
                 raise BlendbenchError(
-                    f"{key}={_shown(values[key])} is not allowed with algorithm=sac: {key} is a DDQN setting (SAC's are {', '.join(_RULES)})"
+                    f"{key}={shown(values[key])} is not allowed with algorithm=sac: {key} is a DDQN setting (SAC's are {', '.join(_RULES)})"
                 )
         given = set(values) - set(NOT_SETTINGS) - {"preset"}
         unknown, missing = given - set(_RULES), set(_RULES) - given
@@ -126,8 +127,3 @@ class SACSettings:
     def as_dict(self) -> dict:
         return dataclasses.asdict(self)
 
-
-def _shown(value) -> str:
-    if isinstance(value, bool):
-        return str(value).lower()
-    return "null" if value is None else str(value)
