@@ -241,3 +241,22 @@ def test_render_only_with_another_tasks_board_alone(tmp_path):
 def test_an_unknown_task_is_one_line(tmp_path):
     done = subprocess.run([PUBLISH, "--out", str(tmp_path), "--env", "lunarlander,mars"], capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and done.stderr.count("\n") == 1 and "unknown task env.name='mars'" in done.stderr
+
+
+def test_render_only_of_a_researchers_ida_margin_sweep_shows_both_margins_with_their_paired_tests(tmp_path):
+    """The sweep of issue 22: two IDA margins and the two baselines, laggy pilot, rendered from the folder it wrote."""
+    import pandas as pd
+
+    from cli_helpers import run_cli
+
+    board = f"leaderboard.path={tmp_path / 'b' / 'lunarlander.csv'}"
+    for arbitrators in (["+arbitrator=ida", "arbitrator.margin=0.5,0.99"], ["+arbitrator=bl,ai"]):
+        done = run_cli("-m", *arbitrators, "pilot=laggy", "episodes=4", "bootstrap=10", board, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr
+    done = subprocess.run([PUBLISH, "--out", str(tmp_path / "b"), "--render-only"], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    table = (tmp_path / "b" / "README.md").read_text().split("## pilot = laggy\n")[1]
+    assert [line.split(" | ")[0] for line in table.splitlines() if line.startswith("| ida")] == ["| ida margin=0.5", "| ida margin=0.99"]
+    paired = pd.read_csv(tmp_path / "b" / "lunarlander-paired.csv")
+    assert sorted(set(paired["condition"])) == ["ai", "ida margin=0.5", "ida margin=0.99"] and set(paired["baseline"]) == {"bl", "ai"}
+    assert len(paired[paired["condition"] == "ida margin=0.5"]) == 2 * 4  # against bl and ai, on each of the 4 metrics

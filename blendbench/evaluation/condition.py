@@ -45,11 +45,6 @@ class ConditionResult:
             self.identity = condition_identity({"name": self.env}, {"name": self.pilot}, self.copilot, None, "", None, arbitrator,
                                                self.seed, self.episodes, self.last_n, self.bootstrap)
 
-    @property
-    def label(self) -> str:
-        params = " ".join(f"{k}={v:g}" if isinstance(v, (int, float)) else f"{k}={v}" for k, v in self.params.items())
-        return f"{self.arbitrator} {params}".strip()
-
 
 def copilot_provenance(copilot) -> tuple[int | None, str, str | None]:
     """The copilot's training seed (its metadata's), checkpoint content hash, and its path unless it is a shipped one."""

@@ -51,7 +51,7 @@ from blendbench.evaluation.novice_table1 import novice_section
 from blendbench.evaluation.plots import PANELS, plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
 from blendbench.evaluation.reddy_seeds import copilot_seed, cross_tables, sweep_tables
-from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, paper_labels
+from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, labels, paper_labels, tested_labels
 from blendbench.provenance import git_commit
 from blendbench.tasks import LANDER, PAD, TASKS, Task, get_task
 
@@ -108,11 +108,6 @@ def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jo
 def run_task_sweep(board: Path, task: Task, episodes: int, seeds: str, pilots: Sequence[str], jobs: int) -> None:
     """Another task's sweep: its own comparison (`conf/comparison/<task>.yaml`) × `pilots` × the seeds, with its own copilot."""
     _run_sweep(board, episodes, seeds, jobs, [f"env={task.name}", f"pilot={','.join(pilots)}"])
-
-
-def _label(row: dict[str, str]) -> str:
-    params = " ".join(f"{k}={row[k]}" for k in ("beta", "alpha") if row[k])
-    return f"{row['arbitrator']} {params}".strip()
 
 
 def _columns(task: Task) -> tuple:
@@ -217,10 +212,14 @@ def _cross_section(board: Path) -> list[str]:
     if not rows:
         return []
 
-    def arbitration(row: dict[str, str]) -> str:
-        return f"α {row['alpha']}" if row["arbitrator"] == "qblend" and row["alpha"] and not row["params"] else _label(row)
+    groups = group_conditions(rows)
+    names = dict(zip(groups, labels(list(groups))))
 
-    cells = {(row["copilot"], arbitration(row), row["pilot"]): pooled for row, pooled in _pooled_groups(rows, ["success_rate", "crash_rate"])}
+    def arbitration(key: tuple[str, str], row: dict[str, str]) -> str:
+        return f"α {row['alpha']}" if row["arbitrator"] == "qblend" and row["alpha"] and not row["params"] else names[key]
+
+    cells = {(g[0]["copilot"], arbitration(key, g[0]), g[0]["pilot"]): {m: pool(g, m) for m in ("success_rate", "crash_rate")}
+             for key, g in groups.items()}
     copilots = sorted({(c, label) for c, label, _ in cells})
     pilots = sorted({p for _, _, p in cells}, key=_pilot_order)
     text = [
@@ -278,10 +277,11 @@ def _pilot_tables(records: Records, pilots: Sequence[str], out_dir: Path, subtit
     """A table a pilot (its β plot above it, `<task>-<pilot>.png`), of `copilot`'s conditions, under `level` headings."""
     columns, text = _columns(task), []
     for pilot in pilots:
-        pooled = _pooled(conditions_of(records, pilot, copilot), tuple(m for m, _, _ in columns))
+        conditions = conditions_of(records, pilot, copilot)
+        pooled = _pooled(conditions, tuple(m for m, _, _ in columns))
         text += ["", f"{level} pilot = {pilot}", ""]
         by_name = dict(pooled)
-        abeta = [(float(label.split("=")[1]), p) for label, p in pooled if label.startswith("abeta beta=")]
+        abeta = [(g[0]["beta"], by_name[label]) for label, g in conditions.items() if g[0]["arbitrator"] == "abeta"]
         if abeta and "bl" in by_name and "ai" in by_name:
             panels = PANELS if task.goal == PAD else tuple(p for p in PANELS if p[0] not in PAD_ONLY)
             png = plot_beta_sweep(pilot, abeta, by_name["bl"], by_name["ai"], out_dir / f"{task.name}-{pilot}.png", subtitle, panels)
@@ -323,9 +323,12 @@ def _lander_text(board: Path, out_dir: Path) -> list[str]:
     links = [f"[`{name}`]({name})" for name in (board.name, PAIRED_BOARD, *reddy)]
     text = _intro(", ".join(links[:-1]) + " and " + links[-1], episodes, seeds, bool(reddy))
     labels_of = {p: paper_labels(best_alpha(conditions_of(records, p))) for p in pilots}
-    rows = [row for p in pilots for row in paired_rows(p, conditions_of(records, p), labels_of[p])]
+    tested = {p: tested_labels(conditions_of(records, p), labels_of[p]) for p in pilots}
+    rows = [row for p in pilots for row in paired_rows(p, conditions_of(records, p), tested[p])]
     write_paired(out_dir / PAIRED_BOARD, rows)
     text += h1_section(rows, pilots, PAIRED_BOARD)
+    others = [p for p in pilots if tested[p] != labels_of[p]]
+    text += task_paired_section([r for r in rows if r["pilot"] in others], others, PAIRED_BOARD, with_pad=True)
     text += _pilot_tables(records, pilots, out_dir, f"copilot=paper, {episodes} episodes × seeds {seeds}")
     text += copilot_section(records, copilot_seeds(records), labels_of, out_dir)
     if "laggy" in labels_of:

@@ -1,7 +1,8 @@
 """Picking the published conditions out of the per-episode records: by pilot, copilot seed and arbitrator label.
 
-The records of one condition over its seeds are grouped on (`condition`, `copilot_sha`).
-`paper_conditions` names the paper's conditions (bl, ai, hoai, Aβ at 0.3 / 0.5 / 0.7,
+The records of one condition over its seeds are grouped on (`condition`, `copilot_sha`), and
+each condition of a table is named by `labels` (the one label function: the console's
+table, the README's and the paired CSV's). `paper_labels` names the paper's conditions (bl, ai, hoai, Aβ at 0.3 / 0.5 / 0.7,
 qblend at its best α); `best_alpha` is the α whose qblend pools the best mean reward.
 """
 
@@ -20,10 +21,32 @@ PAPER_BETAS = (0.3, 0.5, 0.7)
 Records = list[dict[str, Any]]
 
 
-def label(record: Mapping[str, Any]) -> str:
-    """`abeta beta=0.5`, `qblend alpha=0.6`, `bl`: the arbitrator and its beta / alpha."""
-    params = " ".join(f"{k}={record[k]:g}" for k in ("beta", "alpha") if record.get(k) is not None)
-    return f"{record['arbitrator']} {params}".strip()
+NAMES = ("env", "pilot", "copilot", "arbitrator")  # the condition text's names: a table's scope, and the label's first word
+ALWAYS_NAMED = ("beta", "alpha")  # the published sweeps' parameters: in every label that has them (`abeta beta=0.5`)
+
+
+def _settings(key: tuple[str, str]) -> tuple[str, list[str]]:
+    """A condition's (arbitrator, settings) from its group key (`condition` text, `copilot_sha`): the text's terms but the
+    names, `arbitrator.` dropped from the arbitrator's own, and the checkpoint's hash last (`copilot_sha=...`)."""
+    condition, sha = key
+    terms = dict(t.split("=", 1) for t in condition.split(" "))
+    settings = [f"{k.removeprefix('arbitrator.')}={v}" for k, v in terms.items() if k not in NAMES]
+    return terms.get("arbitrator", "arbitrator"), settings + ([f"copilot_sha={sha}"] if sha else [])
+
+
+def labels(keys: Sequence[tuple[str, str]]) -> list[str]:
+    """The label of each condition of one table (its group key: `condition` text, `copilot_sha`), never two alike.
+
+    A label is the arbitrator, its beta / alpha, and every other setting (the arbitrator's, the env's, the pilot's,
+    the copilot's, episodes, the checkpoint's hash) in which that arbitrator's conditions in the table differ:
+    `abeta beta=0.5`, `bl`, `ida` (one IDA), `ida margin=0.5` and `ida margin=0.99` (two).
+    """
+    parsed = [_settings(key) for key in keys]
+    shared: dict[str, set[str]] = {}
+    for arbitrator, settings in parsed:
+        shared[arbitrator] = shared[arbitrator] & set(settings) if arbitrator in shared else set(settings)
+    named = [[s for s in settings if s not in shared[a] or s.split("=", 1)[0] in ALWAYS_NAMED] for a, settings in parsed]
+    return [" ".join([arbitrator, *settings]) for (arbitrator, _), settings in zip(parsed, named)]
 
 
 def sort_key(record: Mapping[str, Any]) -> tuple:
@@ -38,11 +61,8 @@ def extra_settings(record: Mapping[str, Any]) -> list[str]:
 def conditions_of(records: Sequence[Mapping[str, Any]], pilot: str, copilot: str = "paper", extra: Sequence[str] = ()) -> dict[str, Records]:
     """Label -> records (all seeds) of `pilot`'s conditions with `copilot` whose extra settings are exactly `extra`, in table order."""
     chosen = [r for r in records if r["pilot"] == pilot and r["copilot"] == copilot and extra_settings(r) == list(extra)]
-    groups = sorted(group_conditions(chosen).values(), key=lambda g: sort_key(g[0]))
-    out: dict[str, Records] = {}
-    for group in groups:
-        out.setdefault(label(group[0]), group)  # one copilot checkpoint per label: the first (the records' own order)
-    return out
+    groups = sorted(group_conditions(chosen).items(), key=lambda kv: sort_key(kv[1][0]))
+    return dict(zip(labels([key for key, _ in groups]), (g for _, g in groups)))
 
 
 def best_alpha(conditions: Mapping[str, Records]) -> float | None:
@@ -56,6 +76,12 @@ def paper_labels(alpha: float | None) -> list[str]:
     """The paper's conditions, qblend at `alpha` (left out when None)."""
     labels = ["bl", "ai", "hoai"] + [f"abeta beta={b:g}" for b in PAPER_BETAS]
     return labels + ([f"qblend alpha={alpha:g}"] if alpha is not None else [])
+
+
+def tested_labels(conditions: Mapping[str, Records], paper: Sequence[str]) -> list[str]:
+    """The conditions a pilot's paired tests cover (one Holm family a metric): the paper's (`paper`, H1's family)
+    where the pilot flew the paper's Aβ conditions (the published sweeps), else every condition it holds."""
+    return list(paper) if any(label.startswith("abeta") and label in conditions for label in paper) else list(conditions)
 
 
 def copilot_seeds(records: Sequence[Mapping[str, Any]], copilot: str = "paper") -> list[int]:

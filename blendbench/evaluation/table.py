@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from blendbench.evaluation.condition import ConditionResult
+from blendbench.evaluation.selection import labels
 from blendbench.tasks import TARGET, get_task
 
 _REACHER_COLUMNS = (  # no pad on the reacher: success (the target reached) gets the interval; no pad or hover columns
@@ -47,7 +48,8 @@ def format_table(results: list[ConditionResult]) -> str:
         title += f"  (copilot sha256 {first.identity.copilot_sha})"
     columns = _REACHER_COLUMNS if get_task(first.env).goal == TARGET else _COLUMNS
     header = ["condition"] + [name for _, name, _ in columns]
-    lines = [[r.label] + [fmt.format(s=r.summaries[key]) for key, _, fmt in columns] for r in results]
+    names = labels([(r.identity.condition, r.identity.copilot_sha) for r in results])
+    lines = [[name] + [fmt.format(s=r.summaries[key]) for key, _, fmt in columns] for name, r in zip(names, results)]
     widths = [max(len(row[i]) for row in [header] + lines) for i in range(len(header))]
     render = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
     rule = "-" * max(len(render(header)), len(title))
