@@ -21,11 +21,11 @@ def test_wilcoxon_and_the_paired_bootstrap_on_known_data():
     rng = np.random.default_rng(3)
     y = rng.normal(0, 10, 40)
     x = y + rng.normal(2, 3, 40)
-    test = paired_reward(x, y, np.random.default_rng(0), 2000)
+    test = paired_reward(x, y, 0, 2000)
     assert test.difference == pytest.approx(np.mean(x - y)) and test.pairs == 40
     assert test.p_value == pytest.approx(stats.wilcoxon(x - y).pvalue)
     assert test.ci_low < test.difference < test.ci_high
-    assert paired_reward(y, y, np.random.default_rng(0), 10).p_value == 1.0
+    assert paired_reward(y, y, 0, 10).p_value == 1.0
 
 
 def test_mcnemar_exact_is_the_binomial_test_of_the_discordant_pairs():

@@ -21,12 +21,15 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 
 import numpy as np
-from scipy import stats
 
 
 def iqm(scores: np.ndarray) -> float:
-    """The interquartile mean of every score in `scores` (runs, tasks)."""
-    return float(stats.trim_mean(np.asarray(scores, dtype=np.float64).ravel(), proportiontocut=0.25))
+    """The interquartile mean of every score in `scores` (runs, tasks): `scipy.stats.trim_mean(·, 0.25)`'s computation,
+    written out (the same numbers without scipy's argument checks, which cost the bootstrap most of its time)."""
+    flat = np.asarray(scores, dtype=np.float64).ravel()
+    low = int(0.25 * len(flat))
+    high = len(flat) - low
+    return float(np.mean(np.partition(flat, (low, high - 1))[low:high]))
 
 
 def stratified_bootstrap(aggregate: Callable[..., float], *scores: np.ndarray, resamples: int = 2000, seed: int = 0) -> tuple[float, float]:
@@ -46,11 +49,8 @@ def stratified_bootstrap(aggregate: Callable[..., float], *scores: np.ndarray, r
 
 def probability_of_improvement(x: np.ndarray, y: np.ndarray) -> float:
     """P(X > Y): for each task, the chance a run of X scores above a run of Y (ties half), averaged over tasks."""
-    per_task = []
-    for task in range(x.shape[1]):
-        a, b = x[:, task][:, None], y[:, task][None, :]
-        per_task.append(float(np.mean((a > b) + 0.5 * (a == b))))
-    return float(np.mean(per_task))
+    a, b = x.T[:, :, None], y.T[:, None, :]  # (tasks, runs of x, runs of y)
+    return float(np.mean(np.mean((a > b) + 0.5 * (a == b), axis=(1, 2))))  # sums of halves: exact in any order
 
 
 def performance_profile(scores: np.ndarray, thresholds: Sequence[float]) -> np.ndarray:

@@ -14,8 +14,6 @@ import io
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-import numpy as np
-
 from blendbench.atomic import atomic_write
 from blendbench.evaluation.paired import METRICS, holm, pair_up, paired_rate, paired_reward, verdict
 from blendbench.evaluation.selection import Records
@@ -37,7 +35,7 @@ def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[
         family = []
         for condition, baseline in _tests(conditions, labels):
             x, y = pair_up(conditions[condition], conditions[baseline], metric)
-            test = paired_rate(x, y) if is_rate else paired_reward(x, y, np.random.default_rng(0), resamples)
+            test = paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)
             family.append((condition, baseline, test))
         for (condition, baseline, test), p_holm in zip(family, holm([t.p_value for _, _, t in family])):
             rows.append({"pilot": pilot, "condition": condition, "baseline": baseline, "metric": name,

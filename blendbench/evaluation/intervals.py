@@ -9,6 +9,7 @@ successes (Brown, Cai & DasGupta 2001, "Interval estimation for a binomial propo
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 
@@ -29,6 +30,26 @@ def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
 def bootstrap_mean(values: Sequence[float], rng: np.random.Generator, resamples: int = 10_000) -> tuple[float, float]:
     """The 95% percentile-bootstrap interval of the mean of `values`."""
     x = np.asarray(values, dtype=np.float64)
-    means = x[rng.integers(0, len(x), size=(resamples, len(x)))].mean(axis=1)
+    return _percentile_interval(x, rng.integers(0, len(x), size=(resamples, len(x))))
+
+
+def seeded_bootstrap_mean(values: Sequence[float], seed: int = 0, resamples: int = 10_000) -> tuple[float, float]:
+    """`bootstrap_mean` with a fresh `np.random.default_rng(seed)`: the same interval, its draws made once for each
+    (n, resamples, seed) (the published tables bootstrap hundreds of conditions of the same number of episodes)."""
+    x = np.asarray(values, dtype=np.float64)
+    return _percentile_interval(x, _draws(len(x), resamples, seed))
+
+
+@functools.lru_cache(maxsize=8)
+def _draws(n: int, resamples: int, seed: int) -> np.ndarray:
+    """The indices a fresh `default_rng(seed)` draws for `resamples` resamples of n values (read-only)."""
+    draws = np.random.default_rng(seed).integers(0, n, size=(resamples, n))
+    draws.flags.writeable = False
+    return draws
+
+
+def _percentile_interval(x: np.ndarray, draws: np.ndarray, rows: int = 1000) -> tuple[float, float]:
+    """The 2.5 and 97.5 percentiles of the means of `x[draws]` (a block of `rows` resamples at a time: the same means, in cache)."""
+    means = np.concatenate([x[draws[i:i + rows]].mean(axis=1) for i in range(0, len(draws), rows)])
     low, high = np.percentile(means, [2.5, 97.5])
     return float(low), float(high)

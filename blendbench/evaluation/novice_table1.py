@@ -114,7 +114,7 @@ def adaptive_rows(adaptive_records: Records, novice: Mapping[str, Records]) -> l
     for pilot, conditions in groups.items():
         if "adaptive" in conditions and "abeta beta=0.5" in conditions:
             x, y = pair_up(conditions["adaptive"], conditions["abeta beta=0.5"], "reward")
-            tests.append((pilot, paired_reward(x, y, np.random.default_rng(0))))
+            tests.append((pilot, paired_reward(x, y)))
     return [{"pilot": p, "test": t, "p_holm": h, "verdict": verdict(t.difference, h, True)}
             for (p, t), h in zip(tests, holm([t.p_value for _, t in tests]))]
 

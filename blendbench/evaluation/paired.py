@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
-from blendbench.evaluation.intervals import bootstrap_mean, wilson
+from blendbench.evaluation.intervals import seeded_bootstrap_mean, wilson
 
 # The paired CSV's metrics: its name, the per-episode metric, whether it is a 0/1 rate, and whether higher is better.
 METRICS = (("reward", "reward", False, True), ("success", "success_rate", True, True),
@@ -44,10 +44,10 @@ def pair_up(condition: Sequence[Mapping[str, Any]], baseline: Sequence[Mapping[s
     return np.array(x), np.array(y)
 
 
-def paired_reward(x: np.ndarray, y: np.ndarray, rng: np.random.Generator, resamples: int = 10_000) -> PairedTest:
-    """Mean of x - y, its paired bootstrap interval, and the two-sided Wilcoxon signed-rank p (1 if every pair ties)."""
+def paired_reward(x: np.ndarray, y: np.ndarray, seed: int = 0, resamples: int = 10_000) -> PairedTest:
+    """Mean of x - y, its paired bootstrap interval (seeded by `seed`), and the two-sided Wilcoxon signed-rank p (1 if every pair ties)."""
     d = x - y
-    low, high = bootstrap_mean(d, rng, resamples)
+    low, high = seeded_bootstrap_mean(d, seed, resamples)
     p = 1.0 if not np.any(d) else float(stats.wilcoxon(d).pvalue)
     return PairedTest(float(d.mean()), low, high, p, len(d))
 

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from blendbench.evaluation.intervals import Z95, bootstrap_mean, wilson
+from blendbench.evaluation.intervals import Z95, seeded_bootstrap_mean, wilson
 from blendbench.evaluation.metrics import RATES
 
 
@@ -42,7 +42,7 @@ def pool_records(records: Sequence[Mapping[str, Any]], metric: str, resamples: i
     if metric in RATES:
         low, high = wilson(int(round(x.sum())), len(x))
     else:
-        low, high = bootstrap_mean(x, np.random.default_rng(seed), resamples)
+        low, high = seeded_bootstrap_mean(x, seed, resamples)
     seeds = tuple(str(s) for s in sorted({int(r["seed"]) for r in records}))
     return Pooled(float(x.mean()), std, low, high, len(x), seeds)
 

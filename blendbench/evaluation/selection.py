@@ -8,6 +8,7 @@ qblend at its best α); `best_alpha` is the α whose qblend pools the best mean 
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -53,14 +54,16 @@ def sort_key(record: Mapping[str, Any]) -> tuple:
     return (ORDER.get(record["arbitrator"], 9), record["arbitrator"], record.get("beta") or 0.0, record.get("alpha") or 0.0)
 
 
-def extra_settings(record: Mapping[str, Any]) -> list[str]:
-    """The condition's non-default env, pilot and copilot settings (`pilot.lag_prob=0.85`, `copilot.seed=2`, ...)."""
-    return [t for t in str(record["condition"]).split(" ") if t.startswith(("env.", "pilot.", "copilot."))]
+@functools.lru_cache(maxsize=None)
+def extra_settings(condition: str) -> tuple[str, ...]:
+    """A condition text's non-default env, pilot and copilot settings (`pilot.lag_prob=0.85`, `copilot.seed=2`, ...),
+    cached: read once a condition, not once a record."""
+    return tuple(t for t in condition.split(" ") if t.startswith(("env.", "pilot.", "copilot.")))
 
 
 def conditions_of(records: Sequence[Mapping[str, Any]], pilot: str, copilot: str = "paper", extra: Sequence[str] = ()) -> dict[str, Records]:
     """Label -> records (all seeds) of `pilot`'s conditions with `copilot` whose extra settings are exactly `extra`, in table order."""
-    chosen = [r for r in records if r["pilot"] == pilot and r["copilot"] == copilot and extra_settings(r) == list(extra)]
+    chosen = [r for r in records if r["pilot"] == pilot and r["copilot"] == copilot and extra_settings(r["condition"]) == tuple(extra)]
     groups = sorted(group_conditions(chosen).items(), key=lambda kv: sort_key(kv[1][0]))
     return dict(zip(labels([key for key, _ in groups]), (g for _, g in groups)))
 
