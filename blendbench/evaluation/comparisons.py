@@ -1,8 +1,9 @@
 """`lunarlander-paired.csv` and the README's H1 table: each of the paper's conditions against both baselines, paired.
 
 For every pilot (the shipped copilot, all seeds' episodes pooled), each of the
-paper's conditions (`selection.paper_labels`) is compared with the pilot alone
-(`bl`) and with the copilot alone (`ai`), and `ai` with `bl`, on reward,
+paper's conditions (`selection.paper_labels`; a pilot flown without the paper's Aβ
+conditions, as in a researcher's own sweep: every condition it holds, `selection.tested_labels`)
+is compared with the pilot alone (`bl`) and with the copilot alone (`ai`), and `ai` with `bl`, on reward,
 success, on-pad and crash rates (`paired.py`). Holm's correction runs within
 each pilot × metric family: all of that pilot's comparisons on that metric.
 """

@@ -38,8 +38,11 @@ def _actual(label: str, pilot_labels: Sequence[str]) -> str:
 
 def common_eval_seeds(records: Sequence[Mapping], seeds: Sequence[int]) -> set[int]:
     """The evaluation seeds that every copilot training seed in `seeds` flew (so every run is scored on the same episodes)."""
-    flown = [{r["seed"] for r in records if r["copilot"] == "paper" and int(r["copilot_seed"] or 0) == k} for k in seeds]
-    return set.intersection(*flown) if flown else set()
+    flown: dict[int, set[int]] = {k: set() for k in seeds}
+    for r in records:
+        if r["copilot"] == "paper" and (k := int(r["copilot_seed"] or 0)) in flown:
+            flown[k].add(r["seed"])
+    return set.intersection(*flown.values()) if flown else set()
 
 
 def collect(records: Sequence[Mapping], seeds: Sequence[int], labels_of: Mapping[str, Sequence[str]]) -> tuple[list[str], Scores, int]:
@@ -47,8 +50,11 @@ def collect(records: Sequence[Mapping], seeds: Sequence[int], labels_of: Mapping
     pilots = list(labels_of)
     labels = [BEST_QBLEND if l.startswith("qblend") else l for l in next(iter(labels_of.values()))]
     common = common_eval_seeds(records, seeds)
-    records = [r for r in records if r["seed"] in common]
-    table: dict[tuple[str, int], dict[str, Records]] = {(p, s): conditions_of(records, p, extra=seed_extra(s)) for p in pilots for s in seeds}
+    of_pilot: dict[str, Records] = {p: [] for p in pilots}
+    for r in records:
+        if r["seed"] in common and r["pilot"] in of_pilot:
+            of_pilot[r["pilot"]].append(r)
+    table: dict[tuple[str, int], dict[str, Records]] = {(p, s): conditions_of(of_pilot[p], p, extra=seed_extra(s)) for p in pilots for s in seeds}
     full = [p for p in pilots if all(_actual(l, labels_of[p]) in table[p, s] for s in seeds for l in labels)]
     scores: Scores = {l: {m: np.zeros((len(seeds), len(full))) for m, _ in SCORES} for l in labels}
     episodes = 0

@@ -3,6 +3,7 @@
     blendbench-publish                        # the discrete lander's full sweeps, then README.md, the paired CSVs and the plots
     blendbench-publish --env lunarreacher     # another task's sweep (`--env` takes a comma-separated list of tasks)
     blendbench-publish --render-only          # only the tables and plots, re-aggregated from the per-episode datasets
+    blendbench-publish --out DIR --render-only    # the same for any folder of records (a researcher's own sweep)
     blendbench-publish --out DIR --restore-rows   # only the rows of conditions whose records have none (a run killed between its writes)
 
 Each task has its board, `leaderboards/<task>.csv`, its per-episode records in
