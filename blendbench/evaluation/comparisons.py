@@ -1,8 +1,9 @@
 """`lunarlander-paired.csv` and the README's H1 table: each of the paper's conditions against both baselines, paired.
 
 For every pilot (the shipped copilot, all seeds' episodes pooled), each of the
-paper's conditions (`selection.paper_labels`) is compared with the pilot alone
-(`bl`) and with the copilot alone (`ai`), and `ai` with `bl`, on reward,
+paper's conditions (`selection.paper_labels`; a pilot flown without the paper's Aβ
+conditions, as in a researcher's own sweep: every condition it holds, `selection.tested_labels`)
+is compared with the pilot alone (`bl`) and with the copilot alone (`ai`), and `ai` with `bl`, on reward,
 success, on-pad and crash rates (`paired.py`). Holm's correction runs within
 each pilot × metric family: all of that pilot's comparisons on that metric.
 """
@@ -13,8 +14,6 @@ import csv
 import io
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-
-import numpy as np
 
 from blendbench.atomic import atomic_write
 from blendbench.evaluation.paired import METRICS, holm, pair_up, paired_rate, paired_reward, verdict
@@ -37,7 +36,7 @@ def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[
         family = []
         for condition, baseline in _tests(conditions, labels):
             x, y = pair_up(conditions[condition], conditions[baseline], metric)
-            test = paired_rate(x, y) if is_rate else paired_reward(x, y, np.random.default_rng(0), resamples)
+            test = paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)
             family.append((condition, baseline, test))
         for (condition, baseline, test), p_holm in zip(family, holm([t.p_value for _, _, t in family])):
             rows.append({"pilot": pilot, "condition": condition, "baseline": baseline, "metric": name,

@@ -3,6 +3,7 @@
     blendbench-publish                        # the discrete lander's full sweeps, then README.md, the paired CSVs and the plots
     blendbench-publish --env lunarreacher     # another task's sweep (`--env` takes a comma-separated list of tasks)
     blendbench-publish --render-only          # only the tables and plots, re-aggregated from the per-episode datasets
+    blendbench-publish --out DIR --render-only    # the same for any folder of records (a researcher's own sweep)
     blendbench-publish --out DIR --restore-rows   # only the rows of conditions whose records have none (a run killed between its writes)
 
 Each task has its board, `leaderboards/<task>.csv`, its per-episode records in
@@ -51,7 +52,7 @@ from blendbench.evaluation.novice_table1 import novice_section
 from blendbench.evaluation.plots import PANELS, plot_beta_sweep
 from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
 from blendbench.evaluation.reddy_seeds import copilot_seed, cross_tables, sweep_tables
-from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, paper_labels
+from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, labels, paper_labels, tested_labels
 from blendbench.provenance import git_commit
 from blendbench.tasks import LANDER, PAD, TASKS, Task, get_task
 
@@ -108,11 +109,6 @@ def run_sweeps(board: Path, episodes: int, seeds: str, pilots: Sequence[str], jo
 def run_task_sweep(board: Path, task: Task, episodes: int, seeds: str, pilots: Sequence[str], jobs: int) -> None:
     """Another task's sweep: its own comparison (`conf/comparison/<task>.yaml`) × `pilots` × the seeds, with its own copilot."""
     _run_sweep(board, episodes, seeds, jobs, [f"env={task.name}", f"pilot={','.join(pilots)}"])
-
-
-def _label(row: dict[str, str]) -> str:
-    params = " ".join(f"{k}={row[k]}" for k in ("beta", "alpha") if row[k])
-    return f"{row['arbitrator']} {params}".strip()
 
 
 def _columns(task: Task) -> tuple:
@@ -217,10 +213,14 @@ def _cross_section(board: Path) -> list[str]:
     if not rows:
         return []
 
-    def arbitration(row: dict[str, str]) -> str:
-        return f"α {row['alpha']}" if row["arbitrator"] == "qblend" and row["alpha"] and not row["params"] else _label(row)
+    groups = group_conditions(rows)
+    names = dict(zip(groups, labels(list(groups))))
 
-    cells = {(row["copilot"], arbitration(row), row["pilot"]): pooled for row, pooled in _pooled_groups(rows, ["success_rate", "crash_rate"])}
+    def arbitration(key: tuple[str, str], row: dict[str, str]) -> str:
+        return f"α {row['alpha']}" if row["arbitrator"] == "qblend" and row["alpha"] and not row["params"] else names[key]
+
+    cells = {(g[0]["copilot"], arbitration(key, g[0]), g[0]["pilot"]): {m: pool(g, m) for m in ("success_rate", "crash_rate")}
+             for key, g in groups.items()}
     copilots = sorted({(c, label) for c, label, _ in cells})
     pilots = sorted({p for _, _, p in cells}, key=_pilot_order)
     text = [
@@ -273,15 +273,14 @@ def _intro(links: str, episodes: str, seeds: str, reddy: bool) -> list[str]:
     ]
 
 
-def _pilot_tables(records: Records, pilots: Sequence[str], out_dir: Path, subtitle: str, task: Task = LANDER, copilot: str = "paper",
-                  level: str = "##") -> list[str]:
-    """A table a pilot (its β plot above it, `<task>-<pilot>.png`), of `copilot`'s conditions, under `level` headings."""
+def _pilot_tables(by_pilot: dict[str, dict[str, Records]], out_dir: Path, subtitle: str, task: Task = LANDER, level: str = "##") -> list[str]:
+    """A table a pilot (`by_pilot`: pilot -> its conditions; its β plot above it, `<task>-<pilot>.png`), under `level` headings."""
     columns, text = _columns(task), []
-    for pilot in pilots:
-        pooled = _pooled(conditions_of(records, pilot, copilot), tuple(m for m, _, _ in columns))
+    for pilot, conditions in by_pilot.items():
+        pooled = _pooled(conditions, tuple(m for m, _, _ in columns))
         text += ["", f"{level} pilot = {pilot}", ""]
         by_name = dict(pooled)
-        abeta = [(float(label.split("=")[1]), p) for label, p in pooled if label.startswith("abeta beta=")]
+        abeta = [(g[0]["beta"], by_name[label]) for label, g in conditions.items() if g[0]["arbitrator"] == "abeta"]
         if abeta and "bl" in by_name and "ai" in by_name:
             panels = PANELS if task.goal == PAD else tuple(p for p in PANELS if p[0] not in PAD_ONLY)
             png = plot_beta_sweep(pilot, abeta, by_name["bl"], by_name["ai"], out_dir / f"{task.name}-{pilot}.png", subtitle, panels)
@@ -300,8 +299,9 @@ def render(out_dir: Path) -> Path:
     """Write README.md, every task's paired CSV and the plots into `out_dir`, from the per-episode records of its task boards."""
     lander = out_dir / f"{LANDER.name}.csv"
     others = [b for b in task_boards(out_dir) if b != lander]
-    if read_store(store_path(lander)) or not others:
-        text = _lander_text(lander, out_dir)
+    records = read_store(store_path(lander))
+    if records or not others:
+        text = _lander_text(lander, records, out_dir)
     else:
         text = ["# Leaderboards", "", f"Generated by `blendbench-publish` (commit {git_commit()}): do not edit by hand."]
     for board in others:
@@ -311,22 +311,25 @@ def render(out_dir: Path) -> Path:
     return readme
 
 
-def _lander_text(board: Path, out_dir: Path) -> list[str]:
-    """The discrete lander's part of README.md; writes its paired CSV and plots."""
-    records = read_store(store_path(board))
-    pilots = [p for p in PILOTS if conditions_of(records, p)]
+def _lander_text(board: Path, records: Records, out_dir: Path) -> list[str]:
+    """The discrete lander's part of README.md, from its board's `records`; writes its paired CSV and plots."""
+    by_pilot = {p: conditions for p in PILOTS if (conditions := conditions_of(records, p))}
+    pilots = list(by_pilot)
     if not pilots:
         raise BlendbenchError(f"{store_path(board)} has no per-episode records of the paper copilot: run blendbench-publish without --render-only")
-    main_records = [r for p in pilots for g in conditions_of(records, p).values() for r in g]
+    main_records = [r for conditions in by_pilot.values() for g in conditions.values() for r in g]
     episodes, seeds = _records_scope(main_records)
     reddy = reddy_sections(out_dir)
     links = [f"[`{name}`]({name})" for name in (board.name, PAIRED_BOARD, *reddy)]
     text = _intro(", ".join(links[:-1]) + " and " + links[-1], episodes, seeds, bool(reddy))
-    labels_of = {p: paper_labels(best_alpha(conditions_of(records, p))) for p in pilots}
-    rows = [row for p in pilots for row in paired_rows(p, conditions_of(records, p), labels_of[p])]
+    labels_of = {p: paper_labels(best_alpha(by_pilot[p])) for p in pilots}
+    tested = {p: tested_labels(by_pilot[p], labels_of[p]) for p in pilots}
+    rows = [row for p in pilots for row in paired_rows(p, by_pilot[p], tested[p])]
     write_paired(out_dir / PAIRED_BOARD, rows)
     text += h1_section(rows, pilots, PAIRED_BOARD)
-    text += _pilot_tables(records, pilots, out_dir, f"copilot=paper, {episodes} episodes × seeds {seeds}")
+    others = [p for p in pilots if tested[p] != labels_of[p]]
+    text += task_paired_section([r for r in rows if r["pilot"] in others], others, PAIRED_BOARD, with_pad=True)
+    text += _pilot_tables(by_pilot, out_dir, f"copilot=paper, {episodes} episodes × seeds {seeds}")
     text += copilot_section(records, copilot_seeds(records), labels_of, out_dir)
     if "laggy" in labels_of:
         text += anchor_section(conditions_of(records, "laggy", extra=ANCHOR_PILOT[1]), labels_of["laggy"])
@@ -347,8 +350,9 @@ def task_section(board: Path, out_dir: Path) -> list[str]:
     """Another task's part of README.md, from its board's records: its paired table and a table a pilot; writes `<task>-paired.csv`."""
     task, records = get_task(board.stem), read_store(store_path(board))
     copilot = _main_copilot(records)
-    pilots = sorted({r["pilot"] for r in records if conditions_of(records, r["pilot"], copilot)}, key=_pilot_order)
-    conditions = {p: conditions_of(records, p, copilot) for p in pilots}
+    every_pilot = sorted({r["pilot"] for r in records}, key=_pilot_order)
+    conditions = {p: chosen for p in every_pilot if (chosen := conditions_of(records, p, copilot))}
+    pilots = list(conditions)
     episodes, seeds = _records_scope([r for g in conditions.values() for c in g.values() for r in c])
     paired = f"{task.name}-paired.csv"
     rows = [row for p in pilots for row in paired_rows(p, conditions[p], list(conditions[p]))]
@@ -365,7 +369,7 @@ def task_section(board: Path, out_dir: Path) -> list[str]:
     ]
     text += task_paired_section(rows, pilots, paired, with_pad=task.goal == PAD)
     text += ["", "## By pilot"]
-    return text + _pilot_tables(records, pilots, out_dir, f"{task.name}, copilot={copilot}, {episodes} episodes × seeds {seeds}", task, copilot, "###")
+    return text + _pilot_tables(conditions, out_dir, f"{task.name}, copilot={copilot}, {episodes} episodes × seeds {seeds}", task, "###")
 
 
 @one_line_errors("blendbench-publish")
