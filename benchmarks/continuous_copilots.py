@@ -31,7 +31,7 @@ import numpy as np  # noqa: E402
 
 from blendbench.copilots.sac.actor import ContinuousCopilot, ContinuousExpert, shipped_continuous_checkpoint, shipped_continuous_expert  # noqa: E402
 from blendbench.copilots.sac.greedy import greedy_episodes  # noqa: E402
-from blendbench.evaluation.intervals import bootstrap_mean, wilson  # noqa: E402
+from blendbench.stats.intervals import bootstrap_mean, wilson  # noqa: E402
 from blendbench.provenance import git_commit  # noqa: E402
 
 RESULTS = Path(__file__).parent / "results"

@@ -27,7 +27,7 @@ import sys  # noqa: E402
 import tempfile  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from blendbench.evaluation.novice_table1 import ADAPTIVE_BOARD, NOVICE_BOARD, NOVICE_SEEDS, THROTTLES  # noqa: E402
+from blendbench.reports.novice_table1 import ADAPTIVE_BOARD, NOVICE_BOARD, NOVICE_SEEDS, THROTTLES  # noqa: E402
 
 BIN = Path(sys.executable).parent
 

@@ -36,9 +36,9 @@ from tqdm import tqdm  # noqa: E402
 
 from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
-from blendbench.evaluation.episode_store import store_path, write_run  # noqa: E402
-from blendbench.evaluation.leaderboard import upsert  # noqa: E402
-from blendbench.evaluation.publish import render, reddy_sections  # noqa: E402
+from blendbench.results.episode_store import store_path, write_run  # noqa: E402
+from blendbench.results.leaderboard import upsert  # noqa: E402
+from blendbench.reports.publish import render, reddy_sections  # noqa: E402
 
 PILOTS = ("laggy", "noisy", "noop", "sensor")
 ALPHAS = tuple(round(0.1 * i, 1) for i in range(11))

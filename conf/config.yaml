@@ -30,7 +30,7 @@ leaderboard:
   episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
-# (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/run_dirs.py and docs/quickstart.md.
+# (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/cli/run_dirs.py and docs/quickstart.md.
 hydra:
   run:
     dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}

@@ -26,7 +26,7 @@ out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt  # the checkpoin
 progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
-# (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/run_dirs.py and docs/quickstart.md.
+# (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/cli/run_dirs.py and docs/quickstart.md.
 hydra:
   run:
     dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}

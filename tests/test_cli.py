@@ -108,7 +108,7 @@ def test_the_installed_wheel_works_in_any_directory(tmp_path):
     elsewhere.mkdir()
     program = ("import sys, blendbench; assert blendbench.__file__.startswith(sys.argv[1]), blendbench.__file__; "
                "sys.argv = ['blendbench', '+arbitrator=abeta', 'episodes=1', 'progress=false']; "
-               "from blendbench.cli import evaluate; evaluate()")
+               "from blendbench.cli.commands import evaluate; evaluate()")
     out = subprocess.run([sys.executable, "-c", program, str(site)], cwd=elsewhere, capture_output=True, text=True,
                          env={**os.environ, "PYTHONPATH": str(site)}, timeout=300)
     assert out.returncode == 0, out.stderr

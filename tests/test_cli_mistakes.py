@@ -56,7 +56,7 @@ def test_a_mistake_is_one_line_exit_2_and_nothing_is_written(tmp_path, args, mes
 def test_a_setting_reaching_one_condition_or_one_job_is_used(tmp_path):
     from hydra import compose, initialize_config_module
 
-    from blendbench.unused_settings import check_knobs_used
+    from blendbench.cli.unused_settings import check_knobs_used
 
     with initialize_config_module("blendbench.conf", version_base="1.3"):
         default, abeta, bl = (compose("config", o) for o in ([], ["+arbitrator=abeta"], ["+arbitrator=bl"]))

@@ -7,10 +7,10 @@ import pyarrow.dataset as ds
 from cli_helpers import run_cli
 
 from blendbench.evaluation.episode import Episode
-from blendbench.evaluation.episode_store import read_store
-from blendbench.evaluation.leaderboard import summary_row
+from blendbench.results.episode_store import read_store
+from blendbench.results.leaderboard import summary_row
 from blendbench.evaluation.metrics import episode_metrics
-from blendbench.evaluation.records import summaries_of
+from blendbench.results.records import summaries_of
 
 
 def rows(path):

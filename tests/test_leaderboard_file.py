@@ -7,9 +7,9 @@ import pytest
 from cli_helpers import run_cli
 from filelock import FileLock
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation import leaderboard
+from blendbench.results import leaderboard
 from test_sweeps import fake_result
 
 NEVER_FLOWN = ("+arbitrator=bl", "episodes=1000000")  # a run that flew its episodes would time out the test

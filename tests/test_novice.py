@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from blendbench.calibration import PAPER_BL1, distance, fly_alone, within_band
+from blendbench.pilots.calibration import PAPER_BL1, distance, fly_alone, within_band
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import make_pilot
 from blendbench.seeding import episode_seeds

@@ -1,6 +1,6 @@
 """The README's novice section: the paper's directions against blendbench's paired verdicts."""
 
-from blendbench.evaluation.novice_table1 import PAPER, labels, ordering_points
+from blendbench.reports.novice_table1 import PAPER, labels, ordering_points
 
 
 def row(condition, baseline, metric, verdict):

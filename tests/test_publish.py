@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from blendbench.evaluation.intervals import Z95, wilson
-from blendbench.evaluation.pooling import pool
+from blendbench.stats.intervals import Z95, wilson
+from blendbench.stats.pooling import pool
 
 
 def test_pooling_two_seeds_equals_the_statistics_of_all_their_episodes():
@@ -77,7 +77,7 @@ REWARD_STD = repr(10 * 10 / 1.96)  # ± 10
 
 def board_row(pilot, copilot, arbitrator, seed=0, alpha="", reward=0.0, reward_std=REWARD_STD, success=0.0, pad=0.0, crash=0.0,
               copilot_seed=0):
-    from blendbench.evaluation.leaderboard import COLUMNS
+    from blendbench.results.leaderboard import COLUMNS
 
     row = dict.fromkeys(COLUMNS, "0")
     condition = f"arbitrator={arbitrator} arbitrator.alpha={alpha} copilot={copilot}" + (f" copilot.seed={copilot_seed}" if copilot_seed else "")
@@ -92,7 +92,7 @@ def board_row(pilot, copilot, arbitrator, seed=0, alpha="", reward=0.0, reward_s
 def write_board(path, rows):
     import csv
 
-    from blendbench.evaluation.leaderboard import COLUMNS
+    from blendbench.results.leaderboard import COLUMNS
 
     with path.open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS)
@@ -102,7 +102,7 @@ def write_board(path, rows):
 
 def render_boards(tmp_path, qblend=None, cross=None, plot=False) -> str:
     """Reddy's sections of the README from hand-made CSVs (the main tables come from episodes: tested above)."""
-    from blendbench.evaluation.publish import reddy_sections
+    from blendbench.reports.publish import reddy_sections
 
     if qblend is not None:
         write_board(tmp_path / "lunarlander-qblend.csv", qblend)

@@ -19,11 +19,11 @@ import pytest
 from cli_helpers import run_cli
 
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation import leaderboard
-from blendbench.evaluation.episode_store import SCHEMA, read_store, store_path
-from blendbench.evaluation.leaderboard import read_leaderboard, summary_row
-from blendbench.evaluation.records import summaries_of
-from blendbench.leftovers import STALE_TMP_S
+from blendbench.results import leaderboard
+from blendbench.results.episode_store import SCHEMA, read_store, store_path
+from blendbench.results.leaderboard import read_leaderboard, summary_row
+from blendbench.results.records import summaries_of
+from blendbench.files import STALE_TMP_S
 from test_sweeps import fake_result
 
 NEVER_FLOWN = ("+arbitrator=bl", "episodes=1000000")  # a run that flew its episodes would time out the test

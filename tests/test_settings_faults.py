@@ -15,12 +15,12 @@ from cli_helpers import run_plain
 from test_cli_mistakes import assert_one_line_refusal
 
 from blendbench.arbitrators import PILOT, Arbitrator, Decision, make_arbitrator
-from blendbench.cli_preflight import preflight
+from blendbench.cli.preflight import preflight
 from blendbench.envs.landers import checked_env
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.identity import condition_identity
 from blendbench.pilots.factory import checked_pilot
-from blendbench.run_settings import check_evaluate
+from blendbench.cli.run_settings import check_evaluate
 from blendbench.settings import number_in
 
 BOARDS = Path(__file__).resolve().parents[1] / "leaderboards"

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from blendbench.evaluation.across_copilots import iqm, performance_profile, probability_of_improvement, stratified_bootstrap
-from blendbench.evaluation.intervals import wilson
-from blendbench.evaluation.paired import holm, mcnemar_exact, newcombe_paired, paired_rate, paired_reward, verdict
+from blendbench.stats.across_copilots import iqm, performance_profile, probability_of_improvement, stratified_bootstrap
+from blendbench.stats.intervals import wilson
+from blendbench.stats.paired import holm, mcnemar_exact, newcombe_paired, paired_rate, paired_reward, verdict
 
 
 def test_wilson_matches_the_textbook_and_is_never_of_width_zero():

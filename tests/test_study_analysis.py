@@ -170,7 +170,7 @@ def test_physio_channels_name_table_iiis_columns():
 
 
 def test_calibrate_targets_a_study_folders_own_bl1(mini_study, tmp_path):
-    from blendbench.calibrate_cli import calibrate
+    from blendbench.cli.calibrate import calibrate
 
     root, _ = mini_study
     out = calibrate([f"target={root}", "grid=tiny", "episodes=4", f"out={tmp_path / 'mine.yaml'}"])

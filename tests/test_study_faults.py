@@ -12,9 +12,9 @@ import time
 
 import pytest
 
-from blendbench.cli_preflight import preflight
+from blendbench.cli.preflight import preflight
 from blendbench.errors import BlendbenchError
-from blendbench.study.cli import check_study
+from blendbench.cli.study import check_study
 from blendbench.study.physio import read_csv
 from blendbench.study.recording import read_dataset
 from blendbench.study.session_lock import hold

@@ -7,7 +7,7 @@ import subprocess
 from cli_helpers import run_cli
 
 from blendbench.evaluation.condition import ConditionResult
-from blendbench.evaluation.leaderboard import upsert
+from blendbench.results.leaderboard import upsert
 from blendbench.provenance import git_commit
 from blendbench.evaluation.metrics import METRICS, Summary
 

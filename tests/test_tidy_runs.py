@@ -6,7 +6,7 @@ import subprocess
 import time
 
 from cli_helpers import BIN, run_plain
-from blendbench.leftovers import part_path
+from blendbench.files import part_path
 
 
 def files_under(folder):

@@ -23,7 +23,7 @@ from hydra import compose, initialize_config_module
 from blendbench.copilots.sac.actor import ContinuousCopilot, ContinuousExpert
 from blendbench.copilots.common.checkpoints import ASSETS
 from blendbench.copilots.ddqn.copilot import SHIPPED, Copilot
-from blendbench.cli import trainer_of
+from blendbench.cli.commands import trainer_of
 from blendbench.copilots.sac.train import train_sac
 from blendbench.copilots.sac.settings import SACSettings
 from blendbench.copilots.ddqn.state import load_state

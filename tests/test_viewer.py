@@ -20,7 +20,7 @@ from blendbench.pilots.base import register_pilot
 from blendbench.pilots.optimal import heuristic_command
 from blendbench.viewer import recording
 from blendbench.viewer.paths import CONFIG, PAD, TARGET, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
-from blendbench.viewer.view import viewer_executable
+from blendbench.viewer.files import viewer_executable
 from blendbench.viewer.world import METRES_PER_UNIT
 from cli_helpers import run_cli
 

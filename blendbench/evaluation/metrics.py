@@ -14,35 +14,20 @@
 A condition's value of each metric is the mean over its episodes, with the
 standard deviation across episodes and a 95% interval of the mean: Wilson's
 score interval for the rates (`RATES`), the percentile bootstrap for the others
-(`intervals.py`). Summaries are computed from per-episode records (`records.py`),
+(`stats/intervals.py`, `stats/summaries.py`). Summaries are computed from per-episode records (`records.py`),
 so the leaderboard, the pooled tables and `blendbench-publish --render-only` agree.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
-
+from collections.abc import Sequence
 import numpy as np
 
 from blendbench.actions import engine_pattern
 from blendbench.arbitrators import COPILOT, SOURCES
 from blendbench.evaluation.episode import Episode
-from blendbench.evaluation.intervals import bootstrap_mean, wilson
+from blendbench.stats.summaries import METRICS, RATES, Summary, summarize, summarize_metrics
 
-METRICS = (
-    "reward",
-    "time_per_episode_s",
-    "crash_rate",
-    "success_rate",
-    "pad_rate",
-    "timeout_rate",
-    "hover_rate",
-    "delta_actions_per_min",
-    "copilot_share",
-    "agreement",
-)
-RATES = ("crash_rate", "success_rate", "pad_rate", "timeout_rate", "hover_rate")  # 0/1 per episode: Wilson intervals
 _COPILOT = SOURCES.index(COPILOT)
 
 
@@ -68,29 +53,10 @@ def episode_metrics(ep: Episode) -> dict[str, float]:
     }
 
 
-@dataclass(frozen=True)
-class Summary:
-    mean: float
-    std: float
-    ci_low: float
-    ci_high: float
-
-
-def summarize(values: Sequence[float], rng: np.random.Generator, resamples: int = 10_000, rate: bool = False) -> Summary:
-    """Mean, sample standard deviation and 95% interval of the mean (Wilson's for a 0/1 `rate`, else the bootstrap's)."""
-    x = np.asarray(values, dtype=np.float64)
-    std = float(x.std(ddof=1)) if len(x) > 1 else 0.0
-    low, high = wilson(int(round(x.sum())), len(x)) if rate else bootstrap_mean(x, rng, resamples)
-    return Summary(float(x.mean()), std, low, high)
-
-
-def summarize_metrics(per_episode: Mapping[str, Sequence[float]], seed: int, resamples: int = 10_000) -> dict[str, Summary]:
-    """Every metric's summary from its per-episode values (`{metric: values}`); `seed` fixes the bootstrap."""
-    rng = np.random.default_rng(seed)
-    return {m: summarize(per_episode[m], rng, resamples, rate=m in RATES) for m in METRICS}
-
-
 def summarize_episodes(episodes: Sequence[Episode], seed: int, resamples: int = 10_000) -> dict[str, Summary]:
     """Every metric's summary over `episodes`; `seed` fixes the bootstrap."""
     per_episode = [episode_metrics(ep) for ep in episodes]
     return summarize_metrics({m: [e[m] for e in per_episode] for m in METRICS}, seed, resamples)
+
+
+__all__ = ["METRICS", "RATES", "Summary", "episode_metrics", "summarize", "summarize_episodes", "summarize_metrics"]

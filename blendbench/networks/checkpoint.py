@@ -16,7 +16,7 @@ from pathlib import Path
 
 import torch
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 from blendbench.networks.network import HIDDEN, MAX_WEIGHTS, make_network, weight_count
 from blendbench.envs.observations import VIEW_SIZES, check_view
 from blendbench.errors import BlendbenchError

@@ -9,7 +9,7 @@
 | `physio`, `physio_sim` | recording Lab Streaming Layer streams; a synthetic one to try it with |
 | `study_data`, `analysis`, `report`, `figures` | a study folder -> Tables I-III, tests, figures |
 | `cloning` | training the `cloned` pilot on recorded trials |
-| `cli` | `blendbench-study run / analyze / clone / streams` |
+| `blendbench.cli.study` | `blendbench-study run / analyze / clone / streams` |
 
 How to run a study: docs/study.md. The heavy libraries (pygame, pylsl, minari,
 scipy, pandas, matplotlib: the `study` extra) load only where they are used.

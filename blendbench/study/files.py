@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 from blendbench.errors import BlendbenchError
 
 

@@ -12,7 +12,7 @@ blueprint, to one of three sinks:
 A file is written beside its path (`<path>.<host>-<pid>.part`) and moved there when the
 run ends, so a failed run leaves no half-written recording behind; the `.part` of a run
 that was killed outright is removed by the next run that records beside it
-(`blendbench.leftovers`).
+(`blendbench.files`).
 """
 
 from __future__ import annotations
@@ -26,8 +26,8 @@ from typing import TYPE_CHECKING, Any
 from omegaconf import DictConfig, OmegaConf
 
 from blendbench.errors import BlendbenchError
-from blendbench.leftovers import part_path, remove_dead_parts
-from blendbench.viewer.view import viewer_executable
+from blendbench.files import part_path, remove_dead_parts
+from blendbench.viewer.files import viewer_executable
 
 if TYPE_CHECKING:
     import rerun as rr

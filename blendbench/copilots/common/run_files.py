@@ -11,7 +11,7 @@ from pathlib import Path
 
 import torch
 
-from blendbench.atomic import check_name_lengths, check_writable_file
+from blendbench.files import check_name_lengths, check_writable_file
 from blendbench.errors import BlendbenchError
 
 RUN_SUFFIXES = (".pt", ".json", ".csv")  # every run's files: the checkpoint, its metadata and its training log

@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 
 WINDOW = 100  # the paper's criterion averages the last 100 episodes
 COLUMNS = ("episode", "env_steps", "return", "mean100", "epsilon", "wall_s")

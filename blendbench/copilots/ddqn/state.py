@@ -20,7 +20,7 @@ from pathlib import Path
 import torch
 from torch import nn
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 from blendbench.copilots.common.training_log import TrainingLog
 from blendbench.errors import BlendbenchError
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from blendbench.evaluation.condition import ConditionResult
-from blendbench.evaluation.selection import labels
+from blendbench.reports.selection import labels
 from blendbench.tasks import TARGET, get_task
 
 _REACHER_COLUMNS = (  # no pad on the reacher: success (the target reached) gets the interval; no pad or hover columns

@@ -28,7 +28,7 @@ def check_evaluate(cfg: Mapping[str, Any]) -> None:
     flag("progress", cfg["progress"])
     flag("leaderboard.write", cfg["leaderboard"]["write"])
     flag("leaderboard.episodes", cfg["leaderboard"].get("episodes", True))
-    from blendbench.evaluation.leaderboard import check_path
+    from blendbench.results.leaderboard import check_path
 
     check_path(cfg["leaderboard"]["path"])
     for key in ("beta", "alpha"):

@@ -14,7 +14,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from blendbench.atomic import check_name_lengths, check_writable_file
+from blendbench.files import check_name_lengths, check_writable_file
 from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.settings import seed_number, whole_number
 
@@ -55,7 +55,7 @@ def _read(text: str, kind: type) -> int | float | str:
 
 def target_rates(target: str) -> tuple[dict, str]:
     """The rates to fit and where they come from: the paper's BL1, or a study folder's BL1 trials (last 30 episodes)."""
-    from blendbench.calibration import PAPER_BL1
+    from blendbench.pilots.calibration import PAPER_BL1
 
     if target == "paper_bl1":
         return dict(PAPER_BL1), "the paper's Table I, BL1 (six people alone, the last 30 of 100 episodes)"
@@ -83,7 +83,7 @@ def _is_folder(path: Path) -> bool:
 
 def yaml_text(settings: dict, fit, target: dict, source: str, command: str) -> str:
     """The pilot YAML: the fitted parameters, with how they were made and what they gave."""
-    from blendbench.calibration import BAND, within_band
+    from blendbench.pilots.calibration import BAND, within_band
 
     lines = [
         f"# A novice pilot, fitted by: {command}",
@@ -91,15 +91,15 @@ def yaml_text(settings: dict, fit, target: dict, source: str, command: str) -> s
         f"# Fit ({fit.points} grid points, {settings['episodes']} calibration episodes each, seed {settings['seed']}, throttle {settings['throttle']:g}): "
         + ", ".join(f"{k} {v:.4g}" for k, v in fit.rates.items()) + f"; distance {fit.distance:.3g}; "
         + ("every rate within" if within_band(fit.rates, target) else "NOT every rate within") + f" {BAND} of its target",
-        "# The model and why: blendbench/pilots/novice.py; the search: blendbench/calibration.py.",
+        "# The model and why: blendbench/pilots/novice.py; the search: blendbench/pilots/calibration.py.",
         f"name: {settings['pilot']}",
     ]
     return "\n".join(lines + [f"{k}: {v}" for k, v in fit.params.items()]) + "\n"
 
 
 def calibrate(argv: list[str]) -> Path:
-    from blendbench.atomic import atomic_write
-    from blendbench.calibration import NOVICE_GRID, TINY_GRID, grid_search
+    from blendbench.files import atomic_write
+    from blendbench.pilots.calibration import NOVICE_GRID, TINY_GRID, grid_search
 
     settings = parse(argv)
     target, source = target_rates(settings["target"])

@@ -24,11 +24,11 @@ from pathlib import Path
 from filelock import FileLock, Timeout
 
 import blendbench
-from blendbench.atomic import atomic_write, check_name_lengths
+from blendbench.files import atomic_write, check_name_lengths
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS, Summary
-from blendbench.evaluation.records import IDENTITY_COLUMNS, identity_columns
+from blendbench.results.records import IDENTITY_COLUMNS, identity_columns
 from blendbench.provenance import git_commit
 
 KEY = "condition_id"

@@ -1,16 +1,9 @@
-"""`blendbench-view PATH...`: open recordings in the Rerun viewer that rerun-sdk ships.
-
-Each path is checked first, so a missing or unreadable file gets one line
-(`blendbench-view: error: ...`) and exit status 2 instead of an empty viewer.
-`rerun PATH...` opens the same files without the check.
-"""
+"""The viewer program rerun-sdk ships, and a recording checked readable before it is opened."""
 
 from __future__ import annotations
 
-import argparse
 import os
 import shutil
-import subprocess
 import sys
 import warnings
 from pathlib import Path
@@ -38,16 +31,3 @@ def check_recording(path: Path) -> None:
         raise BlendbenchError(f"'{path}' is not a readable Rerun recording ({reason})") from None
     if not recordings:
         raise BlendbenchError(f"'{path}' holds no recording, only viewer layouts")
-
-
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="blendbench-view", description="Open blendbench recordings in the Rerun viewer.")
-    parser.add_argument("paths", nargs="+", type=Path, metavar="PATH", help="a .rrd file written by `blendbench logger=rerun`")
-    args = parser.parse_args(argv)
-    try:
-        for path in args.paths:
-            check_recording(path)
-    except BlendbenchError as err:
-        print(f"blendbench-view: error: {err}", file=sys.stderr)
-        return 2
-    return subprocess.call([viewer_executable(), *map(str, args.paths)])

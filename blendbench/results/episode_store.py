@@ -26,13 +26,13 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
-from blendbench.evaluation.leaderboard import KEY, read_leaderboard, summary_row, target_of, upsert_rows
+from blendbench.results.leaderboard import KEY, read_leaderboard, summary_row, target_of, upsert_rows
 from blendbench.evaluation.metrics import METRICS
-from blendbench.evaluation.records import episode_records, summaries_of
-from blendbench.leftovers import remove_stale_temps
+from blendbench.results.records import episode_records, summaries_of
+from blendbench.files import remove_stale_temps
 
 SCHEMA = pa.schema(
     [("condition_id", pa.string()), ("condition", pa.string()), ("env", pa.string()), ("pilot", pa.string()),
@@ -66,7 +66,7 @@ def run_file(store: Path, results: Sequence[ConditionResult]) -> Path:
 def write_run(store: str | Path, results: Sequence[ConditionResult]) -> Path:
     """Write every episode of `results` as one Parquet file in `store` (made if missing); the file's path.
 
-    Temp files that killed runs left in `store` (older than `leftovers.STALE_TMP_S`) are removed first.
+    Temp files that killed runs left in `store` (older than `files.STALE_TMP_S`) are removed first.
     """
     written = dt.datetime.now(dt.timezone.utc).isoformat(timespec="microseconds")
     records = [rec | {"written": written} for r in results for rec in episode_records(r)]

@@ -20,8 +20,8 @@ import hydra.core.hydra_config
 from omegaconf import DictConfig, OmegaConf
 
 from blendbench.errors import one_line_errors
-from blendbench.run_dirs import leave_no_folder_when_refused, register_resolver
-from blendbench.run_settings import check_evaluate, check_train
+from blendbench.cli.run_dirs import leave_no_folder_when_refused, register_resolver
+from blendbench.cli.run_settings import check_evaluate, check_train
 
 CONFIG_PATH = "pkg://blendbench.conf"
 INTERRUPTED = "the run stopped before its end: the leaderboard was not touched"
@@ -40,8 +40,8 @@ def _store_entry_point_arbitrators() -> None:
 
 def _before_hydra(command: str, config_name: str, check, check_sweep=None) -> None:
     """`--help` (cli_help), or every job of the command line composed and checked (cli_preflight) before Hydra runs."""
-    from blendbench.cli_help import print_help_if_asked
-    from blendbench.cli_preflight import preflight
+    from blendbench.cli.help import print_help_if_asked
+    from blendbench.cli.preflight import preflight
 
     print_help_if_asked(command, sys.argv[1:])
     preflight(config_name, sys.argv[1:], check, check_sweep)
@@ -54,7 +54,7 @@ def _in_launch_dir(path: str) -> Path:
 
 def _recording_path(cfg: DictConfig) -> Path | None:
     """The Rerun file the run will write (None: no file), once its name is known to fit the file system."""
-    from blendbench.atomic import check_name_lengths
+    from blendbench.files import check_name_lengths
 
     logger = cfg.logger
     if logger.name == "none" or logger.get("sink") != "file":
@@ -70,13 +70,13 @@ def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
 
     from blendbench.arbitrators import make_arbitrator
-    from blendbench.console import print_whole
+    from blendbench.cli.console import print_whole
     from blendbench.copilots.common.loading import load_copilot
     from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
-    from blendbench.evaluation.episode_store import store_path, write_run
-    from blendbench.evaluation.leaderboard import upsert
-    from blendbench.evaluation.preflight import check_run_outputs
-    from blendbench.evaluation.table import format_table
+    from blendbench.results.episode_store import store_path, write_run
+    from blendbench.results.leaderboard import upsert
+    from blendbench.results.output_checks import check_run_outputs
+    from blendbench.cli.table import format_table
     from blendbench.viewer import recording
 
     check_evaluate(cfg)  # again in the job: preflight leaves some command lines to Hydra
@@ -120,9 +120,9 @@ def _evaluate(cfg: DictConfig) -> None:
 
 
 def _clean_leftovers(cfg: DictConfig) -> None:
-    """Remove what killed runs left: temp files beside the leaderboard, recordings' `.part` files (leftovers.py)."""
-    from blendbench.leftovers import remove_dead_parts, remove_stale_temps
-    from blendbench.run_dirs import runs_root
+    """Remove what killed runs left: temp files beside the leaderboard, recordings' `.part` files (files.py)."""
+    from blendbench.files import remove_dead_parts, remove_stale_temps
+    from blendbench.cli.run_dirs import runs_root
 
     remove_stale_temps(Path(os.path.realpath(_in_launch_dir(cfg.leaderboard.path))))  # a symlinked board: its target's folder
     remove_dead_parts(runs_root(), recursive=True)
@@ -131,7 +131,7 @@ def _clean_leftovers(cfg: DictConfig) -> None:
 @one_line_errors("blendbench", INTERRUPTED)
 def evaluate() -> None:
     """`blendbench`: evaluate conditions, print the table, update the leaderboard."""
-    from blendbench.unused_settings import check_knobs_used
+    from blendbench.cli.unused_settings import check_knobs_used
 
     _store_entry_point_arbitrators()
     _before_hydra("blendbench", "config", check_evaluate, check_knobs_used)
@@ -161,7 +161,7 @@ def trainer_of(algorithm: str):
 
 def _clean_train_leftovers(out: Path) -> None:
     """Remove the temp files a killed training left beside its checkpoint, metadata, log and resume state."""
-    from blendbench.leftovers import remove_stale_temps
+    from blendbench.files import remove_stale_temps
 
     for suffix in (".pt", ".json", ".csv", ".state.pt"):
         remove_stale_temps(out.with_suffix(suffix))

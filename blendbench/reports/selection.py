@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from blendbench.evaluation.pooling import group_conditions
+from blendbench.stats.pooling import group_conditions
 
 PILOTS = ("optimal", "noisy", "laggy", "noop", "sensor", "surrogate", "novice")
 ORDER = {"bl": 0, "ai": 1, "hoai": 2, "abeta": 3, "qblend": 4, "ida": 5, "adaptive": 6}

@@ -17,9 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.atomic import atomic_write
-from blendbench.evaluation.across_copilots import iqm, performance_profile, probability_of_improvement, stratified_bootstrap
-from blendbench.evaluation.selection import Records, conditions_of, seed_extra
+from blendbench.files import atomic_write
+from blendbench.stats.across_copilots import iqm, performance_profile, probability_of_improvement, stratified_bootstrap
+from blendbench.reports.selection import Records, conditions_of, seed_extra
 
 SCORES = (("reward", "reward"), ("success_rate", "success"), ("pad_rate", "on pad"), ("crash_rate", "crash"))
 CSV_NAME, PLOT_NAME, PROFILE_NAME = "lunarlander-copilots.csv", "lunarlander-copilots.png", "lunarlander-profiles.png"
@@ -189,7 +189,7 @@ def copilot_section(records: Sequence[Mapping], seeds: Sequence[int], labels_of:
         f"{', '.join(map(str, sorted(common_eval_seeds(records, seeds))))}, flown by every copilot). `qblend best α` is each pilot's",
         "best α with the seed-0 copilot (chosen on the same episodes, so it flatters qblend a little). Every score is in",
         f"[`{CSV_NAME}`]({CSV_NAME}). Method: Agarwal et al. 2021 (rliable's estimators, written on scipy:",
-        "`blendbench/evaluation/across_copilots.py` says why); runs = copilot seeds, tasks = pilots.",
+        "`blendbench/stats/across_copilots.py` says why); runs = copilot seeds, tasks = pilots.",
         "",
         f"![one point per copilot]({PLOT_NAME})",
         "",

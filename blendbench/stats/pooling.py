@@ -21,8 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from blendbench.evaluation.intervals import Z95, seeded_bootstrap_mean, wilson
-from blendbench.evaluation.metrics import RATES
+from blendbench.stats.intervals import Z95, seeded_bootstrap_mean, wilson
+from blendbench.stats.summaries import RATES
 
 
 @dataclass(frozen=True)

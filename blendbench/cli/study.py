@@ -49,8 +49,8 @@ def _before_hydra(args: list[str]) -> None:
 
     Then each participant's session lock is taken, and held until the process ends: a second session is refused here.
     """
-    from blendbench.cli_help import print_help_if_asked
-    from blendbench.cli_preflight import preflight
+    from blendbench.cli.help import print_help_if_asked
+    from blendbench.cli.preflight import preflight
     from blendbench.study.session_lock import hold
 
     print_help_if_asked("blendbench-study run", args)

@@ -21,7 +21,7 @@ from omegaconf import DictConfig, OmegaConf, open_dict
 from omegaconf.errors import OmegaConfBaseException
 
 from blendbench.errors import BlendbenchError
-from blendbench.hydra_errors import one_line
+from blendbench.cli.hydra_errors import one_line
 
 CONFIG_MODULE = "blendbench.conf"
 INFO_FLAGS = ("--help", "-h", "--hydra-help", "--info", "-i", "--cfg", "-c", "--package", "-p", "--shell-completion", "-sc",
@@ -135,7 +135,7 @@ def _run_folder(hydra: DictConfig, multirun: bool) -> str | None:
     """
     from omegaconf.errors import InterpolationToMissingValueError, MissingMandatoryValue
 
-    from blendbench.run_dirs import register_resolver
+    from blendbench.cli.run_dirs import register_resolver
 
     key = "sweep" if multirun else "run"
     if "${hydra:" in OmegaConf.to_container(hydra[key], resolve=False)["dir"]:
@@ -149,8 +149,8 @@ def _run_folder(hydra: DictConfig, multirun: bool) -> str | None:
 
 def _check_run_folder(folder: str | None, multirun: bool) -> None:
     """Refuse a run folder (`_run_folder`) that cannot be made: under a file, a name too long."""
-    from blendbench.atomic import check_name_lengths, check_writable_folder
-    from blendbench.run_dirs import note_existing_above
+    from blendbench.files import check_name_lengths, check_writable_folder
+    from blendbench.cli.run_dirs import note_existing_above
 
     if folder is None:
         return

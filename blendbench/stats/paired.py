@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 from scipy import stats
 
-from blendbench.evaluation.intervals import seeded_bootstrap_mean, wilson
+from blendbench.stats.intervals import seeded_bootstrap_mean, wilson
 
 # The paired CSV's metrics: its name, the per-episode metric, whether it is a 0/1 rate, and whether higher is better.
 METRICS = (("reward", "reward", False, True), ("success", "success_rate", True, True),

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from blendbench.evaluation.pooling import Pooled
+from blendbench.stats.pooling import Pooled
 
 PANELS = (("reward", "reward"), ("success_rate", "success rate"), ("crash_rate", "crash rate"), ("pad_rate", "land-on-pad rate"))
 

@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from blendbench.evaluation.pooling import group_conditions, pool
+from blendbench.stats.pooling import group_conditions, pool
 
 Scores = dict[tuple, dict[int, dict[str, float]]]  # (pilot, copilot, α) -> copilot seed -> metric -> score
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from blendbench.atomic import check_writable_file, check_writable_folder
+from blendbench.files import check_writable_file, check_writable_folder
 
 
 def check_run_outputs(leaderboard: Path | None, store: Path | None, recording: Path | None, run_dir: Path | None) -> None:
@@ -19,7 +19,7 @@ def check_run_outputs(leaderboard: Path | None, store: Path | None, recording: P
 
     The leaderboard is also read, so a malformed one is refused now rather than after the episodes.
     """
-    from blendbench.evaluation.leaderboard import read_leaderboard
+    from blendbench.results.leaderboard import read_leaderboard
 
     if run_dir is not None:
         check_writable_folder(run_dir, "Hydra's run folder")

@@ -22,10 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.evaluation.comparisons import paired_rows
-from blendbench.evaluation.episode_store import read_store, store_path
-from blendbench.evaluation.paired import holm, pair_up, paired_reward, verdict
-from blendbench.evaluation.selection import Records, conditions_of, paper_labels
+from blendbench.reports.comparisons import paired_rows
+from blendbench.results.episode_store import read_store, store_path
+from blendbench.stats.paired import holm, pair_up, paired_reward, verdict
+from blendbench.reports.selection import Records, conditions_of, paper_labels
 
 NOVICE_BOARD, ADAPTIVE_BOARD = "lunarlander-novice.csv", "lunarlander-adaptive.csv"
 NOVICE_SEEDS = (0, 1, 2, 3, 4, 5)  # six "participants"

@@ -126,7 +126,7 @@ def _group_options(groups: Sequence[str]) -> dict[str, list[str]]:
 
 
 def _runs_hint() -> str:
-    from blendbench.run_dirs import runs_root
+    from blendbench.cli.run_dirs import runs_root
 
     return f"{runs_root()}/runs/ (sweeps: .../multirun/)"
 

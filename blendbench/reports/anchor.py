@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
-from blendbench.evaluation.pooling import pool_records
-from blendbench.evaluation.selection import Records
+from blendbench.stats.pooling import pool_records
+from blendbench.reports.selection import Records
 
 ANCHOR = (
     ("the pilot alone (laggy 0.85)", "19–24%", "74–80%"),

@@ -41,18 +41,18 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
-from blendbench.atomic import atomic_write
+from blendbench.files import atomic_write
 from blendbench.errors import BlendbenchError, one_line_errors
-from blendbench.evaluation.anchor import anchor_section
-from blendbench.evaluation.comparisons import h1_section, paired_rows, task_paired_section, write_paired
-from blendbench.evaluation.copilot_spread import copilot_section
-from blendbench.evaluation.episode_store import read_store, restore_rows, store_path
-from blendbench.evaluation.leaderboard import read_leaderboard
-from blendbench.evaluation.novice_table1 import novice_section
-from blendbench.evaluation.plots import PANELS, plot_beta_sweep
-from blendbench.evaluation.pooling import Pooled, group_conditions, pool, pool_records
-from blendbench.evaluation.reddy_seeds import copilot_seed, cross_tables, sweep_tables
-from blendbench.evaluation.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, labels, paper_labels, tested_labels
+from blendbench.reports.anchor import anchor_section
+from blendbench.reports.comparisons import h1_section, paired_rows, task_paired_section, write_paired
+from blendbench.reports.copilot_spread import copilot_section
+from blendbench.results.episode_store import read_store, restore_rows, store_path
+from blendbench.results.leaderboard import read_leaderboard
+from blendbench.reports.novice_table1 import novice_section
+from blendbench.reports.plots import PANELS, plot_beta_sweep
+from blendbench.stats.pooling import Pooled, group_conditions, pool, pool_records
+from blendbench.reports.reddy_seeds import copilot_seed, cross_tables, sweep_tables
+from blendbench.reports.selection import PILOTS, Records, best_alpha, conditions_of, copilot_seeds, labels, paper_labels, tested_labels
 from blendbench.provenance import git_commit
 from blendbench.tasks import LANDER, PAD, TASKS, Task, get_task
 

@@ -15,9 +15,9 @@ import io
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from blendbench.atomic import atomic_write
-from blendbench.evaluation.paired import METRICS, holm, pair_up, paired_rate, paired_reward, verdict
-from blendbench.evaluation.selection import Records
+from blendbench.files import atomic_write
+from blendbench.stats.paired import METRICS, holm, pair_up, paired_rate, paired_reward, verdict
+from blendbench.reports.selection import Records
 
 COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "p_value", "p_holm", "verdict", "test", "pairs")
 H1_BETAS = (0.5, 0.7)
