@@ -20,6 +20,9 @@ from blendbench.actions import CONTINUOUS, DISCRETE
 from blendbench.errors import BlendbenchError
 
 PAD, TARGET = "pad", "target"
+METRICS = ("reward", "time_per_episode_s", "crash_rate", "success_rate", "pad_rate", "timeout_rate", "hover_rate",
+           "delta_actions_per_min", "copilot_share", "agreement")  # every per-episode metric (evaluation/metrics.py)
+PAD_ONLY_METRICS = ("pad_rate", "hover_rate")  # always 0 on a task without a pad
 
 
 @dataclass(frozen=True)
@@ -38,6 +41,16 @@ class Task:
     @property
     def continuous(self) -> bool:
         return self.action_space == CONTINUOUS
+
+    @property
+    def metrics(self) -> tuple[str, ...]:
+        """The per-episode metrics that mean something on this task: the pad's (`pad_rate`, `hover_rate`) only where there is one."""
+        return METRICS if self.goal == PAD else tuple(m for m in METRICS if m not in PAD_ONLY_METRICS)
+
+    @property
+    def goal_description(self) -> str:
+        """The goal in words, for tables and reports."""
+        return "the pad" if self.goal == PAD else "a target in the sky"
 
 
 TASKS = {

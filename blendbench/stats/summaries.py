@@ -12,19 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from blendbench.stats.intervals import bootstrap_mean, wilson
+from blendbench.tasks import METRICS
 
-METRICS = (
-    "reward",
-    "time_per_episode_s",
-    "crash_rate",
-    "success_rate",
-    "pad_rate",
-    "timeout_rate",
-    "hover_rate",
-    "delta_actions_per_min",
-    "copilot_share",
-    "agreement",
-)
 RATES = ("crash_rate", "success_rate", "pad_rate", "timeout_rate", "hover_rate")  # 0/1 per episode: Wilson intervals
 
 
