@@ -102,7 +102,7 @@ def write_board(path, rows):
 
 def render_boards(tmp_path, qblend=None, cross=None, plot=False) -> str:
     """Reddy's sections of the README from hand-made CSVs (the main tables come from episodes: tested above)."""
-    from blendbench.reports.publish import reddy_sections
+    from blendbench.reports import reddy_alpha, reddy_cross
 
     if qblend is not None:
         write_board(tmp_path / "lunarlander-qblend.csv", qblend)
@@ -110,7 +110,7 @@ def render_boards(tmp_path, qblend=None, cross=None, plot=False) -> str:
         write_board(tmp_path / "lunarlander-cross.csv", cross)
     if plot:
         (tmp_path / "lunarlander-qblend.png").write_bytes(b"\x89PNG\r\n\x1a\n")
-    return "\n".join(line for lines in reddy_sections(tmp_path).values() for line in lines)
+    return "\n".join(reddy_alpha.lines(tmp_path) + reddy_cross.lines(tmp_path))
 
 
 def test_render_shows_the_alpha_sweep_per_pilot_with_the_best_alpha_marked(tmp_path):

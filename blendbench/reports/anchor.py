@@ -13,9 +13,12 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+from blendbench.reports.lander import LanderBoard
+from blendbench.reports.markdown import table
+from blendbench.reports.selection import Records, conditions_of
 from blendbench.stats.pooling import pool_records
-from blendbench.reports.selection import Records
 
+ANCHOR_PILOT = ("laggy", ["pilot.lag_prob=0.85"])  # the pilot and its setting flown beside the anchor (`sweeps.py`'s third sweep)
 ANCHOR = (
     ("the pilot alone (laggy 0.85)", "19–24%", "74–80%"),
     ("with the diffusion copilot (γ 0.4)", "70–78%", "6–15%"),
@@ -47,7 +50,13 @@ def anchor_section(conditions: Mapping[str, Records], labels: Sequence[str]) -> 
         "**Not like-for-like:** the repository flies continuous actions in its own lander with its own expert, and its",
         "success means resting on the pad (blendbench's nearest metric is its on-pad rate; its success is resting anywhere).",
         "",
-        "| condition | success | on pad | crash | timeout |",
-        "|---|---|---|---|---|",
-        *["| " + " | ".join(r) + " |" for r in body],
+        *table(["condition", "success", "on pad", "crash", "timeout"], body),
     ]
+
+
+def section(lander: LanderBoard) -> list[str]:
+    """The anchor from the laggy pilot's paper conditions at 0.85; [] without the laggy pilot."""
+    pilot, extra = ANCHOR_PILOT
+    if pilot not in lander.labels_of:
+        return []
+    return anchor_section(conditions_of(lander.records, pilot, extra=extra), lander.labels_of[pilot])

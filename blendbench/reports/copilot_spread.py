@@ -19,7 +19,9 @@ import numpy as np
 
 from blendbench.files import atomic_write
 from blendbench.stats.across_copilots import iqm, performance_profile, probability_of_improvement, stratified_bootstrap
-from blendbench.reports.selection import Records, conditions_of, seed_extra
+from blendbench.reports.lander import LanderBoard
+from blendbench.reports.markdown import spread, table
+from blendbench.reports.selection import Records, conditions_of, copilot_seeds, paper_labels, seed_extra
 
 SCORES = (("reward", "reward"), ("success_rate", "success"), ("pad_rate", "on pad"), ("crash_rate", "crash"))
 CSV_NAME, PLOT_NAME, PROFILE_NAME = "lunarlander-copilots.csv", "lunarlander-copilots.png", "lunarlander-profiles.png"
@@ -31,9 +33,11 @@ Scores = dict[str, dict[str, np.ndarray]]  # label -> metric -> (runs, tasks)
 BEST_QBLEND = "qblend best α"
 
 
-def _actual(label: str, pilot_labels: Sequence[str]) -> str:
-    """A pilot's own label for `label`: `qblend best α` is that pilot's qblend at its best α."""
-    return next((l for l in pilot_labels if l.startswith("qblend")), label) if label == BEST_QBLEND else label
+def _shown(pilot_labels: Sequence[str]) -> dict[str, str]:
+    """Each label as shown -> the pilot's own: the paper's fixed conditions as they are, its qblend at its best α
+    (the one label `paper_labels(None)` lacks) as `qblend best α`."""
+    fixed = paper_labels(None)
+    return {(label if label in fixed else BEST_QBLEND): label for label in pilot_labels}
 
 
 def common_eval_seeds(records: Sequence[Mapping], seeds: Sequence[int]) -> set[int]:
@@ -48,20 +52,21 @@ def common_eval_seeds(records: Sequence[Mapping], seeds: Sequence[int]) -> set[i
 def collect(records: Sequence[Mapping], seeds: Sequence[int], labels_of: Mapping[str, Sequence[str]]) -> tuple[list[str], Scores, int]:
     """The pilots with every label (`labels_of`: pilot -> its paper labels) flown by every copilot seed, the scores, and the episodes per score."""
     pilots = list(labels_of)
-    labels = [BEST_QBLEND if l.startswith("qblend") else l for l in next(iter(labels_of.values()))]
+    labels = list(_shown(next(iter(labels_of.values()))))
+    actual = {p: _shown(labels_of[p]) for p in pilots}
     common = common_eval_seeds(records, seeds)
     of_pilot: dict[str, Records] = {p: [] for p in pilots}
     for r in records:
         if r["seed"] in common and r["pilot"] in of_pilot:
             of_pilot[r["pilot"]].append(r)
-    table: dict[tuple[str, int], dict[str, Records]] = {(p, s): conditions_of(of_pilot[p], p, extra=seed_extra(s)) for p in pilots for s in seeds}
-    full = [p for p in pilots if all(_actual(l, labels_of[p]) in table[p, s] for s in seeds for l in labels)]
+    flown: dict[tuple[str, int], dict[str, Records]] = {(p, s): conditions_of(of_pilot[p], p, extra=seed_extra(s)) for p in pilots for s in seeds}
+    full = [p for p in pilots if all(actual[p].get(l) in flown[p, s] for s in seeds for l in labels)]
     scores: Scores = {l: {m: np.zeros((len(seeds), len(full))) for m, _ in SCORES} for l in labels}
     episodes = 0
     for t, pilot in enumerate(full):
         for r, seed in enumerate(seeds):
             for l in labels:
-                scored = [e for e in table[pilot, seed][_actual(l, labels_of[pilot])] if e["scored"]]
+                scored = [e for e in flown[pilot, seed][actual[pilot][l]] if e["scored"]]
                 episodes = len(scored)
                 for m, _ in SCORES:
                     scores[l][m][r, t] = np.mean([e[m] for e in scored])
@@ -80,16 +85,7 @@ def write_scores(path: Path, pilots: Sequence[str], seeds: Sequence[int], scores
 
 
 def _spread_rows(pilots, scores: Scores) -> list[list[str]]:
-    rows = []
-    for t, pilot in enumerate(pilots):
-        for label, by_metric in scores.items():
-            cells = [pilot, label]
-            for m, _ in SCORES:
-                x = by_metric[m][:, t]
-                digits = 1 if m == "reward" else 2
-                cells.append(f"{x.mean():.{digits}f} ± {x.std(ddof=1) if len(x) > 1 else 0:.{digits}f} ({x.min():.{digits}f} to {x.max():.{digits}f})")
-            rows.append(cells)
-    return rows
+    return [[pilot, label] + [spread(by_metric[m][:, t], m) for m, _ in SCORES] for t, pilot in enumerate(pilots) for label, by_metric in scores.items()]
 
 
 def _aggregate_rows(scores: Scores, resamples: int) -> list[list[str]]:
@@ -117,10 +113,6 @@ def _improvement_rows(scores: Scores, resamples: int) -> list[list[str]]:
             cells.append(f"{probability_of_improvement(a, b):.2f} [{low:.2f}, {high:.2f}]")
         rows.append(cells)
     return rows
-
-
-def _markdown(header, body) -> list[str]:
-    return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(r) + " |" for r in body]
 
 
 def plot_points(path: Path, pilots: Sequence[str], seeds: Sequence[int], scores: Scores) -> None:
@@ -195,17 +187,21 @@ def copilot_section(records: Sequence[Mapping], seeds: Sequence[int], labels_of:
         "",
         "### Spread between copilots: mean ± sd across copilots (min to max)",
         "",
-        *_markdown(["pilot", "condition"] + [name for _, name in SCORES], _spread_rows(full, scores)),
+        *table(["pilot", "condition"] + [name for _, name in SCORES], _spread_rows(full, scores)),
         "",
         f"### Interquartile mean over copilots × pilots ({', '.join(full)}), 95% stratified bootstrap intervals",
         "",
         "(`bl`, the pilot alone, is left out: it flies no copilot, so its runs are one run repeated.)",
         "",
-        *_markdown(["condition", "IQM success", "IQM on pad"], _aggregate_rows(scores, resamples)),
+        *table(["condition", "IQM success", "IQM on pad"], _aggregate_rows(scores, resamples)),
         "",
         "### Probability of improvement: P(a copilot run of the first beats one of the second), averaged over pilots",
         "",
-        *_markdown(["comparison", "reward", "on pad"], _improvement_rows(scores, resamples)),
+        *table(["comparison", "reward", "on pad"], _improvement_rows(scores, resamples)),
         "",
         f"![performance profiles of the on-pad rate]({PROFILE_NAME})",
     ]
+
+
+def section(lander: LanderBoard) -> list[str]:
+    return copilot_section(lander.records, copilot_seeds(lander.records), lander.labels_of, lander.out_dir)

@@ -1,6 +1,6 @@
 """The README's novice section: the paper's Table I with simulated novices beside the paper's, and adaptive β against A0.5.
 
-Written by `benchmarks/novice_table1.py` into `lunarlander-novice.csv` (six seeds,
+Written by `experiments/novice_table1.py` into `lunarlander-novice.csv` (six seeds,
 the six "participants", 100 episodes each, the last 30 scored) and
 `lunarlander-adaptive.csv` (laggy and noisy), with their per-episode folders;
 rendered here from the per-episode records when they are there.
@@ -23,6 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from blendbench.reports.comparisons import paired_rows
+from blendbench.reports.lander import LanderBoard
+from blendbench.reports.markdown import mean_sd, table
 from blendbench.results.episode_store import read_store, store_path
 from blendbench.stats.paired import holm, pair_up, paired_reward, verdict
 from blendbench.reports.selection import Records, conditions_of, paper_labels
@@ -59,8 +61,7 @@ def across_seeds(records: Records, metric: str) -> tuple[float, float]:
     for r in records:
         if r["scored"]:
             per_seed.setdefault(r["seed"], []).append(float(r[metric]))
-    means = [np.mean(v) for v in per_seed.values()]
-    return float(np.mean(means)), float(np.std(means, ddof=1)) if len(means) > 1 else 0.0
+    return mean_sd([np.mean(v) for v in per_seed.values()])
 
 
 def _table(conditions: Mapping[str, Records]) -> list[str]:
@@ -75,7 +76,7 @@ def _table(conditions: Mapping[str, Records]) -> list[str]:
             mean, sd = across_seeds(conditions[name], metric)
             cells += ["–" if paper is None else f"{paper[k]:.{digits}f}", f"{mean:.{digits}f} ({sd:.{digits}f})"]
         body.append(cells)
-    return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(r) + " |" for r in body]
+    return table(header, body)
 
 
 def _verdicts(rows: Sequence[dict]) -> list[str]:
@@ -88,7 +89,7 @@ def _verdicts(rows: Sequence[dict]) -> list[str]:
             continue
         body.append([NAMES[name]] + ["" if c is None else f"{c['difference']:+.{1 if c['metric'] == 'reward' else 2}f}, "
                                      f"p<sub>Holm</sub> {c['p_holm']:.2g}: {c['verdict']}" for c in cells])
-    return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(r) + " |" for r in body]
+    return table(header, body)
 
 
 def ordering_points(rows: Sequence[dict]) -> list[tuple[str, str, str, str, str]]:
@@ -130,7 +131,7 @@ def novice_section(out_dir: Path) -> list[str]:
             f"six seeds for the six participants, 100 episodes each, the last 30 scored; mean (sd) across the six. qblend at α {QBLEND_ALPHA:g}.",
             "The paper's numbers are its Table I (BL is its BL1). Verdicts: paired on the same episode seeds, Holm within each",
             "throttle × metric family (reward: Wilcoxon; rates: McNemar exact); \"better\" / \"worse\" at 0.05.",
-            "Made by `python benchmarks/novice_table1.py`."]
+            "Made by `python experiments/novice_table1.py`."]
     novice_075 = {}
     for throttle in THROTTLES:
         conditions = conditions_of(records, "novice", extra=throttle_extra(throttle))
@@ -150,8 +151,12 @@ def novice_section(out_dir: Path) -> list[str]:
         rows = adaptive_rows(read_store(adaptive_store), novice_075)
         text += ["", "## adaptive β against A0.5, one setting for every pilot", "",
                  "Reward, adaptive minus A0.5, paired on the same episode seeds (laggy, noisy: seeds 0-2 × 100 episodes;",
-                 "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), Wilcoxon, Holm over the three pilots.", "",
-                 "| pilot | difference [95% CI] | pairs | p<sub>Holm</sub> | verdict |", "|---|---|---|---|---|"]
-        text += [f"| {r['pilot']} | {r['test'].difference:+.1f} [{r['test'].ci_low:+.1f}, {r['test'].ci_high:+.1f}] | {r['test'].pairs} | "
-                 f"{r['p_holm']:.2g} | {r['verdict']} |" for r in rows]
+                 "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), Wilcoxon, Holm over the three pilots.", ""]
+        body = [[r["pilot"], f"{r['test'].difference:+.1f} [{r['test'].ci_low:+.1f}, {r['test'].ci_high:+.1f}]", str(r["test"].pairs),
+                 f"{r['p_holm']:.2g}", r["verdict"]] for r in rows]
+        text += table(["pilot", "difference [95% CI]", "pairs", "p<sub>Holm</sub>", "verdict"], body)
     return text
+
+
+def section(lander: LanderBoard) -> list[str]:
+    return novice_section(lander.out_dir)

@@ -4,19 +4,21 @@ Each Reddy copilot is trained with several seeds (`blendbench-train
 agent=reddy_<pilot> seed=k`, flown as `copilot=reddy_<pilot> copilot.seed=k`;
 docs/reddy.md). A seed's score is the mean of a metric over its episodes of
 one condition, every evaluation seed pooled; a cell is the mean ± standard
-deviation of those scores across the copilot seeds, and their range. The
-spread is between trained copilots, the quantity Reddy et al. repeated their
-training runs for, not the sampling error of a seed's episodes. Reddy's rule
-picks the best α by mean reward: once for the across-seed mean, and once per
-seed.
+deviation of those scores across the copilot seeds, and their range
+(`markdown.spread`). The spread is between trained copilots, the quantity Reddy
+et al. repeated their training runs for, not the sampling error of a seed's
+episodes. Reddy's rule picks the best α by mean reward: once for the across-seed
+mean, and once per seed.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
+from blendbench.reports.markdown import spread, table
+from blendbench.reports.scope import pilot_order, rows_scope
 from blendbench.stats.pooling import group_conditions, pool
 
 Scores = dict[tuple, dict[int, dict[str, float]]]  # (pilot, copilot, α) -> copilot seed -> metric -> score
@@ -36,20 +38,26 @@ def seed_scores(rows: Sequence[dict[str, str]], metrics: Sequence[str]) -> Score
     return scores
 
 
-def spread(values: Sequence[float], metric: str) -> str:
-    """`0.56 ± 0.05 (0.49 to 0.63)`: the mean, the standard deviation across seeds and the range; rewards to 0.1."""
-    digits = 1 if metric == "reward" else 2
-    sd = np.std(values, ddof=1) if len(values) > 1 else 0.0
-    return f"{np.mean(values):.{digits}f} ± {sd:.{digits}f} ({min(values):.{digits}f} to {max(values):.{digits}f})"
+def intro(what: str, rows: Sequence[dict[str, str]]) -> list[str]:
+    """The heading and words above a table over the copilots' training seeds."""
+    seeds = ", ".join(str(k) for k in sorted({copilot_seed(r) for r in rows}))
+    return [
+        "",
+        f"### The {what} over the copilots' training seeds",
+        "",
+        f"The same conditions flown by each training seed of each copilot (`copilot.seed=k`, k = {seeds}), {rows_scope(rows)}.",
+        "A cell is the mean ± standard deviation across the copilot seeds of each seed's mean, and their range (min to",
+        "max): the spread between trained copilots ([docs/reddy.md](../docs/reddy.md#tables)).",
+    ]
 
 
-def sweep_tables(rows: Sequence[dict[str, str]], metrics: Sequence[tuple[str, str]], markdown: Callable, order: Callable) -> list[str]:
+def sweep_tables(rows: Sequence[dict[str, str]], metrics: Sequence[tuple[str, str]]) -> list[str]:
     """The α sweep over copilot seeds: each (pilot, copilot)'s best α, then every α, for the pairs flown by 2 seeds or more."""
     scores = seed_scores(rows, [m for m, _ in metrics])
     sweeps: dict[tuple[str, str], dict[float, dict[int, dict[str, float]]]] = {}
     for (pilot, copilot, alpha), by_seed in scores.items():
         sweeps.setdefault((pilot, copilot), {})[alpha] = by_seed
-    pairs = sorted((k for k, s in sweeps.items() if len(_common_seeds(s.values())) > 1), key=lambda k: (order(k[0]), k[1]))
+    pairs = sorted((k for k, s in sweeps.items() if len(_common_seeds(s.values())) > 1), key=lambda k: (pilot_order(k[0]), k[1]))
     summary, details = [], []
     for pair in pairs:
         seeds = _common_seeds(sweeps[pair].values())
@@ -61,22 +69,22 @@ def sweep_tables(rows: Sequence[dict[str, str]], metrics: Sequence[tuple[str, st
         body = [[f"**{alpha:g}** (best)" if alpha == best else f"{alpha:g}"] + [spread([s[m] for s in at[alpha]], m) for m, _ in metrics]
                 for alpha in sorted(at)]
         details += ["", f"### α sweep over training seeds: pilot = {pair[0]}, copilot = {pair[1]}", ""]
-        details += markdown(["α"] + [name for _, name in metrics], body)
+        details += table(["α"] + [name for _, name in metrics], body)
     if not summary:
         return []
     header = ["pilot", "copilot", "training seeds", "best α (mean reward)"] + [f"{name} at best α" for _, name in metrics]
-    return [""] + markdown(header + ["each seed's best α"], summary) + details
+    return intro("α sweep", rows) + [""] + table(header + ["each seed's best α"], summary) + details
 
 
-def cross_tables(rows: Sequence[dict[str, str]], markdown: Callable, order: Callable) -> list[str]:
+def cross_tables(rows: Sequence[dict[str, str]]) -> list[str]:
     """The cross-evaluation over copilot seeds: copilot × pilot matrices of success and crash, mean ± sd across seeds."""
     metrics = ("success_rate", "crash_rate")
     scores = seed_scores(rows, metrics)
     if not any(len(by_seed) > 1 for by_seed in scores.values()):
         return []
     copilots = sorted({(copilot, alpha) for _, copilot, alpha in scores})
-    pilots = sorted({pilot for pilot, _, _ in scores}, key=order)
-    text = []
+    pilots = sorted({pilot for pilot, _, _ in scores}, key=pilot_order)
+    text = intro("cross-evaluation", rows)
     for metric, name in zip(metrics, ("success rate", "crash rate")):
         body = []
         for copilot, alpha in copilots:
@@ -86,7 +94,7 @@ def cross_tables(rows: Sequence[dict[str, str]], markdown: Callable, order: Call
                 value = spread([s[metric] for s in by_seed.values()], metric) if by_seed else "—"
                 cells.append(f"**{value}**" if copilot == f"reddy_{pilot}" else value)
             body.append(cells)
-        text += ["", f"### cross-evaluation over training seeds: {name}", ""] + markdown(["copilot \\ pilot"] + pilots, body)
+        text += ["", f"### cross-evaluation over training seeds: {name}", ""] + table(["copilot \\ pilot"] + pilots, body)
     return text
 
 

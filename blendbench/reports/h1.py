@@ -1,0 +1,37 @@
+"""The README's H1 table: is each of A0.5 and A0.7 better than both baselines in reward and on-pad rate, paired?"""
+
+from __future__ import annotations
+
+from blendbench.reports.lander import PAIRED_BOARD, LanderBoard
+from blendbench.reports.markdown import table
+from blendbench.reports.paired_table import cell
+
+H1_BETAS = (0.5, 0.7)
+_TESTS = [(m, b) for m in ("reward", "on_pad") for b in ("bl", "ai")]
+
+
+def section(lander: LanderBoard) -> list[str]:
+    """A row a pilot and β whose four comparisons are in the paired rows; [] if none is."""
+    at = {(r["pilot"], r["condition"], r["baseline"], r["metric"]): r for r in lander.paired}
+    body = []
+    for pilot in lander.pilots:
+        for beta in H1_BETAS:
+            cells = [at.get((pilot, f"abeta beta={beta:g}", b, m)) for m, b in _TESTS]
+            if None in cells:
+                continue
+            holds = all(c["verdict"] == "better" for c in cells)
+            body.append([pilot, f"{beta:g}"] + [cell(c) for c in cells] + ["**holds**" if holds else "does not hold"])
+    if not body:
+        return []
+    return [
+        "",
+        "## The paper's H1, tested paired",
+        "",
+        "H1 (Singh & Heard 2023): Aβ at β 0.5 and 0.7 beats both the pilot alone (BL) and the copilot alone (AI) in reward",
+        "and in land-on-pad rate. Each cell is the paired difference (condition − baseline) over the same episode seeds,",
+        "its 95% interval (reward: paired bootstrap; on pad: Newcombe's paired score interval) and its p-value after",
+        "Holm's correction within the pilot × metric family (reward: Wilcoxon signed-rank; on pad: McNemar exact).",
+        f"H1 holds for a β only if all four are **better** at 0.05. From [`{PAIRED_BOARD}`]({PAIRED_BOARD}), which has",
+        "every comparison (also hoai, A0.3, qblend, success and crash).",
+        "",
+    ] + table(["pilot", "β", "reward vs BL", "reward vs AI", "on pad vs BL", "on pad vs AI", "H1"], body)

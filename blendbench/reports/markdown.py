@@ -1,0 +1,42 @@
+"""The README's cells and tables: one markdown-table writer, a mean with its interval, a spread across seeds.
+
+Every table of the generated README goes through `table`; every "mean ± sd across
+seeds" cell through `spread` (or `mean_sd` where only the two numbers are shown).
+Rewards are written to 0.1, rates to 0.01 (`digits`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from blendbench.stats.pooling import Pooled
+
+
+def table(header: Sequence[str], body: Sequence[Sequence[str]]) -> list[str]:
+    """A markdown table's lines: the header, the `|---|` rule, a line a row."""
+    return ["| " + " | ".join(header) + " |", "|---" * len(header) + "|"] + ["| " + " | ".join(cells) + " |" for cells in body]
+
+
+def digits(metric: str) -> int:
+    """Decimals a metric is shown with: 1 for reward, 2 for rates."""
+    return 1 if metric == "reward" else 2
+
+
+def interval(p: Pooled, metric: str) -> str:
+    """`152.3 [140.1, 163.0]`: the mean and its 95% interval."""
+    d = digits(metric)
+    return f"{p.mean:.{d}f} [{p.ci_low:.{d}f}, {p.ci_high:.{d}f}]"
+
+
+def mean_sd(values: Sequence[float]) -> tuple[float, float]:
+    """The mean and the standard deviation (n - 1; 0 for one value) of per-seed scores."""
+    return float(np.mean(values)), float(np.std(values, ddof=1)) if len(values) > 1 else 0.0
+
+
+def spread(values: Sequence[float], metric: str) -> str:
+    """`0.56 ± 0.05 (0.49 to 0.63)`: the mean and standard deviation across seeds, and their range."""
+    d = digits(metric)
+    mean, sd = mean_sd(values)
+    return f"{mean:.{d}f} ± {sd:.{d}f} ({min(values):.{d}f} to {max(values):.{d}f})"
