@@ -8,7 +8,7 @@
 | `table`, `console` | the table a run prints |
 | `calibrate`, `study`, `view` | `blendbench-calibrate`, `blendbench-study`, `blendbench-view` |
 
-`blendbench-publish` is `blendbench.reports.publish`. `evaluate` and `train` load
+`publish` is `blendbench-publish`'s argparse (its work is in `blendbench.reports`). `evaluate` and `train` load
 on first use, so importing this package costs nothing.
 """
 

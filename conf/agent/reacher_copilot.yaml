@@ -14,4 +14,4 @@ target_mean: null        # no criterion (the paper's 180 is the lander's scale):
 keep: eval               # ... and keep the weights of the best greedy evaluation (its return: the reacher's own scale)
 eval_interval: 25000     # [ours] every 25k env steps
 eval_episodes: 50        # [ours] the targets are random: 50 episodes, not 20
-max_env_steps: 600000    # [ours] the evaluations level off from ~300k (benchmarks/results/reacher_copilot.json's run)
+max_env_steps: 600000    # [ours] the evaluations level off from ~300k (experiments/results/reacher_copilot.json's run)

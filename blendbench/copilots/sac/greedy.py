@@ -4,7 +4,7 @@
 reset with seed `seed + k`, the copilot's deterministic action tanh(loc) at
 every step; it gives each episode's return, outcome and whether it came to rest
 on the pad. The benchmark of the shipped copilots
-(benchmarks/continuous_copilots.py) flies the real tasks with it, seeds 0-99.
+(experiments/continuous_copilots.py) flies the real tasks with it, seeds 0-99.
 During training its score rows also hold the success rate.
 """
 

@@ -1,12 +1,12 @@
 """Greedy scores of Reddy copilot checkpoints with their own pilot, as the cross-evaluation scores them.
 
-    python benchmarks/copilot_alone.py LABEL=PATH [LABEL=PATH ...] [--pilot noop] [--episodes 100] [--seed 0]
+    python experiments/copilot_alone.py LABEL=PATH [LABEL=PATH ...] [--pilot noop] [--episodes 100] [--seed 0]
 
 Each checkpoint flies `episodes` seeded episodes of the real env with the pilot
 (conf/pilot/<pilot>.yaml) under `qblend` at the α it was trained with (its
-metadata's; α 0: the copilot alone), exactly as benchmarks/reddy_tables.py's
+metadata's; α 0: the copilot alone), exactly as experiments/reddy_tables.py's
 cross-evaluation does. Writes the mean reward (95% bootstrap interval) and the
-success, crash and on-pad rates to benchmarks/results/copilot_alone_<pilot>.json.
+success, crash and on-pad rates to experiments/results/copilot_alone_<pilot>.json.
 """
 
 from __future__ import annotations

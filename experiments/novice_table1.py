@@ -1,6 +1,6 @@
 """The paper's Table I with simulated novices, and adaptive β against A0.5, on blendbench.
 
-    python benchmarks/novice_table1.py [--jobs 1]
+    python experiments/novice_table1.py [--jobs 1]
 
 - Table I (`leaderboards/lunarlander-novice.csv`): `pilot=novice` (conf/pilot/novice.yaml,
   fitted to BL1), six seeds standing for the six participants, 100 episodes each, the
@@ -11,7 +11,7 @@
   pilots, seeds 0, 1, 2, 100 episodes each, under both; the novice's pairs come from Table I.
 
 Then re-renders `leaderboards/README.md` (`blendbench-publish --render-only`), whose
-novice section (`evaluation/novice_table1.py`) puts the table beside the paper's,
+novice section (`blendbench/reports/novice_table1.py`) puts the table beside the paper's,
 with the paired verdicts.
 """
 

@@ -1,6 +1,6 @@
 """The reacher's copilot flying the discrete Lunar Reacher alone, against random actions.
 
-    python benchmarks/reacher_copilot.py [--checkpoint blendbench/assets/reacher_copilot.pt] [--episodes 100] [--seed 0]
+    python experiments/reacher_copilot.py [--checkpoint blendbench/assets/reacher_copilot.pt] [--episodes 100] [--seed 0]
 
 Each policy flies `episodes` episodes of `lunarreacher` (the real terrain, the
 target hidden from the copilot), episode k reset with seed `seed + k`, its own
@@ -10,7 +10,7 @@ episode's seed. Writes the success, crash and timeout rates, the mean return
 (95% bootstrap interval), how many crashes left the screen (|x| >= 1) and where
 the episodes flew (the share of steps at a target's heights, normalised y in
 [0.54, 1.29], and the mean final height) to
-benchmarks/results/reacher_copilot.json.
+experiments/results/reacher_copilot.json.
 """
 
 from __future__ import annotations

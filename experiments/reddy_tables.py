@@ -1,6 +1,6 @@
 """Reddy et al.'s Tables 1 and 2 on blendbench: the α sweep and the cross-evaluation of the Reddy copilots.
 
-    python benchmarks/reddy_tables.py [--episodes 100] [--seed 0] [--copilot-seeds 0 1 2 3 4]
+    python experiments/reddy_tables.py [--episodes 100] [--seed 0] [--copilot-seeds 0 1 2 3 4]
 
 - α sweep (Table 1 style), `leaderboards/lunarlander-qblend.csv`: each pilot (laggy,
   noisy, noop, sensor) with its own Reddy copilot (`reddy_<pilot>`) under `qblend`,
@@ -38,7 +38,8 @@ from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
 from blendbench.results.episode_store import store_path, write_run  # noqa: E402
 from blendbench.results.leaderboard import upsert  # noqa: E402
-from blendbench.reports.publish import render, reddy_sections  # noqa: E402
+from blendbench.reports import reddy_alpha, reddy_cross  # noqa: E402
+from blendbench.reports.sections import render  # noqa: E402
 
 PILOTS = ("laggy", "noisy", "noop", "sensor")
 ALPHAS = tuple(round(0.1 * i, 1) for i in range(11))
@@ -73,7 +74,7 @@ def main() -> None:
             plot_sweep(sweep, LEADERBOARDS / "lunarlander-qblend.png", f"training seed 0, {args.episodes} episodes per point, seed {args.seed}")
     bar.close()
     readme = render(LEADERBOARDS)
-    print("\n".join(line for lines in reddy_sections(LEADERBOARDS).values() for line in lines))
+    print("\n".join(reddy_alpha.lines(LEADERBOARDS) + reddy_cross.lines(LEADERBOARDS)))
     print(f"wrote {readme}")
 
 

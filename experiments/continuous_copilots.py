@@ -1,6 +1,6 @@
 """The shipped continuous copilots (and the lander's expert) alone, on their real tasks: success, crash, timeout and on-pad rates, mean return.
 
-    python benchmarks/continuous_copilots.py [--episodes 100] [--seed 0]
+    python experiments/continuous_copilots.py [--episodes 100] [--seed 0]
 
 Each shipped SAC copilot (blendbench/assets/<task>_continuous_copilot.pt) flies
 `episodes` episodes alone, greedy (its deterministic action tanh(loc)),
@@ -12,7 +12,7 @@ cannot aim at the goal, so its success is coming to rest safely anywhere
 the target by chance (the reacher). The continuous lander's expert
 (blendbench/assets/lander_continuous_expert.pt, IDA's, which sees the pad)
 flies the same lander episodes. Rates with Wilson 95% intervals, the mean
-return with a bootstrap 95% interval. Writes benchmarks/results/continuous_copilots.json.
+return with a bootstrap 95% interval. Writes experiments/results/continuous_copilots.json.
 """
 
 from __future__ import annotations
