@@ -22,18 +22,24 @@ from blendbench.reports.selection import Records
 COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "p_value", "p_holm", "verdict", "test", "pairs")
 
 
-def _tests(conditions: Mapping[str, Records], labels: Sequence[str]) -> list[tuple[str, str]]:
-    """(condition, baseline) pairs: every paper condition but the baselines against bl and ai, then ai against bl."""
-    pairs = [(c, b) for c in labels if c not in ("bl", "ai") for b in ("bl", "ai")] + [("ai", "bl")]
+BASELINES = ("bl", "ai")  # the pilot alone, the copilot alone
+
+
+def _tests(conditions: Mapping[str, Records], labels: Sequence[str], baselines: Sequence[str]) -> list[tuple[str, str]]:
+    """(condition, baseline) pairs: every condition but the baselines against each baseline, then each baseline against
+    the ones before it (bl, ai: ai against bl); only the pairs whose two conditions are both there."""
+    pairs = [(c, b) for c in labels if c not in baselines for b in baselines]
+    pairs += [(later, b) for i, later in enumerate(baselines) for b in baselines[:i]]
     return [(c, b) for c, b in pairs if c in conditions and b in conditions]
 
 
-def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[str], resamples: int = 10_000) -> list[dict]:
-    """The paired CSV's rows for one pilot, Holm-corrected within each metric."""
+def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[str], resamples: int = 10_000,
+                baselines: Sequence[str] = BASELINES) -> list[dict]:
+    """The paired CSV's rows for one pilot: each of `labels` against `baselines`, Holm-corrected within each metric."""
     rows = []
     for name, metric, is_rate, higher_is_better in METRICS:
         family = []
-        for condition, baseline in _tests(conditions, labels):
+        for condition, baseline in _tests(conditions, labels, baselines):
             x, y = pair_up(conditions[condition], conditions[baseline], metric)
             test = paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)
             family.append((condition, baseline, test))

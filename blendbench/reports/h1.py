@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 from blendbench.reports.lander import PAIRED_BOARD, LanderBoard
-from blendbench.reports.markdown import table
-from blendbench.reports.paired_table import cell
+from blendbench.reports.comparisons import BASELINES
+from blendbench.reports.markdown import paired_cell, table
 
 H1_BETAS = (0.5, 0.7)
 _TESTS = [(m, b) for m in ("reward", "on_pad") for b in ("bl", "ai")]
 
 
-def section(lander: LanderBoard) -> list[str]:
-    """A row a pilot and β whose four comparisons are in the paired rows; [] if none is."""
+def _body(lander: LanderBoard) -> list[list[str]]:
+    """A row a pilot and β whose four comparisons are in the paired rows (none unless the baselines are BL and AI)."""
+    if lander.baselines != BASELINES:
+        return []
     at = {(r["pilot"], r["condition"], r["baseline"], r["metric"]): r for r in lander.paired}
     body = []
     for pilot in lander.pilots:
@@ -20,7 +22,18 @@ def section(lander: LanderBoard) -> list[str]:
             if None in cells:
                 continue
             holds = all(c["verdict"] == "better" for c in cells)
-            body.append([pilot, f"{beta:g}"] + [cell(c) for c in cells] + ["**holds**" if holds else "does not hold"])
+            body.append([pilot, f"{beta:g}"] + [paired_cell(c) for c in cells] + ["**holds**" if holds else "does not hold"])
+    return body
+
+
+def pilots_shown(lander: LanderBoard) -> set[str]:
+    """The pilots with a row in the H1 table (the paired table shows the others)."""
+    return {row[0] for row in _body(lander)}
+
+
+def section(lander: LanderBoard) -> list[str]:
+    """The H1 table; [] when no pilot has a row."""
+    body = _body(lander)
     if not body:
         return []
     return [

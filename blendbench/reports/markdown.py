@@ -1,17 +1,19 @@
 """The README's cells and tables: one markdown-table writer, a mean with its interval, a spread across seeds.
 
-Every table of the generated README goes through `table`; every "mean ± sd across
+Every table of the generated README goes through `table`, every paired comparison through `paired_cell`; every "mean ± sd across
 seeds" cell through `spread` (or `mean_sd` where only the two numbers are shown).
 Rewards are written to 0.1, rates to 0.01 (`digits`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from blendbench.stats.pooling import Pooled
+
+_MARKS = {"better": "**better**", "worse": "worse", "no difference": "n.s."}  # a paired verdict as a cell shows it
 
 
 def table(header: Sequence[str], body: Sequence[Sequence[str]]) -> list[str]:
@@ -40,3 +42,10 @@ def spread(values: Sequence[float], metric: str) -> str:
     d = digits(metric)
     mean, sd = mean_sd(values)
     return f"{mean:.{d}f} ± {sd:.{d}f} ({min(values):.{d}f} to {max(values):.{d}f})"
+
+
+def paired_cell(row: Mapping) -> str:
+    """`+12.3 [+4.0, +20.1], p<sub>Holm</sub> 0.003: **better**`: one paired comparison."""
+    d = digits(row["metric"])
+    return (f"{row['difference']:+.{d}f} [{row['ci_low']:+.{d}f}, {row['ci_high']:+.{d}f}], "
+            f"p<sub>Holm</sub> {row['p_holm']:.2g}: {_MARKS[row['verdict']]}")

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from blendbench.reports.comparisons import paired_rows, write_paired
+from blendbench.reports.comparisons import BASELINES, paired_rows, write_paired
 from blendbench.reports.paired_table import paired_table
 from blendbench.reports.pilot_tables import pilot_tables
 from blendbench.reports.scope import pilot_order, records_scope
@@ -32,8 +32,8 @@ def _main_copilot(records: Records) -> str:
     return min(counts, key=lambda name: (-counts[name], name))
 
 
-def task_section(board: Path) -> list[str]:
-    """The task's part of README.md, from `board`'s records; writes `<task>-paired.csv` beside it."""
+def task_section(board: Path, baselines: tuple[str, ...] = BASELINES) -> list[str]:
+    """The task's part of README.md, from `board`'s records; writes `<task>-paired.csv` (against `baselines`) beside it."""
     task, records, out_dir = get_task(board.stem), read_store(store_path(board)), board.parent
     copilot = _main_copilot(records)
     every_pilot = sorted({r["pilot"] for r in records}, key=pilot_order)
@@ -41,7 +41,7 @@ def task_section(board: Path) -> list[str]:
     pilots = list(conditions)
     episodes, seeds = records_scope([r for g in conditions.values() for c in g.values() for r in c])
     paired = f"{task.name}-paired.csv"
-    rows = [row for p in pilots for row in paired_rows(p, conditions[p], list(conditions[p]))]
+    rows = [row for p in pilots for row in paired_rows(p, conditions[p], list(conditions[p]), baselines=baselines)]
     write_paired(out_dir / paired, rows)
     store = store_path(board).name
     text = [
@@ -53,6 +53,6 @@ def task_section(board: Path) -> list[str]:
         f"The {copilot} copilot, {episodes} episodes for each of the seeds {seeds}. Each value is the mean over a condition's episodes",
         "and its 95% interval (Wilson's for rates, the percentile bootstrap of the pooled episodes for reward).",
     ]
-    text += paired_table(rows, pilots, paired, with_pad="pad_rate" in task.metrics)
+    text += paired_table(rows, pilots, paired, with_pad="pad_rate" in task.metrics, baselines=baselines)
     text += ["", "## By pilot"]
     return text + pilot_tables(conditions, out_dir, f"{task.name}, copilot={copilot}, {episodes} episodes × seeds {seeds}", task, "###")
