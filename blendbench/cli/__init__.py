@@ -7,8 +7,9 @@
 | `run_dirs` | Hydra's folders in the user's state folder, removed when a run is refused |
 | `table`, `console` | the table a run prints |
 | `calibrate`, `study`, `view` | `blendbench-calibrate`, `blendbench-study`, `blendbench-view` |
+| `publish`, `compare` | `blendbench-publish`, `blendbench-compare`: their argparse (their work is in `blendbench.reports`) |
 
-`publish` is `blendbench-publish`'s argparse (its work is in `blendbench.reports`). `evaluate` and `train` load
+`evaluate` and `train` load
 on first use, so importing this package costs nothing.
 """
 

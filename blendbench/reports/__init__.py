@@ -1,4 +1,4 @@
-"""`blendbench-publish`'s work: the published sweeps, and the README of a folder of task boards, section by section.
+"""`blendbench-publish`'s and `blendbench-compare`'s work: the published sweeps, and the README of a folder of task boards, section by section.
 
 | module | what |
 |---|---|
@@ -11,6 +11,7 @@
 | `reddy_seeds` | Reddy's tables across the copilots' training seeds |
 | `markdown`, `scope`, `plots` | the one markdown-table writer and its cells; a table's scope in words; the β plots |
 | `selection` | picking and labelling the published conditions in the records |
+| `compare`, `html` | `blendbench-compare`: the render with other baselines, its paired sections, the HTML report |
 | `publish` | the old import path of `blendbench-publish` (`main`, `render`), kept for one release |
 
 Adding a results table: a section module (a function of `lander.LanderBoard` that returns its lines) and its line in

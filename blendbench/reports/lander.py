@@ -20,6 +20,8 @@ PAIRED_BOARD = "lunarlander-paired.csv"
 
 @dataclass(frozen=True)
 class LanderBoard:
+    """What the lander's sections are made from, read and computed once a render."""
+
     out_dir: Path
     board: Path  # `<out_dir>/lunarlander.csv`
     records: Records  # every per-episode record of the board

@@ -1,9 +1,9 @@
-"""The paired table: every condition against the pilot alone (BL) and the copilot alone (AI), a cell a comparison.
+"""The paired table: every condition against the baselines (the pilot alone, BL, and the copilot alone, AI, unless
+`blendbench-compare --baseline` names others), a cell a comparison.
 
-The baselines are BL and AI unless `blendbench-compare --baseline` names others. A cell is a paired CSV row as `comparisons.paired_rows` gives it (from `stats/paired`):
+A cell is a paired CSV row as `comparisons.paired_rows` gives it (from `stats/paired`):
 the difference, its 95% interval, p after Holm and the verdict. Shown for every
-task but the lander, and for the lander's pilots flown without the paper's conditions
-(a researcher's own sweep); the lander's paper conditions get the H1 table (`h1.py`).
+task but the lander, and for the lander's pilots that the H1 table (`h1.py`) leaves out.
 """
 
 from __future__ import annotations
