@@ -44,6 +44,7 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
                            "--copilot-eval-seeds", "0"],
                           capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
+    assert done.stdout.count("sweep done in ") == 3 and "rendered " in done.stdout  # never silent: a line a sweep, a line a board
     readme = (out / "README.md").read_text()
     assert "## pilot = laggy" in readme and "![laggy: metrics against β](lunarlander-laggy.png)" in readme
     for label in ["| bl |", "| ai |", "| hoai |", "| abeta beta=0.1 |", "| abeta beta=0.9 |", "| qblend alpha=0 |", "| qblend alpha=1 |", "| ida |", "| adaptive |"]:
@@ -62,6 +63,14 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
     board = (out / "lunarlander.csv").read_text()
     again = subprocess.run([PUBLISH, "--out", str(out), "--render-only"], capture_output=True, text=True, timeout=120)
     assert again.returncode == 0 and (out / "README.md").read_text() == readme and (out / "lunarlander.csv").read_text() == board
+
+
+def test_the_old_import_path_still_runs_publish(capsys):
+    from blendbench.reports.publish import main
+
+    with pytest.raises(SystemExit) as exit:
+        main(["--help"])
+    assert exit.value.code == 0 and "examples:" in capsys.readouterr().out
 
 
 def test_render_only_without_episodes_is_one_line(tmp_path):

@@ -23,7 +23,7 @@ where it writes (into --out, default leaderboards/):
 
 how long it takes:
   the full run of the lander's board (its three sweeps, then the render) is about 28 minutes with --jobs 2 on two cores;
-  --render-only of the published boards about 17 s on this project's two-core machine (a line per board as it goes).
+  --render-only of the published boards about 17 s (measured on two cores; longer when they are shared), a line per board.
 
 examples:
   blendbench-publish                                  # the lander's sweeps, then every board's tables and plots
