@@ -123,6 +123,19 @@ def test_the_report_opens_in_a_headless_browser_offline(sweep):
         browser.close()
 
 
+def test_the_page_escapes_text_keeps_sub_and_names_a_missing_image(tmp_path):
+    from blendbench.reports.html import page
+
+    png = b"\x89PNG\r\n\x1a\n"
+    (tmp_path / "a.png").write_bytes(png)
+    html = page(["# A <b> & c", "", "| x | y |", "|---|---|", "| `ida` | p<sub>Holm</sub> 0.01: **better** |", "",
+                 "![plot](a.png)", "", "![gone](gone.png)", "", "- one", "- two"], tmp_path, "t")
+    assert "<h1>A &lt;b&gt; &amp; c</h1>" in html
+    assert "<td><code>ida</code></td><td>p<sub>Holm</sub> 0.01: <strong>better</strong></td>" in html
+    assert f'src="data:image/png;base64,{base64.b64encode(png).decode()}"' in html
+    assert "(missing image: gone.png)" in html and "<ul>\n<li>one</li>\n<li>two</li>\n</ul>" in html
+
+
 def test_help_loads_no_heavy_module():
     """`--help` of publish and compare imports neither scipy, matplotlib nor pyarrow (the render and the sweeps load them)."""
     code = ("import sys, blendbench.cli.publish, blendbench.cli.compare; "
