@@ -269,3 +269,34 @@ def test_render_only_of_a_researchers_ida_margin_sweep_shows_both_margins_with_t
     paired = pd.read_csv(tmp_path / "b" / "lunarlander-paired.csv")
     assert sorted(set(paired["condition"])) == ["ai", "ida margin=0.5", "ida margin=0.99"] and set(paired["baseline"]) == {"bl", "ai"}
     assert len(paired[paired["condition"] == "ida margin=0.5"]) == 2 * 4  # against bl and ai, on each of the 4 metrics
+
+
+# -- adding a results table (docs/adding-a-results-table.md) --------------------------
+
+def test_every_section_module_is_in_the_ordered_list():
+    import importlib
+    import pkgutil
+
+    import blendbench.reports as reports
+    from blendbench.reports.sections import LANDER_SECTIONS
+
+    modules = [importlib.import_module(f"blendbench.reports.{m.name}") for m in pkgutil.iter_modules(reports.__path__)]
+    with_section = {m.__name__ for m in modules if callable(getattr(m, "section", None))}
+    assert with_section == {f.__module__ for f in LANDER_SECTIONS} and len(LANDER_SECTIONS) == len(with_section)
+
+
+def test_the_guides_example_section_renders_its_table():
+    """The guide's section module, run on a board of two pilots (laggy flew bl; noisy did not)."""
+    import re
+
+    from blendbench.reports.lander import LanderBoard
+
+    guide = (Path(__file__).parents[1] / "docs" / "adding-a-results-table.md").read_text()
+    namespace: dict = {}
+    exec(re.search(r"```python\n(.*?)```", guide, re.S).group(1), namespace)
+    records = [{"seed": s, "scored": True, "time_per_episode_s": t} for s, t in ((0, 4.0), (0, 6.0), (1, 5.0))]
+    board = LanderBoard(Path("."), Path("lunarlander.csv"), records, {"laggy": {"bl": records}, "noisy": {"ai": records}},
+                        "3", "0, 1", {}, {}, [], ("bl", "ai"))
+    lines = namespace["section"](board)
+    assert lines[:3] == ["", "## Time alone", ""] and lines[3] == "| pilot | time per episode s | episodes |"
+    assert lines[5:] == ["| laggy | 5.00 [4.00, 6.00] | 3 |"]  # the bootstrap of 4, 6, 5 spans them
