@@ -67,7 +67,7 @@ def lines(out_dir: Path) -> list[str]:
 
 def present(out_dir: Path) -> bool:
     """Whether `out_dir` has this section (its CSV, with rows of training seed 0): the intro links the CSV then."""
-    return bool(lines(out_dir))
+    return any(copilot_seed(r) == 0 for r in every_seed(out_dir))
 
 
 def section(lander: LanderBoard) -> list[str]:
