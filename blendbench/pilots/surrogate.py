@@ -1,6 +1,5 @@
 """IDA's `surrogate` pilot (McMahan et al. 2024): the optimal pilot corrupted through a two-state Markov switch."""
 
-from blendbench.errors import BlendbenchError
 from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, random_action, register_pilot
 from blendbench.settings import UNIT, one_of
 
