@@ -1,0 +1,77 @@
+"""Sweeps past one machine: Hydra's submitit launcher (SLURM's, run locally) and its Ray launcher, on a Ray cluster.
+
+Each job of a sweep writes its own Parquet file of records and upserts its own
+rows, so a sweep's numbers do not depend on the launcher: both tests hold the
+rows equal, number for number, to the same sweep on Hydra's basic launcher.
+docs/scaling.md is the guide.
+"""
+
+import csv
+import socket
+import subprocess
+import tempfile
+
+import pytest
+
+from cli_helpers import BIN, run_cli
+
+SWEEP = ("+arbitrator=bl,ai", "episodes=3", "seed=0", "lanes=1")
+NUMBERS = ("condition_id", "reward_mean", "reward_ci_low", "reward_ci_high", "crash_rate", "success_rate", "pad_rate")
+
+
+def rows(board):
+    with open(board, newline="") as f:
+        return sorted(({k: row[k] for k in NUMBERS} for row in csv.DictReader(f)), key=lambda r: r["condition_id"])
+
+
+@pytest.fixture(scope="module")
+def basic_rows(tmp_path_factory):
+    """The sweep on Hydra's basic launcher: one job after another, in one process."""
+    folder = tmp_path_factory.mktemp("basic")
+    out = run_cli("-m", *SWEEP, f"leaderboard.path={folder / 'board.csv'}", cwd=folder)
+    assert out.returncode == 0, out.stderr
+    return rows(folder / "board.csv")
+
+
+def check_sweep(folder, basic_rows):
+    assert rows(folder / "board.csv") == basic_rows
+    assert len(list((folder / "board-episodes").glob("run-*.parquet"))) == 2  # one file a job: no shared file to lock
+
+
+def test_a_sweep_on_submitit_gives_the_basic_launchers_rows(tmp_path, basic_rows):
+    out = run_cli("-m", "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10", *SWEEP,
+                  f"leaderboard.path={tmp_path / 'board.csv'}", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    check_sweep(tmp_path, basic_rows)
+    logs = list((tmp_path / "multirun").rglob("*_log.out"))  # submitit keeps each job's printed table in its log
+    assert len(logs) == 2 and all("leaderboard: 1 row(s) written" in log.read_text() for log in logs)
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def ray_cluster():
+    """A one-node Ray cluster on 127.0.0.1, started for the test and stopped after it; its address."""
+    pytest.importorskip("hydra_plugins.hydra_ray_launcher", reason="the Ray launcher comes with the `sweep` extra")
+    port = free_port()
+    temp = tempfile.mkdtemp(prefix="ray")  # short: Ray's socket paths must fit in 107 characters
+    start = [str(BIN / "ray"), "start", "--head", "--node-ip-address=127.0.0.1", f"--port={port}", "--num-cpus=2",
+             "--include-dashboard=false", "--disable-usage-stats", f"--temp-dir={temp}"]
+    subprocess.run(start, check=True, capture_output=True, timeout=120)
+    try:
+        yield f"127.0.0.1:{port}"
+    finally:
+        subprocess.run([str(BIN / "ray"), "stop", "--force"], capture_output=True, timeout=120)
+
+
+def test_a_sweep_on_a_ray_cluster_gives_the_basic_launchers_rows(tmp_path, basic_rows, ray_cluster):
+    out = run_cli("-m", "hydra/launcher=ray", f"hydra.launcher.ray.init.address={ray_cluster}",
+                  "+hydra.launcher.ray.init.object_store_memory=null", *SWEEP,  # the cluster's, not the launcher's local default
+                  f"leaderboard.path={tmp_path / 'board.csv'}", cwd=tmp_path, env_extra={"RAY_DEDUP_LOGS": "0"})
+    assert out.returncode == 0, out.stderr
+    check_sweep(tmp_path, basic_rows)
+    assert out.stdout.count("leaderboard: 1 row(s) written") == 2  # Ray forwards each job's table to the driver
