@@ -1,4 +1,5 @@
-# env=lunarlander's comparison: the default one (conf/comparison/default.yaml).
+# env=lunarlander's comparison, the one `blendbench` runs with no +arbitrator=: the paper's conditions
+# (conf/comparison/paper.yaml).
 defaults:
-  - default
+  - paper
   - _self_

@@ -1,4 +1,4 @@
-# env=lunarreacher's comparison: the lander's default conditions (all six act on discrete actions).
+# env=lunarreacher's comparison: the paper's conditions, as the lander's (all act on discrete actions).
 defaults:
-  - default
+  - paper
   - _self_
