@@ -1,0 +1,62 @@
+"""`lunarlander-paired-copilots.csv`: the paper's conditions against both baselines with the copilot's training run as the unit.
+
+The seed-0 paired table (`comparisons.py`) rests on one copilot. Here every pilot's paper conditions are compared
+with the pilot alone (`bl`) and the copilot alone (`ai`) over every copilot training seed that flew them
+(`stats/over_copilots.py`): a random-effects difference and interval over the copilots, the heterogeneity (τ, I²),
+the stratified test over the episodes, Holm's correction within each pilot × metric, and the verdict that needs
+both the test and the interval. The pilot's qblend α is the one chosen on the seed-0 copilot, as in the sweeps.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from blendbench.files import atomic_write
+from blendbench.reports.selection import Records, best_alpha, conditions_of, copilot_seeds, paper_labels, seed_extra
+from blendbench.stats.over_copilots import over_copilots, verdict_over_copilots
+from blendbench.stats.paired import METRICS, holm, pair_up
+
+COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "p_random", "p_stratified",
+           "p_holm", "verdict", "tau", "i2", "copilots", "pairs", "test")
+TESTS = {True: "CMH over matched pairs; DerSimonian-Laird, Hartung-Knapp", False: "stratified sign-flip; DerSimonian-Laird, Hartung-Knapp"}
+
+
+def _per_copilot(records: Records, pilot: str) -> tuple[list[str], list[dict[str, Records]]]:
+    """The paper's labels for `pilot` and, for every copilot seed that flew all of them, its conditions by label."""
+    labels = paper_labels(best_alpha(conditions_of(records, pilot)))
+    runs = [conditions_of(records, pilot, extra=seed_extra(k)) for k in copilot_seeds(records)]
+    return labels, [run for run in runs if all(label in run for label in labels)]
+
+
+def pilot_rows(records: Records, pilot: str, resamples: int = 10_000) -> list[dict]:
+    """The rows of one pilot: each paper condition against bl and ai, and ai against bl, Holm-corrected within each metric."""
+    labels, runs = _per_copilot(records, pilot)
+    if len(runs) < 2:
+        return []
+    tests = [(c, b) for c in labels if c not in ("bl", "ai") for b in ("bl", "ai")] + [("ai", "bl")]
+    rows = []
+    for name, metric, is_rate, higher_is_better in METRICS:
+        family = [(c, b, over_copilots([pair_up(run[c], run[b], metric) for run in runs], is_rate, 0, resamples)) for c, b in tests]
+        for (condition, baseline, result), p_holm in zip(family, holm([r.p_stratified for _, _, r in family])):
+            rows.append({
+                "pilot": pilot, "condition": condition, "baseline": baseline, "metric": name,
+                "difference": result.difference, "ci_low": result.ci_low, "ci_high": result.ci_high,
+                "p_random": result.p_random, "p_stratified": result.p_stratified, "p_holm": p_holm,
+                "verdict": verdict_over_copilots(result, p_holm, higher_is_better), "tau": result.tau, "i2": result.i2,
+                "copilots": result.copilots, "pairs": result.pairs, "test": TESTS[is_rate],
+            })
+    return rows
+
+
+def write_rows(path: Path, rows: Sequence[Mapping]) -> Path:
+    """The CSV, written atomically; floats to 6 significant digits."""
+    out = io.StringIO()
+    writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: f"{v:.6g}" if isinstance(v, float) else v for k, v in row.items()})
+    atomic_write(path, lambda f: f.write(out.getvalue()), mode="w")
+    return path
