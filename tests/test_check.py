@@ -1,0 +1,40 @@
+"""`blendbench-publish --check` (reports/check.py): published conditions flown again match their records bit for bit."""
+
+import math
+from pathlib import Path
+
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
+
+from blendbench.reports.check import check_board, overrides, report
+from blendbench.results.episode_store import store_path
+
+LANDER = Path(__file__).parents[1] / "leaderboards" / "lunarlander.csv"
+
+
+def test_the_condition_text_is_the_command_line():
+    assert overrides("arbitrator=abeta arbitrator.beta=0.5 copilot=paper env=lunarlander last_n=30 pilot=laggy") == [
+        "+arbitrator=abeta", "arbitrator.beta=0.5", "copilot=paper", "env=lunarlander", "pilot=laggy"]
+
+
+def test_published_conditions_flown_again_match_bit_for_bit():
+    results = check_board(LANDER, episodes=2, arbitrators=("bl", "abeta"))
+    assert [r.condition.split(" ")[0] for r in results] == ["arbitrator=abeta", "arbitrator=bl"]
+    assert all(r.matches for r in results), report(results)
+    assert report(results).endswith("2 of 2 conditions flown again match their published records bit for bit")
+
+
+def test_a_record_that_the_code_does_not_make_is_found(tmp_path):
+    """One published condition copied, one episode's reward moved to the next float: the check says so."""
+    table = pq.read_table(next(store_path(LANDER).glob("*.parquet")))
+    first = table.filter(pc.equal(table["condition"], table["condition"][0]))
+    first = first.filter(pc.equal(first["seed"], first["seed"][0])).slice(0, 2)
+    rewards = first["reward"].to_pylist()
+    rewards[1] = math.nextafter(rewards[1], math.inf)  # the next float up: a change no table would show
+    first = first.set_column(first.schema.get_field_index("reward"), "reward", [rewards])
+    board = tmp_path / "lunarlander.csv"
+    store_path(board).mkdir()
+    pq.write_table(first, store_path(board) / "run-tampered.parquet")
+    [result] = check_board(board, episodes=2)
+    assert not result.matches and result.mismatches == ("episode 1: reward",)
+    assert "DIFFERS" in report([result]) and "0 of 1 conditions" in report([result])
