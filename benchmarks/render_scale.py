@@ -1,0 +1,90 @@
+"""How `blendbench-publish --render-only` grows with the records it reads.
+
+    python benchmarks/render_scale.py [--sizes 10000,100000,1000000] [--reps 3]
+
+Builds synthetic stores from the published lander board's records: a store of N episodes is the published one
+with its seeds repeated (seed s of copy k becomes seed s + 3k, so every condition keeps its pairs and every
+table its shape), cut or grown to about N episodes. Times `blendbench-publish --out DIR --render-only` on each,
+pinned to one core (`taskset -c 0`), `--reps` times, sizes interleaved; fits time = a + b * episodes by least
+squares; writes benchmarks/results/render_scale.json and prints the curve and the projection for 10^8 episodes.
+"""
+
+import argparse
+import json
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.parquet as pq
+
+ROOT = Path(__file__).parents[1]
+PUBLISHED = ROOT / "leaderboards" / "lunarlander-episodes"
+RESULTS = Path(__file__).parent / "results" / "render_scale.json"
+SEEDS = 3  # the published board's seeds a condition: 0, 1, 2
+
+
+def published() -> pa.Table:
+    return pa.concat_tables(pq.read_table(f) for f in sorted(PUBLISHED.glob("*.parquet")))
+
+
+def synthetic(table: pa.Table, episodes: int, folder: Path) -> int:
+    """A store of about `episodes` records in `folder/lunarlander-episodes`; the count written."""
+    store = folder / "lunarlander-episodes"
+    store.mkdir(parents=True)
+    if episodes <= table.num_rows:  # fewer: the first seed only, then the first conditions
+        part = table.filter(pc.equal(table["seed"], 0)) if episodes < table.num_rows else table
+        part = part.slice(0, episodes)
+        pq.write_table(part, store / "run-0.parquet")
+        return part.num_rows
+    copies = int(np.ceil(episodes / table.num_rows))
+    for k in range(copies):
+        seeds = pc.add(table["seed"], SEEDS * k)
+        pq.write_table(table.set_column(table.schema.get_field_index("seed"), "seed", seeds), store / f"run-{k}.parquet")
+    return copies * table.num_rows
+
+
+def render_time(folder: Path) -> float:
+    publish = Path(sys.executable).with_name("blendbench-publish")
+    start = time.perf_counter()
+    subprocess.run(["taskset", "-c", "0", str(publish), "--out", str(folder), "--render-only"], check=True, capture_output=True)
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", default="10000,100000,1000000", help="episodes in each synthetic store")
+    parser.add_argument("--reps", type=int, default=3)
+    args = parser.parse_args()
+    table = published()
+    times: dict[int, list[float]] = {}
+    with tempfile.TemporaryDirectory(prefix="render-scale-") as tmp:
+        folders = {}
+        for size in (int(s) for s in args.sizes.split(",")):
+            folder = Path(tmp) / str(size)
+            folders[synthetic(table, size, folder)] = folder
+        for rep in range(args.reps):
+            for n, folder in folders.items():
+                times.setdefault(n, []).append(render_time(folder))
+                print(f"rep {rep + 1}: {n:>9,} episodes  {times[n][-1]:7.1f} s", flush=True)
+                shutil.rmtree(folder / "figures", ignore_errors=True)
+    sizes = sorted(times)
+    medians = [statistics.median(times[n]) for n in sizes]
+    slope, intercept = np.polyfit(sizes, medians, 1)
+    result = {"sizes": sizes, "median_s": medians, "all_s": [times[n] for n in sizes], "intercept_s": intercept,
+              "s_per_million_episodes": slope * 1e6, "projected_1e8_s": intercept + slope * 1e8, "one_core": True}
+    RESULTS.parent.mkdir(exist_ok=True)
+    RESULTS.write_text(json.dumps(result, indent=2) + "\n")
+    for n, m in zip(sizes, medians):
+        print(f"{n:>9,} episodes: median {m:6.1f} s")
+    print(f"fit: {intercept:.1f} s + {slope * 1e6:.1f} s per million episodes; 10^8 episodes: {(intercept + slope * 1e8) / 3600:.1f} h")
+
+
+if __name__ == "__main__":
+    main()
