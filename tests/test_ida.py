@@ -4,10 +4,11 @@ import numpy as np
 import pytest
 
 from blendbench.arbitrators import make_arbitrator
-from blendbench.experts.ida import CANDIDATE_PADS, InterventionalAssistance, candidate_states, goal_advantage
+from blendbench.experts.ida import InterventionalAssistance, candidate_states, goal_advantage
 from blendbench.envs.lunar_lander import PAD_CHUNKS, pad_x_of_chunk
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
+from blendbench.tasks import LANDER, TASKS
 
 
 def q_preferring(copilot_goals: int, a_h: int = 1, a_r: int = 4) -> np.ndarray:
@@ -19,10 +20,12 @@ def q_preferring(copilot_goals: int, a_h: int = 1, a_r: int = 4) -> np.ndarray:
 
 
 def test_the_candidates_are_the_landers_nine_pads():
-    assert np.allclose(CANDIDATE_PADS, [pad_x_of_chunk(k) for k in PAD_CHUNKS])
+    pads = LANDER.candidate_goals
+    assert pads.shape == (9, 1) and np.allclose(pads[:, 0], [pad_x_of_chunk(k) for k in PAD_CHUNKS])
     states = np.arange(18, dtype=np.float64).reshape(2, 9)
-    rows = candidate_states(states)
-    assert rows.shape == (18, 9) and np.allclose(rows[:9, 8], CANDIDATE_PADS) and (rows[:9, :8] == states[0, :8]).all()
+    rows = candidate_states(states, pads)
+    assert rows.shape == (18, 9) and np.allclose(rows[:9, 8], pads[:, 0]) and (rows[:9, :8] == states[0, :8]).all()
+    assert make_arbitrator("ida").candidates is not None and TASKS["lunarreacher"].candidate_goals is None
 
 
 @pytest.mark.parametrize("copilot_goals,margin,takes_copilot", [(9, 0.99, True), (8, 0.99, False), (8, 0.5, True), (5, 0.0, True), (4, 0.0, False)])

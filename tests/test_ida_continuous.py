@@ -12,7 +12,8 @@ from blendbench.copilots.sac.train import train_sac
 from blendbench.copilots.sac.settings import SACSettings
 from blendbench.envs.core import SharedControlCore
 from blendbench.errors import BlendbenchError
-from blendbench.experts.ida import CANDIDATE_PADS, InterventionalAssistance, command_advantage
+from blendbench.experts.ida import InterventionalAssistance, command_advantage
+from blendbench.tasks import TASKS
 from cli_helpers import run_cli
 
 LANDER = "lunarlander_continuous"
@@ -34,9 +35,10 @@ def test_t_is_the_mean_sign_over_the_nine_pads_in_one_critic_call():
     states = np.zeros((2, 9))
     states[:, 8] = [0.8, -0.8]  # the true pads: never read
     pilot, copilot = np.array([[0.0, 0.8], [0.0, 0.3]]), np.array([[0.0, 0.0], [0.0, 0.3]])
-    t = command_advantage(critic, states, pilot, copilot)
+    pads = TASKS[LANDER].candidate_goals
+    t = command_advantage(critic, states, pilot, copilot, pads)
     # lane 0: 0.0 beats 0.8 for the pads below 0.4 (6), ties at 0.4, loses above (2); lane 1: the same command
-    assert t == pytest.approx([(6 - 2) / 9, 0.0]) and calls == [2 * 2 * len(CANDIDATE_PADS)]
+    assert t == pytest.approx([(6 - 2) / 9, 0.0]) and calls == [2 * 2 * len(pads)]
 
 
 def test_the_continuous_core_gives_it_states_and_it_decides_per_lane(monkeypatch):

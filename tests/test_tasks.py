@@ -102,7 +102,7 @@ def test_a_core_flies_continuous_commands_and_refuses_a_discrete_only_rule():
     assert out.observations.shape == (3, 10) and out.executed == [[float(np.float32(0.4)), 0.0]] * 3  # the Box's float32
     with pytest.raises(BlendbenchError, match="arbitrator 'qblend' supports discrete actions, and env lunarlander_continuous has continuous"):
         SharedControlCore([make_arbitrator({"name": "qblend", "alpha": 0.5})], task="lunarlander_continuous")
-    with pytest.raises(BlendbenchError, match="copilot observation 'reddy' is the discrete lunarlander's alone"):
+    with pytest.raises(BlendbenchError, match="copilot observation 'reddy' is not one of lunarreacher's"):
         SharedControlCore([make_arbitrator("bl")], "reddy", task="lunarreacher")
 
 

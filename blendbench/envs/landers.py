@@ -5,29 +5,25 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from blendbench.envs.lunar_lander import BlendLunarLander
-from blendbench.envs.lunar_reacher import BlendLunarReacher
+from blendbench.envs.lunar_lander import PAD_CHUNKS, BlendLunarLander, pad_x_of_chunk
 from blendbench.errors import BlendbenchError
 from blendbench.settings import Setting, checked
-from blendbench.tasks import PAD, Task, get_task
+from blendbench.tasks import Task, get_task
 
 LANDER_KEYS = tuple(BlendLunarLander.SETTINGS)  # a lander's settings in an env config (conf/env/*.yaml)
 ENV_KEYS = ("name", "id", "pilot_settings")  # an env config's other keys: the task, its gymnasium id, its pilots' defaults
-
-
-def lander_class(task: Task) -> type[BlendLunarLander]:
-    return BlendLunarLander if task.goal == PAD else BlendLunarReacher
+PAD_GOALS = tuple((pad_x_of_chunk(k),) for k in PAD_CHUNKS)  # the pad tasks' candidate goals (`tasks.PAD`): the 9 pads' x
 
 
 def make_lander(task: str | Task, render_mode: str | None = None, **settings) -> BlendLunarLander:
     """The task's lander with `settings` (any of `LANDER_KEYS`)."""
     task = get_task(task)
-    return lander_class(task)(render_mode=render_mode, continuous=task.continuous, **settings)
+    return task.lander_class(render_mode=render_mode, continuous=task.continuous, **settings)
 
 
 def lander_settings_of(task: Task) -> dict[str, Setting]:
     """The settings the task's lander takes from an env config (a continuous task has no `throttle`: its commands set the engines)."""
-    cls = lander_class(task)
+    cls = task.lander_class
     return {k: s for k, s in cls.SETTINGS.items() if not (task.continuous and k in cls.DISCRETE_SETTINGS)}
 
 

@@ -1,17 +1,19 @@
-"""What the copilot may see. It never sees the goal (the pad's x).
+"""What the copilot may see: each copilot view, defined once. It never sees the goal.
 
 | view | size | content | source |
 |---|---|---|---|
-| `paper` | 7 | the state without the lander's x (and without the pad) | Singh & Heard 2023 |
-| `reddy` | 15 | the 9 values with the pad's x set to 0, then a one-hot of the pilot's action | Reddy et al. 2018 |
+| `paper` | 7 | the state without the lander's x (and without the goal) | Singh & Heard 2023 |
+| `reddy` | 15 | the 8 values, the pad's x set to 0, then a one-hot of the pilot's action | Reddy et al. 2018 |
 
-`paper` is the same 7 values in every task (the goal's values come after them);
-`reddy` is the discrete lander's alone. A trained agent may also see `full`, the
+A task lists the views it offers (`Task.views`, `tasks.py`): `paper` every task,
+`reddy` the discrete lander alone. A trained agent may also see `full`, the
 pilot's own observation, the goal included (the trained pilot, IDA's experts):
 `observation_size` and `agent_views` give every view, this one too.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 from gymnasium import spaces
@@ -20,31 +22,56 @@ from blendbench.actions import N_ACTIONS
 from blendbench.errors import BlendbenchError
 from blendbench.tasks import LANDER, Task, get_task
 
-VIEW_SIZES = {"paper": 7, "reddy": 9 + N_ACTIONS}
+
+@dataclass(frozen=True)
+class View:
+    """The pilot's observation columns `first:last` a copilot sees, then `masked` zeros, then (`one_hot`) the pilot's action."""
+
+    first: int
+    last: int
+    masked: int = 0
+    one_hot: bool = False
+
+    @property
+    def size(self) -> int:
+        return self.last - self.first + self.masked + (N_ACTIONS if self.one_hot else 0)
+
+    def see(self, observations: np.ndarray, pilot_actions) -> np.ndarray:
+        """The view of the pilots' (N, obs size) observations, (N, size) float32, a new array."""
+        out = np.zeros((len(observations), self.size), dtype=np.float32)
+        out[:, : self.last - self.first] = observations[:, self.first : self.last]
+        if self.one_hot:
+            out[np.arange(len(observations)), self.size - N_ACTIONS + np.asarray(pilot_actions, dtype=np.int64)] = 1.0
+        return out
+
+    def space(self, pilot_space: spaces.Box) -> spaces.Box:
+        """The view's observation space, given the pilot's."""
+        bounds = [np.concatenate([side[self.first : self.last], np.zeros(self.masked), np.full(N_ACTIONS if self.one_hot else 0, one)])
+                  for side, one in ((pilot_space.low, 0.0), (pilot_space.high, 1.0))]
+        return spaces.Box(*(b.astype(np.float32) for b in bounds), dtype=np.float32)
+
+
+VIEWS = {"paper": View(1, 8), "reddy": View(0, 8, masked=1, one_hot=True)}
+VIEW_SIZES = {name: view.size for name, view in VIEWS.items()}
 FULL = "full"  # an agent that sees all the task's values (9, or 10 on the reacher): never a copilot's view
 
 
 def check_view(view: str) -> str:
-    if view not in VIEW_SIZES:
-        raise BlendbenchError(f"unknown copilot observation '{view}': allowed are {', '.join(VIEW_SIZES)}")
+    if view not in VIEWS:
+        raise BlendbenchError(f"unknown copilot observation '{view}': allowed are {', '.join(VIEWS)}")
     return view
 
 
 def check_view_for(view: str, task: Task) -> str:
-    """`view` if the copilot of `task` can have it, else a one-line error."""
-    if view == "reddy" and task != LANDER:
-        raise BlendbenchError(f"copilot observation 'reddy' is the discrete lunarlander's alone, not {task.name}'s: use paper")
+    """`view` if the copilot of `task` can have it (`Task.views`), else a one-line error."""
+    if view not in task.views:
+        raise BlendbenchError(f"copilot observation '{view}' is not one of {task.name}'s: use {', '.join(task.views)}")
     return view
 
 
 def copilot_views(view: str, observations: np.ndarray, pilot_actions: np.ndarray) -> np.ndarray:
     """The copilots' observations, (N, view size), from the pilots' (N, obs size) and the pilots' actions (N,)."""
-    if view == "paper":
-        return observations[:, 1:8]
-    out = np.zeros((len(observations), VIEW_SIZES["reddy"]), dtype=np.float32)
-    out[:, :8] = observations[:, :8]
-    out[np.arange(len(observations)), 9 + np.asarray(pilot_actions, dtype=np.int64)] = 1.0
-    return out
+    return VIEWS[view].see(observations, pilot_actions)
 
 
 def observation_size(view: str, task: str | Task = LANDER) -> int:
@@ -54,14 +81,9 @@ def observation_size(view: str, task: str | Task = LANDER) -> int:
 
 def agent_views(view: str, observations: np.ndarray, pilot_actions: np.ndarray | None = None) -> np.ndarray:
     """What an agent of `view` sees of the pilots' `observations`, as a new float32 array (never a view of them)."""
-    seen = observations if view == FULL else copilot_views(view, observations, pilot_actions)
-    return np.array(seen, dtype=np.float32)
+    return np.array(observations, dtype=np.float32) if view == FULL else copilot_views(view, observations, pilot_actions)
 
 
 def copilot_view_space(view: str, pilot_space: spaces.Box) -> spaces.Box:
     """The observation space of `view`, given the pilot's."""
-    if view == "paper":
-        return spaces.Box(pilot_space.low[1:8], pilot_space.high[1:8], dtype=np.float32)
-    low = np.concatenate([pilot_space.low[:8], [0.0], np.zeros(N_ACTIONS)]).astype(np.float32)
-    high = np.concatenate([pilot_space.high[:8], [0.0], np.ones(N_ACTIONS)]).astype(np.float32)
-    return spaces.Box(low, high, dtype=np.float32)
+    return VIEWS[view].space(pilot_space)

@@ -6,8 +6,9 @@ pilot's for most candidate goals: with a goal-conditioned expert Q(s, a, g),
     T(s, a_r, a_h) = mean over g of sign(Q(s, a_r, g) - Q(s, a_h, g)),
 
 the copilot's action a_r is executed when T > margin, else the pilot's a_h.
-The candidate goals are the lander's 9 pad positions, x in {-0.8, -0.6, ..., 0.8}.
-The true pad in the state is never read: it is overwritten by each candidate.
+The candidate goals are the task's (`Task.candidate_goals`): on the landers the
+9 pad positions, x in {-0.8, -0.6, ..., 0.8}. The true goal in the state is never
+read: it is overwritten by each candidate.
 
 The expert is picked by the task (`for_task`, which the core calls before any step):
 
@@ -17,8 +18,8 @@ The expert is picked by the task (`for_task`, which the core calls before any st
 | `lunarlander_continuous` | the continuous expert (`agent=lander_continuous_expert`, `copilots/sac/actor.py`'s `ContinuousExpert`): SAC over the 9 values | its critic min(Q0, Q1) of (s with obs[8] = g, a) |
 
 Both were trained on the real terrain with random pads, seeing the pad. `expert=`
-names another checkpoint of the task's kind. The reachers' goals (targets in the
-sky) are not a finite set: IDA refuses them.
+names another checkpoint of the task's kind. A task without a finite set of
+goals (the reachers': targets anywhere in the sky) is refused.
 
 Default margin 0.99, the default of IDA's `InterventionFunction`
 (bmcmahan2016/IDA, intervention/functions.py): with 9 goals, T takes values in
@@ -38,11 +39,8 @@ from blendbench.arbitrators.base import COPILOT, PILOT, Arbitrator, select
 from blendbench.arbitrators.registry import register_arbitrator
 from blendbench.errors import BlendbenchError
 from blendbench.settings import PATH, number_in
-from blendbench.tasks import LANDER, PAD, TASKS, Task
+from blendbench.tasks import GOAL_START, LANDER, TASKS, Task
 
-# the pad centres of envs/lunar_lander.py's 9 inner chunks, (2k - 10) / 10 (not imported: envs imports arbitrators; tests/test_ida.py checks they agree)
-CANDIDATE_PADS = np.array([(2 * k - 10) / 10 for k in range(1, 10)])
-PAD_INDEX = 8  # the state's pad x
 CONTINUOUS_LANDER = TASKS["lunarlander_continuous"]
 
 
@@ -53,18 +51,19 @@ def goal_advantage(q: np.ndarray, pilot_actions: np.ndarray, copilot_actions: np
     return np.sign(diff).mean(axis=1)
 
 
-def candidate_states(states: np.ndarray, goals: np.ndarray = CANDIDATE_PADS) -> np.ndarray:
-    """(N * goals, 9): each state once per candidate pad, the pad's x replaced."""
+def candidate_states(states: np.ndarray, goals: np.ndarray) -> np.ndarray:
+    """(N * k, obs size): each state once per candidate goal of `goals` (k, goal size), the goal's values replaced."""
     repeated = np.repeat(np.asarray(states, dtype=np.float64), len(goals), axis=0)
-    repeated[:, PAD_INDEX] = np.tile(goals, len(states))
+    repeated[:, GOAL_START:] = np.tile(goals, (len(states), 1))
     return repeated
 
 
-def command_advantage(critic: Callable, states: np.ndarray, pilot_commands: np.ndarray, copilot_commands: np.ndarray) -> np.ndarray:
+def command_advantage(critic: Callable, states: np.ndarray, pilot_commands: np.ndarray, copilot_commands: np.ndarray,
+                      candidates: np.ndarray) -> np.ndarray:
     """T (N,) for continuous commands (N, 2): `critic(obs, actions)` -> Q (rows,) is asked once, for all
-    N x 9 (state, goal) rows with the copilot's command and then with the pilot's."""
-    rows = candidate_states(states)
-    goals = len(CANDIDATE_PADS)
+    N x k (state, goal) rows of the `candidates` (k, goal size) with the copilot's command and then with the pilot's."""
+    rows = candidate_states(states, candidates)
+    goals = len(candidates)
     a_r = np.repeat(np.asarray(copilot_commands, dtype=np.float64), goals, axis=0)
     a_h = np.repeat(np.asarray(pilot_commands, dtype=np.float64), goals, axis=0)
     q = np.asarray(critic(np.concatenate([rows, rows]), np.concatenate([a_r, a_h])))
@@ -88,7 +87,7 @@ def _is_continuous(checkpoint: Path) -> bool:
 
 @register_arbitrator("ida")
 class InterventionalAssistance(Arbitrator):
-    """The copilot's action when it beats the pilot's for the candidate pads (T > margin), else the pilot's."""
+    """The copilot's action when it beats the pilot's for the task's candidate goals (T > margin), else the pilot's."""
 
     action_spaces = (DISCRETE, CONTINUOUS)
     needs_state = True
@@ -103,11 +102,11 @@ class InterventionalAssistance(Arbitrator):
         self._bind(CONTINUOUS_LANDER if expert and _is_continuous(self.expert_override) else LANDER)
 
     def _bind(self, task: Task) -> None:
-        """Load the expert of `task` (the override, else the task's shipped one); a task without candidate pads is one line."""
-        if task.goal != PAD:
+        """Load the expert of `task` (the override, else the task's shipped one); a task without candidate goals is one line."""
+        if task.candidate_goals is None:
             raise BlendbenchError(
-                f"arbitrator 'ida' needs a finite set of candidate goals, the lander's 9 pads, and env {task.name}'s goals "
-                "are targets anywhere in the sky: pick lunarlander or lunarlander_continuous, or another arbitrator"
+                f"arbitrator 'ida' needs a finite set of candidate goals (the lander's 9 pads), and env {task.name}'s goal is "
+                f"{task.goal_description}, which can lie anywhere: pick lunarlander or lunarlander_continuous, or another arbitrator"
             )
         if task == self.task:
             return
@@ -124,7 +123,7 @@ class InterventionalAssistance(Arbitrator):
             self.expert = self.expert_override or SHIPPED
             self._layers, self.expert_metadata = load_trained(self.expert)
             self._critic = None
-        self.task = task
+        self.task, self.candidates = task, task.candidate_goals
 
     def _check_expert_kind(self, task: Task) -> None:
         """One line when `expert=` names a checkpoint of the other action space's kind."""
@@ -147,15 +146,15 @@ class InterventionalAssistance(Arbitrator):
 
     @classmethod
     def expert_q_values(cls, arbitrator: InterventionalAssistance, states: np.ndarray) -> np.ndarray:
-        """Q(s, a, g) for every row and candidate pad: (N, 9 pads, 6) (the discrete expert's)."""
+        """Q(s, a, g) for every row and candidate goal: (N, k goals, 6) (the discrete expert's)."""
         from blendbench.networks.network import forward
 
-        q = forward(arbitrator._layers, candidate_states(states))
-        return q.reshape(len(states), len(CANDIDATE_PADS), -1)
+        q = forward(arbitrator._layers, candidate_states(states, arbitrator.candidates))
+        return q.reshape(len(states), len(arbitrator.candidates), -1)
 
     @classmethod
     def expert_critic(cls, arbitrator: InterventionalAssistance) -> Callable:
-        """The continuous expert's critic, (obs (rows, 9), actions (rows, 2)) -> min(Q0, Q1) (rows,)."""
+        """The continuous expert's critic, (obs (rows, obs size), actions (rows, 2)) -> min(Q0, Q1) (rows,)."""
         return arbitrator._critic.critic_batch
 
     @classmethod
@@ -173,14 +172,14 @@ class InterventionalAssistance(Arbitrator):
 
     @classmethod
     def _decide_commands(cls, arbitrators, pilot_commands, copilot_commands, states):
-        """The continuous rule: T from the expert's critic, N x 9 rows in one call when the lanes share the expert."""
+        """The continuous rule: T from the expert's critic, N x k rows in one call when the lanes share the expert."""
         if any(a._critic is None for a in arbitrators):
             raise BlendbenchError("arbitrator 'ida' got continuous commands with a discrete expert: let the core bind the task (for_task) first")
         if any(a._critic is not arbitrators[0]._critic for a in arbitrators):
-            t = np.concatenate([command_advantage(cls.expert_critic(a), s[None], h[None], r[None])
+            t = np.concatenate([command_advantage(cls.expert_critic(a), s[None], h[None], r[None], a.candidates)
                                 for a, s, h, r in zip(arbitrators, states, pilot_commands, copilot_commands)])
         else:
-            t = command_advantage(cls.expert_critic(arbitrators[0]), states, pilot_commands, copilot_commands)
+            t = command_advantage(cls.expert_critic(arbitrators[0]), states, pilot_commands, copilot_commands, arbitrators[0].candidates)
         intervene = t > np.array([a.margin for a in arbitrators])
         return select(intervene, copilot_commands, pilot_commands), [COPILOT if i else PILOT for i in intervene.tolist()]
 

@@ -8,7 +8,8 @@ a third-party pilot). The base class derives the other.
 
 A pilot flies one task (`tasks.py`), `self.task`, which `make_pilot` binds; a
 class lists the tasks it can fly in `tasks` (the discrete lander's alone unless
-it says more). Its actions are the task's: an int 0..5 (`act`) or (N,) int64
+it says more), or flies every task, another package's too (`EVERY_TASK`: a rule
+that reads the goal asks the task, as the optimal pilot asks `Task.aim`). Its actions are the task's: an int 0..5 (`act`) or (N,) int64
 (`act_batch`) on a discrete task, a `[main, lateral]` command, (2,) float64, or
 (N, 2) float64 on a continuous one.
 """
@@ -22,9 +23,9 @@ import numpy as np
 from blendbench.actions import COMMAND_SIZE, N_ACTIONS, NO_COMMAND, NO_INPUT
 from blendbench.errors import BlendbenchError
 from blendbench.registry import Registered, Registry
-from blendbench.tasks import LANDER, TASKS, Task
+from blendbench.tasks import LANDER, Task
 
-EVERY_TASK = tuple(TASKS)
+EVERY_TASK = ("*",)  # a class's `tasks` when it flies any task (`Pilot.flies`)
 
 
 class Pilot(Registered):
@@ -36,8 +37,12 @@ class Pilot(Registered):
     """
 
     needs_window: ClassVar[bool] = False  # True: a person flies it; call attach(env) first and close() after
-    tasks: ClassVar[tuple[str, ...]] = (LANDER.name,)  # the tasks it can fly (`tasks.py` names)
+    tasks: ClassVar[tuple[str, ...]] = (LANDER.name,)  # the tasks it can fly (`tasks.py` names), or EVERY_TASK
     task: Task = LANDER  # the task it flies: `make_pilot` binds it
+
+    @classmethod
+    def flies(cls, task: Task) -> bool:
+        return cls.tasks == EVERY_TASK or task.name in cls.tasks
 
     def act(self, observation: np.ndarray):
         """The action this pilot proposes for `observation` (derived from `act_batch` unless a subclass writes it)."""

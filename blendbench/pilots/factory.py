@@ -56,7 +56,7 @@ def _not_taken(cls: type[Pilot], err: TypeError) -> BlendbenchError:
 
 def check_flies(cls: type[Pilot], task: Task) -> None:
     """A one-line error unless pilot class `cls` flies `task`, naming the pilots that do."""
-    if task.name not in cls.tasks:
+    if not cls.flies(task):
         raise BlendbenchError(f"pilot '{cls.name}' does not fly env={task.name}: the pilots that fly it are {', '.join(pilots_for(task))}")
 
 
@@ -65,7 +65,7 @@ def pilots_for(task: Task) -> list[str]:
     flying = []
     for name in pilot_registry.names():
         try:
-            if task.name in pilot_registry.get(name).tasks:
+            if pilot_registry.get(name).flies(task):
                 flying.append(name)
         except (BlendbenchError, ImportError):
             continue

@@ -4,7 +4,6 @@ import numpy as np
 
 from blendbench.pilots.base import EVERY_TASK, Pilot, as_actions, register_pilot
 from blendbench.settings import number_in
-from blendbench.tasks import PAD
 
 
 def heuristic_command(x, y, vx, vy, angle, spin, leg_l, leg_r) -> tuple[float, float]:
@@ -31,6 +30,18 @@ def reach_command(x, y, vx, vy, angle, spin) -> tuple[float, float]:
     return min(max(hover_todo * 20 - 1, -1.0), 1.0), min(max(-angle_todo * 20, -1.0), 1.0)
 
 
+def pad_command(state: list[float]) -> tuple[float, float]:
+    """The heuristic aimed at the pad: the lander's x relative to the pad's (`tasks.PAD`'s aim)."""
+    x, y, vx, vy, angle, spin, leg_l, leg_r, pad_x = state
+    return heuristic_command(x - pad_x, y, vx, vy, angle, spin, leg_l, leg_r)
+
+
+def target_command(state: list[float]) -> tuple[float, float]:
+    """The heuristic aimed at the target: its x and y relative to the target's (`tasks.TARGET`'s aim)."""
+    x, y, vx, vy, angle, spin, _, _, target_x, target_y = state
+    return reach_command(x - target_x, y - target_y, vx, vy, angle, spin)
+
+
 @register_pilot("optimal")
 class OptimalPilot(Pilot):
     """Sees the goal and flies to it, on every task.
@@ -39,6 +50,7 @@ class OptimalPilot(Pilot):
     x relative to the pad (observation[0] - observation[8]), so the same controller
     hovers over and descends onto the pad. On the reacher it aims at the target
     instead (x - target_x, and the target's y as the height to hold; `reach_command`).
+    The aim is the task's (`Task.aim`): another package's task names its own.
 
     Discrete tasks: the command [main, lateral] becomes one of the 6 actions: main
     engine on when `main > main_threshold`, steering when `|lateral| > steer_deadband`.
@@ -79,9 +91,5 @@ class OptimalPilot(Pilot):
         return 3 * main + steer
 
     def command(self, state: list[float]) -> tuple[float, float]:
-        """The heuristic's [main, lateral] for the task's observation: aimed at the pad's x, or at the target."""
-        if self.task.goal == PAD:
-            x, y, vx, vy, angle, spin, leg_l, leg_r, pad_x = state
-            return heuristic_command(x - pad_x, y, vx, vy, angle, spin, leg_l, leg_r)
-        x, y, vx, vy, angle, spin, _, _, target_x, target_y = state
-        return reach_command(x - target_x, y - target_y, vx, vy, angle, spin)
+        """The [main, lateral] the task's aim gives for its observation (`Task.aim`: at the pad, at the target, ...)."""
+        return self.task.aim(state)

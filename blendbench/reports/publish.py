@@ -408,7 +408,7 @@ def task_pilots(task: Task) -> list[str]:
     """The published pilots that fly `task` (`Pilot.tasks`): all of them on the lander; optimal, noisy, laggy, noop, surrogate elsewhere."""
     from blendbench.pilots import pilot_registry
 
-    return [p for p in PILOTS if task.name in pilot_registry.get(p).tasks]
+    return [p for p in PILOTS if pilot_registry.get(p).flies(task)]
 
 
 def _sweep_task(task: Task, args: argparse.Namespace) -> None:

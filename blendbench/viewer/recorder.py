@@ -4,8 +4,8 @@ An Episode already holds every step as arrays, so each entity gets one `send_col
 call per episode, after the episode ends: no per-step logging calls. Where each thing
 goes is in `paths.py`; how it looks, in `style.py`.
 
-A run flies one task (`tasks.py`). The world shows the pad's flags on the pad tasks and the
-target's circle on the reacher's; 6-way actions are state lanes, continuous commands two
+A run flies one task (`tasks.py`). The world shows its goal as the task draws it (`Task.draw_goal`):
+the pad's flags on the pad tasks (`log_pad`), the target's circle on the reacher's (`log_target`); 6-way actions are state lanes, continuous commands two
 scalars each ([main, lateral]); a copilot without Q-values (a continuous task's) logs none.
 """
 
@@ -18,7 +18,6 @@ from typing import Any
 import numpy as np
 import rerun as rr
 
-from blendbench import tasks
 from blendbench.arbitrators import SOURCES
 from blendbench.envs.lunar_reacher import BlendLunarReacher
 from blendbench.evaluation.episode import Episode
@@ -28,6 +27,19 @@ from blendbench.viewer import style
 from blendbench.viewer.paths import ACTION_LANES, CONFIG, PAD, TARGET, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
 from blendbench.viewer.world import TO_METRES, lander_outlines, pad_flags, path_segments, target_circle
 
+
+
+def log_pad(stream: rr.RecordingStream, episode: Episode, start: list[rr.TimeColumn]) -> None:
+    """The pad's two flags (`tasks.PAD`'s drawing)."""
+    flags = rr.LineStrips2D.columns(strips=pad_flags(episode.terrain, episode.pad_bounds), colors=[style.PAD_COLOR] * 2)
+    stream.send_columns(PAD, indexes=start, columns=flags.partition([2]))
+
+
+def log_target(stream: rr.RecordingStream, episode: Episode, start: list[rr.TimeColumn]) -> None:
+    """The target's circle, where the episode's first observation has it (`tasks.TARGET`'s drawing)."""
+    circle = target_circle(episode.states[0, 8:10], BlendLunarReacher.radius_in_obs())
+    strips = rr.LineStrips2D.columns(strips=[circle], colors=[style.TARGET_COLOR], radii=[rr.Radius.ui_points(1.5)])
+    stream.send_columns(TARGET, indexes=start, columns=strips)
 
 class RerunRecorder:
     """Writes the Episodes of a run's conditions to one recording stream.
@@ -95,17 +107,11 @@ class RerunRecorder:
             self.stream.log(paths.action(whose), rr.SeriesLines(names=names, colors=style.COMMAND_COLORS[whose]), static=True)
 
     def _log_world(self, episode: Episode, timeline: str) -> None:
-        """The terrain and the goal (the pad's flags, or the target), which every condition's flight of this episode shares."""
+        """The terrain and the task's goal, which every condition's flight of this episode shares."""
         start = [rr.TimeColumn(timeline, sequence=[0])]
         ground = rr.LineStrips2D.columns(strips=[episode.terrain], colors=[style.TERRAIN_COLOR], radii=[rr.Radius.ui_points(2.0)])
         self.stream.send_columns(TERRAIN, indexes=start, columns=ground)
-        if self.task.goal == tasks.TARGET:
-            circle = target_circle(episode.states[0, 8:10], BlendLunarReacher.radius_in_obs())
-            strips = rr.LineStrips2D.columns(strips=[circle], colors=[style.TARGET_COLOR], radii=[rr.Radius.ui_points(1.5)])
-            self.stream.send_columns(TARGET, indexes=start, columns=strips)
-            return
-        flags = rr.LineStrips2D.columns(strips=pad_flags(episode.terrain, episode.pad_bounds), colors=[style.PAD_COLOR] * 2)
-        self.stream.send_columns(PAD, indexes=start, columns=flags.partition([2]))
+        self.task.draw_goal(self.stream, episode, start)
 
     def _log_flight(self, paths: ConditionPaths, episode: Episode, timeline: str) -> None:
         """The lander at every state (steps 0..T) and the path, one segment per step."""

@@ -5,8 +5,7 @@
 | `lunarlander_continuous` | `BlendLunarLander(continuous=True)` | its flat training variant (`flat=True`): flat ground, distance term -100|y| |
 | `lunarreacher_continuous` | `BlendLunarReacher(continuous=True)` | the reacher itself: a hidden random target each episode |
 
-The copilot is goal-blind: it sees the `paper` view, the state's values 1..7
-(y, vx, vy, angle, spin, the two leg contacts: no lander x, no pad, no target).
+The copilot is goal-blind: it sees the `paper` view (`envs/observations.py`).
 An expert (`view="full"`: IDA's, `experts/ida.py`) sees the whole state, the goal included.
 `ContinuousLanes` is `common/lanes.py`'s `Lanes` (a torchrl `EnvBase` over a
 `SharedControlCore`, run by torchrl's `Collector`, `sac/train.py`) whose lanes'
@@ -32,8 +31,8 @@ from blendbench.copilots.common.lanes import Lanes
 from blendbench.envs.core import CoreStep, SharedControlCore
 from blendbench.envs.observations import FULL, observation_size
 from blendbench.errors import BlendbenchError
-from blendbench.tasks import PAD
 from blendbench.tasks import TASKS as ALL_TASKS
+from blendbench.tasks import get_task
 
 TASKS = tuple(name for name, task in ALL_TASKS.items() if task.continuous)  # blendbench/tasks.py's continuous ones
 OUTCOMES = ("none", "crash", "success", "timeout")  # the `outcome` key's codes
@@ -61,8 +60,8 @@ def view_size(task: str, view: str) -> int:
 
 
 def make_core(task: str, lanes: int, flat: bool, max_steps: int = 1000) -> SharedControlCore:
-    """`lanes` landers of continuous `task`, each flown by the copilot alone (`ai`); `flat` (the training variant) is the pad lander's only."""
-    if flat and ALL_TASKS[check_task(task)].goal != PAD:
+    """`lanes` landers of continuous `task`, each flown by the copilot alone (`ai`); `flat` where the task has the training variant."""
+    if flat and not get_task(check_task(task)).has_flat_variant:
         raise BlendbenchError(f"flat=true is not allowed for {task}: the flat training variant is the pad lander's")
     return SharedControlCore([make_arbitrator("ai") for _ in range(lanes)], task=task, flat=flat, max_steps=max_steps)
 
