@@ -11,7 +11,7 @@ defaults:
   - env: lunarlander      # the task: lunarlander, lunarlander_continuous, lunarreacher, lunarreacher_continuous
   - pilot: laggy
   - copilot: ${env}       # the task's own copilot (conf/copilot/<task>.yaml); or copilot=paper, reddy_laggy, ...
-  - comparison: ${env}    # the conditions run when no +arbitrator= is given: the task's (conf/comparison/<task>.yaml)
+  - optional comparison: ${env}    # the conditions run when no +arbitrator= is given: the task's (conf/comparison/<task>.yaml), where it has one
   - logger: none     # logger=rerun records every episode for the Rerun viewer (docs/viewer.md)
   - _self_
 

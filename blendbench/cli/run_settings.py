@@ -65,6 +65,8 @@ def conditions_of(cfg: Mapping[str, Any]) -> Sequence[Mapping[str, Any]]:
     """The run's arbitrator configs: the `+arbitrator=` one, else the comparison's."""
     if "arbitrator" in cfg:
         return [cfg["arbitrator"]]
+    if "comparison" not in cfg:
+        raise BlendbenchError(f"env={cfg['env']['name']} has no default comparison (conf/comparison/{cfg['env']['name']}.yaml): name one with +arbitrator=...")
     return list(cfg["comparison"]["conditions"])
 
 
