@@ -53,7 +53,6 @@ def resolve(path: str):
 class Goal:
     """A kind of goal and what each part does with it, by import path (`resolve`)."""
 
-    name: str  # for people: the leaderboard never sees it
     description: str  # the goal in words, for tables and reports
     size: int  # how many observation values it takes, after the first 8
     aim: str  # the optimal pilot's command: (observation values, floats) -> (main, lateral) in [-1, 1]
@@ -64,11 +63,11 @@ class Goal:
 
 
 PAD = Goal(
-    "pad", "the pad", 1, "blendbench.pilots.optimal:pad_command",
+    "the pad", 1, "blendbench.pilots.optimal:pad_command",
     "blendbench.viewer.recorder:log_pad", candidates="blendbench.envs.landers:PAD_GOALS", flat_variant=True,
 )
 TARGET = Goal(
-    "target", "a target in the sky", 2, "blendbench.pilots.optimal:target_command",
+    "a target in the sky", 2, "blendbench.pilots.optimal:target_command",
     "blendbench.viewer.recorder:log_target", metrics=tuple(m for m in METRICS if m not in PAD_ONLY_METRICS),
 )
 

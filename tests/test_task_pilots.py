@@ -30,7 +30,7 @@ EVERYWHERE = {
 @pytest.mark.parametrize("task", TASKS)
 def test_the_optimal_pilot_reaches_the_goal_in_most_episodes(task):
     outcomes = fly(task, make_pilot("optimal", task), range(100, 160))
-    goal = "pad" if TASKS[task].goal == "pad" else "success"
+    goal = "pad" if "pad_rate" in TASKS[task].metrics else "success"  # on the pad where there is one
     assert outcomes[goal] >= 54, outcomes  # 90%; 197-200 of 200 over seeds 100-299 (OptimalPilot's docstring)
 
 

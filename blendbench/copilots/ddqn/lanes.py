@@ -1,10 +1,8 @@
 """What an agent trains on: a shared-control core of `num_envs` lanes as a batched torchrl env, seen through the agent's view.
 
-| view | size | agent |
-|---|---|---|
-| `paper` | 7 | the paper's copilot, the reacher's copilot (fly alone) |
-| `reddy` | 15 | Reddy et al.'s copilot: the pad's x masked, a one-hot of the pilot's action (a pilot in the loop; the lander only) |
-| `full` | 9 (10 on the reacher) | the trained pilot: everything, the goal included |
+The views are `envs/observations.py`'s: `paper` (the paper's and the reacher's
+copilots, flying alone), `reddy` (Reddy et al.'s copilot, a pilot in the loop;
+the discrete lander's alone) and `full` (the trained pilot: the goal included).
 
 The lanes fly one task with discrete actions (`task`, `tasks.py`): the lander
 (`lunarlander`, the default) or the reacher (`lunarreacher`).
