@@ -1,34 +1,20 @@
 """docs/adding-an-arbitrator.md, run as written: a package that is not blendbench adds an arbitrator both ways."""
 
 import csv
-import re
-from pathlib import Path
 
 import pytest
 
 from cli_helpers import run_cli
+from extending_helpers import code_block, write_package
 
-DOC = (Path(__file__).resolve().parents[1] / "docs" / "adding-an-arbitrator.md").read_text()
-
-
-def code_block(language, containing):
-    blocks = re.findall(rf"```{language}\n(.*?)```", DOC, flags=re.S)
-    [block] = [b for b in blocks if containing in b]
-    return block
+DOC = "adding-an-arbitrator.md"
 
 
 @pytest.fixture
 def outside_package(tmp_path):
     """The doc's module, installed the way pip leaves a package: the module and a .dist-info with its entry points."""
     site = tmp_path / "site"
-    site.mkdir()
-    (site / "my_arbitrators.py").write_text(code_block("python", "class MarginSwitch"))
-    toml = code_block("toml", "blendbench.arbitrators")
-    name, target = re.search(r'^(\w+) = "([^"]+)"', toml, flags=re.M).groups()
-    dist = site / "my_arbitrators-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: my-arbitrators\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text(f"[blendbench.arbitrators]\n{name} = {target}\n")
+    write_package(site, DOC, "my_arbitrators", "class MarginSwitch", "blendbench.arbitrators")
     return site
 
 
@@ -49,7 +35,7 @@ def test_entry_point_arbitrator_runs_from_the_command_line(tmp_path, outside_pac
 def test_hydra_target_arbitrator_runs_from_a_config_dir_and_from_the_command_line(tmp_path, outside_package):
     conf = tmp_path / "my_conf" / "arbitrator"
     conf.mkdir(parents=True)
-    (conf / "margin.yaml").write_text(code_block("yaml", "_target_"))
+    (conf / "margin.yaml").write_text(code_block(DOC, "yaml", "_target_"))
     env = {"PYTHONPATH": str(outside_package)}
     out = run_cli("--config-dir", str(tmp_path / "my_conf"), "+arbitrator=margin", "pilot=noisy", "episodes=2", cwd=tmp_path, env_extra=env)
     assert out.returncode == 0, out.stderr

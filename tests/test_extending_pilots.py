@@ -2,36 +2,23 @@
 and the real `blendbench` command flies it."""
 
 import csv
-import re
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from cli_helpers import run_cli
+from extending_helpers import code_block, write_package
 
-DOC = (Path(__file__).resolve().parents[1] / "docs" / "adding-a-pilot.md").read_text()
-
-
-def code_block(language, containing):
-    blocks = re.findall(rf"```{language}\n(.*?)```", DOC, flags=re.S)
-    [block] = [b for b in blocks if containing in b]
-    return block
+DOC = "adding-a-pilot.md"
 
 
 @pytest.fixture
 def outside_package(tmp_path):
     """The doc's module and its entry point, laid out as pip leaves a package (a .dist-info), and its config folder."""
     site = tmp_path / "site"
-    site.mkdir()
-    (site / "my_pilots.py").write_text(code_block("python", "class HesitantPilot"))
-    name, target = re.search(r'^(\w+) = "([^"]+)"', code_block("toml", "blendbench.pilots"), flags=re.M).groups()
-    dist = site / "my_pilots-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: my-pilots\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text(f"[blendbench.pilots]\n{name} = {target}\n")
+    write_package(site, DOC, "my_pilots", "class HesitantPilot", "blendbench.pilots")
     (tmp_path / "my_conf" / "pilot").mkdir(parents=True)
-    (tmp_path / "my_conf" / "pilot" / "hesitant.yaml").write_text(code_block("yaml", "name: hesitant"))
+    (tmp_path / "my_conf" / "pilot" / "hesitant.yaml").write_text(code_block(DOC, "yaml", "name: hesitant"))
     return site
 
 

@@ -2,8 +2,6 @@
 its copilot) and the real `blendbench` command flies it."""
 
 import csv
-import re
-from pathlib import Path
 
 import gymnasium
 import numpy as np
@@ -15,31 +13,20 @@ from blendbench.envs import register_envs
 from blendbench.envs.landers import make_lander
 from blendbench.pilots import make_pilot
 from cli_helpers import run_cli
+from extending_helpers import code_block, write_package
 
-DOC = (Path(__file__).resolve().parents[1] / "docs" / "adding-a-task.md").read_text()
+DOC = "adding-a-task.md"
 TASK = "lunarreacher_wide"
-
-
-def code_block(language, containing):
-    blocks = re.findall(rf"```{language}\n(.*?)```", DOC, flags=re.S)
-    [block] = [b for b in blocks if containing in b]
-    return block
 
 
 @pytest.fixture
 def outside_package(tmp_path):
     """The doc's module and its entry point, laid out as pip leaves a package (a .dist-info), and its config folder."""
     site = tmp_path / "site"
-    site.mkdir()
-    (site / "my_tasks.py").write_text(code_block("python", "class WideReacher"))
-    name, target = re.search(r'^(\w+) = "([^"]+)"', code_block("toml", "blendbench.tasks"), flags=re.M).groups()
-    dist = site / "my_tasks-0.1.dist-info"
-    dist.mkdir()
-    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: my-tasks\nVersion: 0.1\n")
-    (dist / "entry_points.txt").write_text(f"[blendbench.tasks]\n{name} = {target}\n")
+    write_package(site, DOC, "my_tasks", "class WideReacher", "blendbench.tasks")
     for group, containing in (("env", "id: my_tasks/WideReacher-v0"), ("copilot", "- reacher")):
         (tmp_path / "my_conf" / group).mkdir(parents=True)
-        (tmp_path / "my_conf" / group / f"{TASK}.yaml").write_text(code_block("yaml", containing))
+        (tmp_path / "my_conf" / group / f"{TASK}.yaml").write_text(code_block(DOC, "yaml", containing))
     return site
 
 
