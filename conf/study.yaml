@@ -45,4 +45,5 @@ hydra:
   run:
     dir: ${dir}/${participant}/sessions/${now:%Y-%m-%d_%H-%M-%S}   # each session's config and log
   job:
+    name: cli   # Hydra's log is cli.log, as for the other commands
     chdir: false

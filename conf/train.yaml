@@ -28,6 +28,8 @@ progress: true                           # show a progress bar: episodes, runnin
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
 # (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/cli/run_dirs.py and docs/quickstart.md.
 hydra:
+  job:
+    name: cli   # Hydra's log is cli.log (docs/quickstart.md), whichever module holds the entry point
   run:
     dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
   sweep:
