@@ -11,7 +11,7 @@ defaults:
   - env: lunarlander      # the task: lunarlander, lunarlander_continuous, lunarreacher, lunarreacher_continuous
   - pilot: laggy
   - copilot: ${env}       # the task's own copilot (conf/copilot/<task>.yaml); or copilot=paper, reddy_laggy, ...
-  - comparison: ${env}    # the conditions run when no +arbitrator= is given: the task's (conf/comparison/<task>.yaml)
+  - optional comparison: ${env}    # the conditions run when no +arbitrator= is given: the task's (conf/comparison/<task>.yaml), where it has one
   - logger: none     # logger=rerun records every episode for the Rerun viewer (docs/viewer.md)
   - _self_
 
@@ -32,6 +32,8 @@ leaderboard:
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
 # (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/cli/run_dirs.py and docs/quickstart.md.
 hydra:
+  job:
+    name: cli   # Hydra's log is cli.log (docs/quickstart.md), whichever module holds the entry point
   run:
     dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
   sweep:

@@ -80,7 +80,7 @@ def task_pilots(task: Task) -> list[str]:
     """The published pilots that fly `task` (`Pilot.tasks`): all of them on the lander; optimal, noisy, laggy, noop, surrogate elsewhere."""
     from blendbench.pilots import pilot_registry
 
-    return [p for p in PILOTS if task.name in pilot_registry.get(p).tasks]
+    return [p for p in PILOTS if pilot_registry.get(p).flies(task)]
 
 
 def sweep_task(out_dir: Path, task: Task, pilots: Sequence[str] | None, plan: SweepPlan) -> None:
