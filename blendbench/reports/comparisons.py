@@ -16,10 +16,11 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from blendbench.files import atomic_write
-from blendbench.stats.paired import METRICS, holm, pair_up, paired_rate, paired_reward, verdict
+from blendbench.stats.paired import METRICS, judge, pair_up, paired_rate, paired_reward
 from blendbench.reports.selection import Records
 
-COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "p_value", "p_holm", "verdict", "test", "pairs")
+COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "ci_level", "p_value", "p_holm", "verdict",
+           "test", "pairs", "p_wilcoxon", "p_mcnemar")
 H1_BETAS = (0.5, 0.7)
 
 
@@ -36,13 +37,12 @@ def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[
         family = []
         for condition, baseline in _tests(conditions, labels):
             x, y = pair_up(conditions[condition], conditions[baseline], metric)
-            test = paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)
-            family.append((condition, baseline, test))
-        for (condition, baseline, test), p_holm in zip(family, holm([t.p_value for _, _, t in family])):
+            family.append((condition, baseline, paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)))
+        for (condition, baseline, _), j in zip(family, judge([t for _, _, t in family], higher_is_better)):
             rows.append({"pilot": pilot, "condition": condition, "baseline": baseline, "metric": name,
-                         "difference": test.difference, "ci_low": test.ci_low, "ci_high": test.ci_high,
-                         "p_value": test.p_value, "p_holm": p_holm, "verdict": verdict(test.difference, p_holm, higher_is_better),
-                         "test": "mcnemar_exact" if is_rate else "wilcoxon", "pairs": test.pairs})
+                         "difference": j.test.difference, "ci_low": j.ci_low, "ci_high": j.ci_high, "ci_level": 1 - j.alpha,
+                         "p_value": j.test.p_value, "p_holm": j.p_holm, "verdict": j.verdict, "test": j.test.test,
+                         "pairs": j.test.pairs, "p_wilcoxon": "", "p_mcnemar": "", j.test.other_p[0]: j.test.other_p[1]})
     return rows
 
 
@@ -72,8 +72,10 @@ def h1_section(rows: Sequence[dict], pilots: Sequence[str], paired_name: str) ->
         "",
         "H1 (Singh & Heard 2023): Aβ at β 0.5 and 0.7 beats both the pilot alone (BL) and the copilot alone (AI) in reward",
         "and in land-on-pad rate. Each cell is the paired difference (condition − baseline) over the same episode seeds,",
-        "its 95% interval (reward: paired bootstrap; on pad: Newcombe's paired score interval) and its p-value after",
-        "Holm's correction within the pilot × metric family (reward: Wilcoxon signed-rank; on pad: McNemar exact).",
+        "its interval at Holm's level for that test within the pilot × metric family (95% before the correction; reward:",
+        "paired bootstrap; on pad: Newcombe's paired score interval) and its p-value after Holm's correction (reward: sign-flip",
+        "permutation test of the mean; on pad: the test Newcombe's interval inverts; the CSV has Wilcoxon's and McNemar's",
+        "p beside). A verdict needs both p<sub>Holm</sub> below 0.05 and the interval on that side of 0 (`stats/paired.py`).",
         f"H1 holds for a β only if all four are **better** at 0.05. From [`{paired_name}`]({paired_name}), which has",
         "every comparison (also hoai, A0.3, qblend, success and crash).",
         "",
@@ -113,8 +115,8 @@ def task_paired_section(rows: Sequence[dict], pilots: Sequence[str], paired_name
         "## Paired comparisons",
         "",
         "Each condition against the pilot alone (BL) and the copilot alone (AI) over the same episode seeds: the paired",
-        "difference (condition − baseline), its 95% interval and its p-value after Holm's correction within the pilot ×",
-        f"metric family, as in the lander's H1 table. [`{paired_name}`]({paired_name}) has every comparison (also the crash rate).",
+        "difference (condition − baseline), its interval at Holm's level and its p-value after Holm's correction within the",
+        f"pilot × metric family, as in the lander's H1 table. [`{paired_name}`]({paired_name}) has every comparison (also the crash rate).",
         "",
         "| " + " | ".join(header) + " |",
         "|---" * len(header) + "|",

@@ -24,7 +24,7 @@ import numpy as np
 
 from blendbench.reports.comparisons import paired_rows
 from blendbench.results.episode_store import read_store, store_path
-from blendbench.stats.paired import holm, pair_up, paired_reward, verdict
+from blendbench.stats.paired import judge, pair_up, paired_reward, verdict
 from blendbench.reports.selection import Records, conditions_of, paper_labels
 
 NOVICE_BOARD, ADAPTIVE_BOARD = "lunarlander-novice.csv", "lunarlander-adaptive.csv"
@@ -115,8 +115,7 @@ def adaptive_rows(adaptive_records: Records, novice: Mapping[str, Records]) -> l
         if "adaptive" in conditions and "abeta beta=0.5" in conditions:
             x, y = pair_up(conditions["adaptive"], conditions["abeta beta=0.5"], "reward")
             tests.append((pilot, paired_reward(x, y)))
-    return [{"pilot": p, "test": t, "p_holm": h, "verdict": verdict(t.difference, h, True)}
-            for (p, t), h in zip(tests, holm([t.p_value for _, t in tests]))]
+    return [{"pilot": p, "judged": j} for (p, _), j in zip(tests, judge([t for _, t in tests], True))]
 
 
 def novice_section(out_dir: Path) -> list[str]:
@@ -129,7 +128,8 @@ def novice_section(out_dir: Path) -> list[str]:
             "`pilot=novice` (conf/pilot/novice.yaml, fitted to the paper's BL1 by `blendbench-calibrate pilot=novice target=paper_bl1`),",
             f"six seeds for the six participants, 100 episodes each, the last 30 scored; mean (sd) across the six. qblend at α {QBLEND_ALPHA:g}.",
             "The paper's numbers are its Table I (BL is its BL1). Verdicts: paired on the same episode seeds, Holm within each",
-            "throttle × metric family (reward: Wilcoxon; rates: McNemar exact); \"better\" / \"worse\" at 0.05.",
+            "throttle × metric family (reward: sign-flip permutation test of the mean; rates: the test Newcombe's interval inverts); \"better\" / \"worse\"",
+            "at 0.05 where the interval at Holm's level is on that side of 0 too (`blendbench/stats/paired.py`).",
             "Made by `python benchmarks/novice_table1.py`."]
     novice_075 = {}
     for throttle in THROTTLES:
@@ -150,8 +150,9 @@ def novice_section(out_dir: Path) -> list[str]:
         rows = adaptive_rows(read_store(adaptive_store), novice_075)
         text += ["", "## adaptive β against A0.5, one setting for every pilot", "",
                  "Reward, adaptive minus A0.5, paired on the same episode seeds (laggy, noisy: seeds 0-2 × 100 episodes;",
-                 "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), Wilcoxon, Holm over the three pilots.", "",
-                 "| pilot | difference [95% CI] | pairs | p<sub>Holm</sub> | verdict |", "|---|---|---|---|---|"]
-        text += [f"| {r['pilot']} | {r['test'].difference:+.1f} [{r['test'].ci_low:+.1f}, {r['test'].ci_high:+.1f}] | {r['test'].pairs} | "
-                 f"{r['p_holm']:.2g} | {r['verdict']} |" for r in rows]
+                 "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), sign-flip test of the mean, Holm over the three pilots;",
+                 "the interval at Holm's level.", "",
+                 "| pilot | difference [CI at Holm's level] | pairs | p<sub>Holm</sub> | verdict |", "|---|---|---|---|---|"]
+        text += [f"| {r['pilot']} | {j.test.difference:+.1f} [{j.ci_low:+.1f}, {j.ci_high:+.1f}] | {j.test.pairs} | "
+                 f"{j.p_holm:.2g} | {j.verdict} |" for r in rows for j in [r["judged"]]]
     return text

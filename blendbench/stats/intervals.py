@@ -33,11 +33,11 @@ def bootstrap_mean(values: Sequence[float], rng: np.random.Generator, resamples:
     return _percentile_interval(x, rng.integers(0, len(x), size=(resamples, len(x))))
 
 
-def seeded_bootstrap_mean(values: Sequence[float], seed: int = 0, resamples: int = 10_000) -> tuple[float, float]:
-    """`bootstrap_mean` with a fresh `np.random.default_rng(seed)`: the same interval, its draws made once for each
-    (n, resamples, seed) (the published tables bootstrap hundreds of conditions of the same number of episodes)."""
+def seeded_bootstrap_mean(values: Sequence[float], seed: int = 0, resamples: int = 10_000, alpha: float = 0.05) -> tuple[float, float]:
+    """`bootstrap_mean` at confidence 1 - `alpha` with a fresh `np.random.default_rng(seed)`: the same interval, its draws
+    made once for each (n, resamples, seed) (the published tables bootstrap hundreds of conditions of the same number of episodes)."""
     x = np.asarray(values, dtype=np.float64)
-    return _percentile_interval(x, _draws(len(x), resamples, seed))
+    return _percentile_interval(x, _draws(len(x), resamples, seed), alpha)
 
 
 @functools.lru_cache(maxsize=8)
@@ -48,8 +48,10 @@ def _draws(n: int, resamples: int, seed: int) -> np.ndarray:
     return draws
 
 
-def _percentile_interval(x: np.ndarray, draws: np.ndarray, rows: int = 1000) -> tuple[float, float]:
-    """The 2.5 and 97.5 percentiles of the means of `x[draws]` (a block of `rows` resamples at a time: the same means, in cache)."""
+def _percentile_interval(x: np.ndarray, draws: np.ndarray, alpha: float = 0.05, rows: int = 1000) -> tuple[float, float]:
+    """The 100·alpha/2 and 100·(1 - alpha/2) percentiles of the means of `x[draws]` (alpha 0.05: the 2.5th and 97.5th; a block of `rows`
+    resamples at a time: the same means, in cache)."""
     means = np.concatenate([x[draws[i:i + rows]].mean(axis=1) for i in range(0, len(draws), rows)])
-    low, high = np.percentile(means, [2.5, 97.5])
+    tail = 100 * alpha / 2
+    low, high = np.percentile(means, [tail, 100 - tail])
     return float(low), float(high)
