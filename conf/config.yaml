@@ -25,7 +25,8 @@ progress: true     # show a progress bar
 lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, which flies them one at a time)
 
 leaderboard:
-  path: leaderboards/${env.name}.csv   # one board a task; relative to where the command runs
+  path: results/${env.name}.csv   # a user's board, one a task, relative to where the command runs: apart from the published
+                                  # leaderboards/ (only blendbench-publish writes those), and ignored by the repo's .gitignore
   write: true
   episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)
 
