@@ -23,7 +23,7 @@ def test_one_condition_prints_a_table_and_writes_a_leaderboard_row(tmp_path):
     out = run_cli("+arbitrator=abeta", "beta=0.5", "pilot=laggy", "episodes=3", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     assert "abeta beta=0.5" in out.stdout and "reward (95% CI)" in out.stdout
-    [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    [row] = rows(tmp_path / "results" / "lunarlander.csv")
     assert (row["env"], row["pilot"], row["copilot"], row["arbitrator"], row["beta"], row["alpha"]) == ("lunarlander", "laggy", "paper", "abeta", "0.5", "")
     assert row["episodes"] == "3" and row["seed"] == "0"
     for column in ["reward_mean", "reward_std", "reward_ci_low", "reward_ci_high", "time_per_episode_s", "crash_rate",
@@ -36,7 +36,7 @@ def test_default_run_compares_every_built_in_and_a_rerun_replaces_rows(tmp_path)
     for _ in range(2):
         out = run_cli("episodes=2", "pilot=noisy", cwd=tmp_path)
         assert out.returncode == 0, out.stderr
-    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    board = rows(tmp_path / "results" / "lunarlander.csv")
     assert [(r["arbitrator"], r["beta"], r["alpha"]) for r in board] == [
         ("abeta", "0.3", ""), ("abeta", "0.5", ""), ("abeta", "0.7", ""), ("ai", "", ""), ("bl", "", ""), ("hoai", "", ""), ("qblend", "", "0.5"),
     ]
@@ -55,7 +55,7 @@ def test_the_same_seed_gives_the_same_numbers(tmp_path):
 def test_multirun_sweep_writes_one_row_per_job(tmp_path):
     out = run_cli("-m", "+arbitrator=abeta", "beta=0.3,0.7", "pilot=noisy,laggy", "episodes=2", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    board = rows(tmp_path / "results" / "lunarlander.csv")
     assert sorted((r["pilot"], r["beta"]) for r in board) == [("laggy", "0.3"), ("laggy", "0.7"), ("noisy", "0.3"), ("noisy", "0.7")]
 
 
@@ -73,7 +73,7 @@ BAD_INPUT = [
 
 @pytest.mark.parametrize("args,message", BAD_INPUT, ids=[" ".join(a) for a, _ in BAD_INPUT])
 def test_bad_input_is_one_line_exit_2_and_leaves_the_leaderboard_alone(tmp_path, args, message):
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     board.parent.mkdir()
     board.write_text("env,pilot,copilot,arbitrator,beta,alpha,params,seed,episodes,last_n\nkeep,me,as,I,am,,,0,1,\n")
     before = board.read_bytes()
@@ -90,7 +90,7 @@ def test_corrupt_checkpoint_is_one_line(tmp_path):
     bad.write_bytes(b"not a checkpoint at all")
     out = run_cli(f"copilot.checkpoint={bad}", "episodes=1", cwd=tmp_path)
     assert out.returncode == 2 and str(bad) in out.stderr and len(out.stderr.strip().splitlines()) == 1, out.stderr
-    assert not (tmp_path / "leaderboards").exists()
+    assert not (tmp_path / "results").exists()
 
 
 def test_the_installed_wheel_works_in_any_directory(tmp_path):
@@ -112,12 +112,12 @@ def test_the_installed_wheel_works_in_any_directory(tmp_path):
     out = subprocess.run([sys.executable, "-c", program, str(site)], cwd=elsewhere, capture_output=True, text=True,
                          env={**os.environ, "PYTHONPATH": str(site)}, timeout=300)
     assert out.returncode == 0, out.stderr
-    assert "abeta beta=0.5" in out.stdout and (elsewhere / "leaderboards" / "lunarlander.csv").exists()
+    assert "abeta beta=0.5" in out.stdout and (elsewhere / "results" / "lunarlander.csv").exists()
 
 
 def test_keyboard_pilot_flies_from_the_main_command_in_a_headless_window(tmp_path):
     # no key is pressed, so the person gives no input and, flying alone under bl, the lander falls
     out = run_cli("pilot=keyboard", "+arbitrator=bl", "episodes=1", "pilot.outcome_s=0", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    [row] = rows(tmp_path / "results" / "lunarlander.csv")
     assert row["pilot"] == "keyboard" and row["crash_rate"] == "1" and row["delta_actions_per_min"] == "0"

@@ -66,7 +66,7 @@ def test_the_largest_seed_flies_and_is_stored_exactly(places):
     cwd, _ = places
     out = run("blendbench", "+arbitrator=bl", "pilot=noisy", f"seed={MAX_SEED}", "lanes=1", "bootstrap=10", places=places)
     assert out.returncode == 0, out.stderr
-    [records] = (cwd / "leaderboards" / "lunarlander-episodes").glob("*.parquet")
+    [records] = (cwd / "results" / "lunarlander-episodes").glob("*.parquet")
     assert pq.read_table(records).column("seed").to_pylist() == [MAX_SEED]
 
 

@@ -44,7 +44,7 @@ def test_runs_differing_only_in_lag_prob_or_throttle_give_separate_rows_and_a_re
     outs = [run_cli(*args, "pilot.lag_prob=0.85", cwd=tmp_path), run_cli(*args, cwd=tmp_path),
             run_cli(*args, "env.throttle=0.9", cwd=tmp_path), run_cli(*args, "pilot.lag_prob=0.85", cwd=tmp_path)]
     assert all(o.returncode == 0 for o in outs), [o.stderr for o in outs]
-    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    board = rows(tmp_path / "results" / "lunarlander.csv")
     assert len(board) == 3 and len({r["condition_id"] for r in board}) == 3
     assert sorted(r["condition"].split("episodes=2 ")[1] for r in board) == ["pilot=laggy", "pilot=laggy", "pilot=laggy pilot.lag_prob=0.85"]
     assert any("env.throttle=0.9" in r["condition"] for r in board)
@@ -56,7 +56,7 @@ def test_copilot_seed_selects_a_shipped_training_seed_and_is_its_own_condition(t
     args = ("+arbitrator=ai", "episodes=1")
     seeds = [run_cli(*args, "copilot=paper", f"copilot.seed={k}", cwd=tmp_path) for k in (0, 3)]
     assert all(o.returncode == 0 for o in seeds), [o.stderr for o in seeds]
-    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    board = rows(tmp_path / "results" / "lunarlander.csv")
     assert sorted(r["copilot_seed"] for r in board) == ["0", "3"] and len({r["copilot_sha"] for r in board}) == 2
     assert "copilot.seed=3" in seeds[1].stdout.splitlines()[0]
     missing = run_cli(*args, "copilot.seed=9", cwd=tmp_path)
@@ -67,7 +67,7 @@ def test_a_reddy_copilot_s_training_seed_is_chosen_by_copilot_seed_and_seed_0_ke
     args = ("copilot=reddy_laggy", "pilot=laggy", "+arbitrator=qblend", "alpha=0.7", "episodes=1")
     seeds = [run_cli(*args, f"copilot.seed={k}", cwd=tmp_path) for k in (0, 4)]
     assert all(o.returncode == 0 for o in seeds), [o.stderr for o in seeds]
-    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    board = rows(tmp_path / "results" / "lunarlander.csv")
     assert sorted(r["copilot_seed"] for r in board) == ["0", "4"] and len({r["copilot_sha"] for r in board}) == 2
     seed0 = next(r for r in board if r["copilot_seed"] == "0")
     assert "copilot.seed" not in seed0["condition"]  # the shipped seed's condition is the one the published boards hold

@@ -41,14 +41,14 @@ def test_a_run_stores_every_episode_and_the_leaderboard_row_comes_back_from_them
 
     out = run_cli("+arbitrator=bl", "pilot=optimal", "episodes=3", "last_n=2", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    store = tmp_path / "leaderboards" / "lunarlander-episodes"
+    store = tmp_path / "results" / "lunarlander-episodes"
     frame = pd.read_parquet(store)
     assert len(frame) == 3 and list(frame["episode"]) == [0, 1, 2] and list(frame["scored"]) == [False, True, True]
     for column in ["condition_id", "condition", "episode_seed", "reward", "steps", "outcome", "on_pad", "timeout", "hover_over_pad",
                    "delta_actions_per_min", "copilot_share", "agreement", "copilot_sha"]:
         assert column in frame.columns, column
     assert ds.dataset(store).count_rows() == 3
-    [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    [row] = rows(tmp_path / "results" / "lunarlander.csv")
     # the optimal pilot lands on the pad every time: a rate of 1 whose Wilson interval still reaches below 1
     assert row["pad_rate"] == "1" and 0.0 < float(row["pad_rate_ci_low"]) < 1.0 and row["pad_rate_ci_high"] == "1"
     records = read_store(store)
@@ -60,7 +60,7 @@ def test_the_same_conditions_rerun_replace_their_file_and_a_condition_rerun_else
     first = run_cli("-m", "+arbitrator=bl,ai", "episodes=1", cwd=tmp_path)
     again = run_cli("+arbitrator=ai", "episodes=1", cwd=tmp_path)
     assert first.returncode == again.returncode == 0, first.stderr + again.stderr
-    store = tmp_path / "leaderboards" / "lunarlander-episodes"
+    store = tmp_path / "results" / "lunarlander-episodes"
     assert len(list(store.glob("*.parquet"))) == 2
     records = read_store(store)
     assert sorted(r["arbitrator"] for r in records) == ["ai", "bl"]  # ai's newest records only

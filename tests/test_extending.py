@@ -33,7 +33,7 @@ def outside_package(tmp_path):
 
 
 def board(tmp_path):
-    with open(tmp_path / "leaderboards" / "lunarlander.csv", newline="") as f:
+    with open(tmp_path / "results" / "lunarlander.csv", newline="") as f:
         return list(csv.DictReader(f))
 
 

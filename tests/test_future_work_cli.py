@@ -16,7 +16,7 @@ def calibrate(*args, cwd):
 def test_ida_and_adaptive_fly_the_surrogate_and_novice_pilots(tmp_path):
     out = run_cli("-m", "+arbitrator=ida,adaptive", "pilot=surrogate,novice", "episodes=3", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    with open(tmp_path / "leaderboards" / "lunarlander.csv", newline="") as f:
+    with open(tmp_path / "results" / "lunarlander.csv", newline="") as f:
         board = list(csv.DictReader(f))
     assert sorted((r["arbitrator"], r["pilot"]) for r in board) == [
         ("adaptive", "novice"), ("adaptive", "surrogate"), ("ida", "novice"), ("ida", "surrogate")]

@@ -16,7 +16,7 @@ NEVER_FLOWN = ("+arbitrator=bl", "episodes=1000000")  # a run that flew its epis
 
 
 def test_a_malformed_line_is_refused_with_its_number_and_the_file_is_unchanged(tmp_path):
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     leaderboard.upsert(board, [fake_result(b / 10, 0, 1.0) for b in range(1, 5)])
     lines = board.read_bytes().splitlines(keepends=True)
     lines.insert(2, b'junk,"unterminated quote\n')
@@ -25,12 +25,12 @@ def test_a_malformed_line_is_refused_with_its_number_and_the_file_is_unchanged(t
     out = run_cli(*NEVER_FLOWN, cwd=tmp_path, timeout=120)
     assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
     assert "line 3" in out.stderr and str(board) in out.stderr
-    assert board.read_bytes() == before and not (tmp_path / "leaderboards" / "lunarlander-episodes").exists()
+    assert board.read_bytes() == before and not (tmp_path / "results" / "lunarlander-episodes").exists()
 
 
 def test_a_symlinked_leaderboard_stays_a_link_and_its_target_gets_the_rows_and_the_records_beside_it(tmp_path):
     target = tmp_path / "shared" / "board.csv"
-    link = tmp_path / "leaderboards" / "lunarlander.csv"
+    link = tmp_path / "results" / "lunarlander.csv"
     link.parent.mkdir()
     target.parent.mkdir()
     link.symlink_to(target)
@@ -40,7 +40,7 @@ def test_a_symlinked_leaderboard_stays_a_link_and_its_target_gets_the_rows_and_t
     assert len(leaderboard.read_leaderboard(target)) == 1
     assert f"written to {target}" in out.stdout
     assert len(list((tmp_path / "shared" / "board-episodes").glob("run-*.parquet"))) == 1  # issue 28: not beside the link
-    assert not (tmp_path / "leaderboards" / "lunarlander-episodes").exists()
+    assert not (tmp_path / "results" / "lunarlander-episodes").exists()
 
 
 @pytest.mark.parametrize("where", ["folder", "under_a_file", "read_only"])

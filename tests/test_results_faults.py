@@ -43,16 +43,16 @@ def publish(*args, cwd):
 
 @pytest.fixture(scope="module")
 def flown(tmp_path_factory):
-    """A folder with `leaderboards/lunarlander.csv` and its records: two conditions of two episodes, flown once."""
+    """A folder with `results/lunarlander.csv` and its records: two conditions of two episodes, flown once."""
     folder = tmp_path_factory.mktemp("flown")
     done = run_cli("-m", "+arbitrator=bl,ai", "episodes=2", cwd=folder)
     assert done.returncode == 0, done.stderr
-    return folder / "leaderboards"
+    return folder / "results"
 
 
 def copy_of(flown, tmp_path) -> Path:
-    shutil.copytree(flown, tmp_path / "leaderboards")
-    return tmp_path / "leaderboards"
+    shutil.copytree(flown, tmp_path / "results")
+    return tmp_path / "results"
 
 
 # -- item 1: integers exact in every file ----------------------------------------------------------------
@@ -61,7 +61,7 @@ def copy_of(flown, tmp_path) -> Path:
 def test_large_seeds_are_written_exactly_in_the_csv_and_the_parquet(tmp_path):
     done = run_cli("-m", "seed=1234567,2968811710", "+arbitrator=bl", "episodes=1", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     assert sorted(r["seed"] for r in read_leaderboard(board)) == ["1234567", "2968811710"]  # once 1.23457e+06 and 2.96881e+09
     assert "e+" not in board.read_text()
     assert sorted(r["seed"] for r in read_store(store_path(board))) == [1234567, 2968811710]
@@ -151,7 +151,7 @@ def test_extra_columns_are_ignored(flown, tmp_path):
 
 
 def test_duplicated_condition_ids_are_refused_with_their_lines_and_the_file_is_unchanged(tmp_path):
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     leaderboard.upsert(board, [fake_result(b / 10, 0, 1.0) for b in range(1, 5)])
     lines = board.read_text().splitlines(keepends=True)
     lines.append(lines[2].replace(",1,", ",-50,", 1))  # line 3's condition again, with another reward
@@ -180,7 +180,7 @@ def test_a_board_saved_with_a_byte_order_mark_is_read(flown, tmp_path):
 
 
 def test_a_run_removes_the_stale_temp_files_of_killed_parquet_writes_but_not_a_live_writers(tmp_path):
-    store = tmp_path / "leaderboards" / "lunarlander-episodes"
+    store = tmp_path / "results" / "lunarlander-episodes"
     store.mkdir(parents=True)
     stale, live = store / ".run-0123456789abcdef.parquet.k1ll3d00.tmp", store / ".run-fedcba9876543210.parquet.wr1t1ng0.tmp"
     for tmp in (stale, live):
@@ -241,7 +241,7 @@ def run_limited(size, *args, cwd):
 
 
 def test_a_full_disk_at_the_csv_write_is_one_line_the_old_board_survives_and_restore_rows_writes_the_row(tmp_path):
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     leaderboard.upsert(board, [fake_result(b / 100, 0, 1.0) for b in range(1, 60)])  # bigger than a run's records
     before = board.read_bytes()
     done = run_limited(len(before) + 100, "+arbitrator=bl", "episodes=1", cwd=tmp_path)
@@ -255,7 +255,7 @@ def test_a_full_disk_at_the_csv_write_is_one_line_the_old_board_survives_and_res
 
 
 def test_a_full_disk_at_the_parquet_write_is_one_line_and_leaves_no_half_file(tmp_path):
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     leaderboard.upsert(board, [fake_result(0.5, 0, 1.0)])
     before = board.read_bytes()
     done = run_limited(6000, "+arbitrator=bl", "episodes=1", cwd=tmp_path)  # Hydra's files fit, the records (about 10 kB) do not

@@ -49,7 +49,7 @@ def test_eight_concurrent_joblib_jobs_write_eight_rows(tmp_path):
     betas = ",".join(f"{b / 10:.1f}" for b in range(1, 9))
     out = run_cli("-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=8", "+arbitrator=abeta", f"beta={betas}", "episodes=2", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    board = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    board = rows(tmp_path / "results" / "lunarlander.csv")
     assert sorted(r["beta"] for r in board) == [f"{b / 10:.1g}" for b in range(1, 9)]
     lines = out.stdout.splitlines()  # each job's table, and its leaderboard line, printed whole
     starts = [i for i, line in enumerate(lines) if line.startswith("env=lunarlander")]
@@ -63,7 +63,7 @@ def test_eight_concurrent_joblib_jobs_write_eight_rows(tmp_path):
 def test_submitit_local_launcher_runs_a_sweep(tmp_path):
     out = run_cli("-m", "hydra/launcher=submitit_local", "+arbitrator=abeta", "beta=0.2,0.8", "episodes=1", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    assert sorted(r["beta"] for r in rows(tmp_path / "leaderboards" / "lunarlander.csv")) == ["0.2", "0.8"]
+    assert sorted(r["beta"] for r in rows(tmp_path / "results" / "lunarlander.csv")) == ["0.2", "0.8"]
 
 
 def test_the_commit_stamp_is_dirty_for_changed_code_or_configs_not_for_results(tmp_path):

@@ -118,4 +118,4 @@ def test_a_mismatch_is_one_line_before_any_episode(tmp_path, args, message):
     out = run_cli(*args, "episodes=2", cwd=tmp_path)
     assert out.returncode == 2 and message in out.stderr, out.stderr
     assert len(out.stderr.strip().splitlines()) == 1, out.stderr
-    assert not (tmp_path / "leaderboards").exists()
+    assert not (tmp_path / "results").exists()

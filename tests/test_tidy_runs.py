@@ -21,8 +21,8 @@ def test_a_run_and_a_sweep_leave_only_the_leaderboard_and_its_lock_in_the_workin
     out = run_plain("-m", "+arbitrator=bl,ai", "pilot=noisy", "episodes=1", "progress=false", cwd=cwd, state=state)
     assert out.returncode == 0, out.stderr
     files = files_under(cwd)
-    episodes = [f for f in files if f.startswith("leaderboards/lunarlander-episodes/")]  # the per-episode records (issue #11)
-    assert [f for f in files if f not in episodes] == ["leaderboards/lunarlander.csv", "leaderboards/lunarlander.csv.lock"]
+    episodes = [f for f in files if f.startswith("results/lunarlander-episodes/")]  # the per-episode records (issue #11)
+    assert [f for f in files if f not in episodes] == ["results/lunarlander.csv", "results/lunarlander.csv.lock"]
     assert episodes and all(f.endswith(".parquet") for f in episodes)
     logs = files_under(state / "blendbench")
     assert sum(f.startswith("runs/") and f.endswith("/cli.log") for f in logs) == 1, logs  # Hydra's log, where the docs say
@@ -32,7 +32,7 @@ def test_a_run_and_a_sweep_leave_only_the_leaderboard_and_its_lock_in_the_workin
 
 def test_what_a_killed_run_left_is_removed_by_the_next(tmp_path):
     cwd, state = tmp_path / "cwd", tmp_path / "state"
-    board = cwd / "leaderboards" / "lunarlander.csv"
+    board = cwd / "results" / "lunarlander.csv"
     board.parent.mkdir(parents=True)
     stale_tmp = board.parent / ".lunarlander.csv.x1y2z3.tmp"
     stale_tmp.write_text("half a table")
@@ -54,7 +54,7 @@ def test_what_a_killed_run_left_is_removed_by_the_next(tmp_path):
 
 
 def test_ctrl_c_is_one_line_and_leaves_the_leaderboard_untouched(tmp_path):
-    board = tmp_path / "leaderboards" / "lunarlander.csv"
+    board = tmp_path / "results" / "lunarlander.csv"
     board.parent.mkdir()
     board.write_text("condition_id,condition,env,pilot,copilot,arbitrator,beta,alpha,params,seed,episodes,last_n\nkeep,me,as,I,am,,,,,0,1,\n")
     before = board.read_bytes()
@@ -69,4 +69,4 @@ def test_ctrl_c_is_one_line_and_leaves_the_leaderboard_untouched(tmp_path):
     stdout, stderr = run.communicate(timeout=60)
     assert run.returncode == 130, stderr
     assert stderr.strip().splitlines() == ["blendbench: interrupted (Ctrl-C): the run stopped before its end: the leaderboard was not touched"]
-    assert board.read_bytes() == before and files_under(tmp_path / "leaderboards") == ["lunarlander.csv"]
+    assert board.read_bytes() == before and files_under(tmp_path / "results") == ["lunarlander.csv"]

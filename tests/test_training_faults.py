@@ -148,7 +148,7 @@ def test_blendbench_refuses_a_diverged_copilot_before_any_episode_or_leaderboard
     assert run.returncode == 2
     [line] = run.stderr.strip().splitlines()
     assert line.startswith("blendbench: error: copilot checkpoint") and "non-finite weights" in line and str(path) in line
-    assert not (tmp_path / "leaderboards").exists()
+    assert not (tmp_path / "results").exists()
 
 
 def test_a_checkpoint_name_too_long_for_the_file_system_is_one_line(tmp_path):
