@@ -9,17 +9,23 @@ owned step must give the same observation bytes, the same reward floats and the 
 terminations: bit-identical, not within a tolerance, because both do the same IEEE double
 arithmetic in the same order before Box2D's float32 world step, which is deterministic
 given the same bodies made in the same order.
+
+That reference reuses the task's reset, reward and end. The last tests hold them to gymnasium's own code wherever
+blendbench means them to be gymnasium's (the centre pad's terrain, reward and termination), and pin each departure
+`lunar_lander.py` documents (the left edge's smoothing, a crash on the step of coming to rest, the float32
+observation under the reward), and `scoring=yoneda`'s end rewards.
 """
 
 import math
 
 import numpy as np
 import pytest
-from gymnasium.envs.box2d.lunar_lander import LunarLander
+from gymnasium.envs.box2d.lunar_lander import SCALE, VIEWPORT_H, LunarLander
+from gymnasium.utils import seeding
 
 from blendbench.envs.lander_step import step_landers
 from blendbench.envs.landers import make_lander
-from blendbench.envs.lunar_lander import BlendLunarLander
+from blendbench.envs.lunar_lander import CHUNKS, BlendLunarLander
 from blendbench.envs.lunar_reacher import TARGET_RADIUS, BlendLunarReacher
 from blendbench.pilots import OptimalPilot
 from blendbench.pilots.optimal import heuristic_command
@@ -238,3 +244,119 @@ def test_an_unseeded_reset_draws_on_as_gymnasiums_would(steps):
         reference_step(reference, 4)
     assert owned.reset()[0].tobytes() == reference.reset()[0].tobytes()
     assert np.array_equal(owned.terrain(), reference.terrain())
+
+
+# -- against gymnasium's own reset, reward and termination --------------------------------------
+# The tests above hold the owned step to gymnasium's physics, with the task's own reward and end. Where blendbench
+# means its reset, reward and end to be gymnasium's (the centre pad, the uneven terrain), these hold them to
+# gymnasium's own code, and pin the departures `lunar_lander.py` documents.
+
+
+def centre_pad_seeds(n: int) -> list[int]:
+    """The first n seeds whose pad is gymnasium's (the centre chunk)."""
+    seeds, seed = [], 0
+    while len(seeds) < n:
+        env = BlendLunarLander()
+        env.reset(seed=seed)
+        seeds += [seed] if env.pad_chunk == CHUNKS // 2 else []
+        seed += 1
+    return seeds
+
+
+def test_the_terrain_is_gymnasiums_own_smoothing_but_for_the_left_edge():
+    """The same heights smoothed by gymnasium's reset and by blendbench's: equal but at x = 0, where gymnasium wraps
+    round to the last height (`height[-1]`) and blendbench repeats the first (the departure documented)."""
+    for seed in range(20):
+        reference = LunarLander()
+        reference.reset(seed=seed)
+        theirs = np.array([p[0][1] for p in reference.sky_polys] + [reference.sky_polys[-1][1][1]])
+        env = BlendLunarLander()
+        env.reset(seed=seed)
+        env.np_random, _ = seeding.np_random(seed)  # the generator gymnasium's reset draws its heights from first
+        env.pad_chunk = CHUNKS // 2
+        ours = env._terrain_heights()[:CHUNKS]
+        assert ours[1:].tolist() == theirs[1:].tolist()
+        height = seeding.np_random(seed)[0].uniform(0, VIEWPORT_H / SCALE / 2, size=(CHUNKS + 1,))
+        assert theirs[0] == pytest.approx(0.33 * (height[-1] + height[0] + height[1]))
+        assert ours[0] == pytest.approx(0.33 * (2 * height[0] + height[1]))
+
+
+def test_reward_and_termination_are_gymnasiums_own_on_the_centre_pad():
+    """gymnasium's own step, reward and termination beside blendbench's, on random flights (crashes) and the optimal
+    pilot's landings (rest): the same terminations and end rewards; each step's reward within 1e-4 (blendbench computes
+    it from the float32 observation, gymnasium from doubles: 4.1e-5 at most on these flights)."""
+    pilot, ends = OptimalPilot(), []
+    for seed in centre_pad_seeds(12):
+        rng = np.random.default_rng(seed)
+        actions = 3 * (rng.random(1000) < rng.uniform(0.3, 0.8)) + rng.integers(0, 3, 1000)
+        for choose in (lambda t, obs: int(actions[t]), lambda t, obs: pilot.act(obs)):
+            owned, reference = BlendLunarLander(max_steps=1000), BlendLunarLander(max_steps=1000)
+            obs, _ = owned.reset(seed=seed)
+            reference.reset(seed=seed)
+            for t in range(1000):
+                action = choose(t, obs)
+                obs, reward, terminated, _, info = owned.step(action)
+                _, their_reward, their_terminated, _, _ = LunarLander.step(reference, owned.continuous_command(action))
+                assert terminated == their_terminated, f"seed {seed} step {t}"
+                if t:  # gymnasium's first step has no previous potential
+                    assert reward == pytest.approx(their_reward, abs=1e-4), f"seed {seed} step {t}"
+                if terminated:
+                    assert reward == their_reward
+                    ends.append(info["outcome"])
+                    break
+    assert {"crash", "success"} <= set(ends)
+
+
+def test_a_crash_on_the_step_the_lander_comes_to_rest_is_a_crash_where_gymnasium_pays_100():
+    """The departure documented: gymnasium's later `if` turns such a crash into +100; blendbench keeps it a crash."""
+    seed, pilot = centre_pad_seeds(1)[0], OptimalPilot()
+    probe = BlendLunarLander(max_steps=1000)
+    obs, _ = probe.reset(seed=seed)
+    actions = []
+    while True:
+        actions.append(pilot.act(obs))
+        obs, _, terminated, _, info = probe.step(actions[-1])
+        if terminated:
+            break
+    assert info["outcome"] == "success"
+    owned, reference = BlendLunarLander(max_steps=1000), BlendLunarLander(max_steps=1000)
+    owned.reset(seed=seed)
+    reference.reset(seed=seed)
+    for action in actions[:-1]:
+        owned.step(action)
+        LunarLander.step(reference, owned.continuous_command(action))
+    owned.game_over = reference.game_over = True  # the body touches the ground on the step it falls asleep
+    _, reward, terminated, _, info = owned.step(actions[-1])
+    _, their_reward, their_terminated, _, _ = LunarLander.step(reference, owned.continuous_command(actions[-1]))
+    assert (reward, terminated, info["outcome"]) == (-100.0, True, "crash")
+    assert (their_reward, their_terminated) == (100, True) and not reference.lander.awake
+
+
+def test_yoneda_scoring_pays_1000_at_rest_on_the_pad_and_no_bonus_elsewhere():
+    """The same flights under both scorings: the same steps and outcomes; only the last reward differs, +1000 for
+    resting on the pad, the step's own reward for resting off it (blendbench: +100 for both), -100 for a crash in both."""
+    pilot, seen = OptimalPilot(), set()
+    for seed in range(6):
+        for flat, aim in ((False, 0.0), (True, 0.5)):  # on the pad; on the flat ground half a screen beside it
+            flights = []
+            for scoring in ("blendbench", "yoneda"):
+                env = make_lander("lunarlander", max_steps=1000, flat=flat, scoring=scoring)
+                obs, _ = env.reset(seed=seed)
+                rewards = []
+                while True:
+                    target = obs.copy()
+                    target[8] = np.clip(obs[8] + aim if obs[8] < 0 else obs[8] - aim, -1, 1)
+                    obs, reward, terminated, truncated, info = env.step(pilot.act(target))
+                    rewards.append(reward)
+                    if terminated or truncated:
+                        break
+                flights.append((rewards, info))
+            (ours, info), (yoneda, yoneda_info) = flights
+            assert ours[:-1] == yoneda[:-1] and info == yoneda_info
+            end = {"crash": (-100.0, -100.0), "timeout": (ours[-1], ours[-1])}.get(info["outcome"])
+            if info["outcome"] == "success":
+                end = (100.0, 1000.0) if info["on_pad"] else (100.0, yoneda[-1])
+                assert info["on_pad"] or abs(yoneda[-1]) < 100
+            assert (ours[-1], yoneda[-1]) == end
+            seen.add((info["outcome"], info["on_pad"]))
+    assert {("success", True), ("success", False)} <= seen

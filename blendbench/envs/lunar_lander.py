@@ -30,7 +30,27 @@ values (2k - 10)/10, k = 1..9, i.e. -0.8, -0.6, ..., 0.8.
 `shaping = -100*sqrt((x - pad_x)^2 + y^2) - 100*|v| - 100*|angle| + 10*leg_l + 10*leg_r`,
 `r = shaping - previous shaping - 0.3*main_power - 0.03*side_power`. The last
 step's reward is replaced by -100 on a crash or leaving the screen and by +100 on
-coming to rest (as in gymnasium and Reddy's code). A timeout is neither.
+coming to rest anywhere (as in gymnasium; Reddy's code gives +100 only when the
+episode ends with the lander's x between the flags, and keeps the step's reward
+elsewhere; `scoring=yoneda` gives +1000 at rest on the pad and no bonus at rest
+elsewhere). A timeout is neither.
+
+**Where it departs from gymnasium's code** (each pinned by a test in
+`tests/test_lander_equivalence.py`, each kept because changing it would move
+published numbers without a republish; docs/tasks.md):
+
+- *The terrain's left edge.* gymnasium smooths the first vertex's height with
+  `height[-1]`, the last random height, wrapping round from the right edge;
+  blendbench repeats `height[0]` there instead. Every other vertex is smoothed as
+  gymnasium's; only the leftmost chunk's slope differs.
+- *A crash on the step the lander comes to rest* is a crash here (-100, outcome
+  `crash`); gymnasium's later `if not awake` turns it into +100. A crash that
+  falls asleep is still a crash; which of two `if`s runs last is not a rule.
+- *The observation under the reward.* `|x| >= 1` and the shaping are computed
+  from the float32 observation the agents see; gymnasium computes both from
+  doubles before rounding. A step's reward differs from gymnasium's by at most
+  4.1e-5 on the tests' flights, and an x within float32 rounding of ±1 counts
+  as off screen one step sooner.
 
 **Training variant** (`flat=True`, the paper's Fig. 3): flat ground, and the
 distance term is -100*|y|, so a copilot learns to land anywhere.
@@ -174,7 +194,7 @@ class BlendLunarLander(LunarLander):
         height = self.np_random.uniform(0, _H / 2, size=(CHUNKS + 1,))
         k = self.pad_chunk
         height[max(k - 2, 0) : k + 3] = _H / 4
-        padded = np.concatenate([height[:1], height])  # no wrap-around at the left edge
+        padded = np.concatenate([height[:1], height])  # no wrap-around at the left edge (gymnasium wraps: the module docstring)
         return (padded[:-2] + padded[1:-1] + padded[2:]) * 0.33
 
     def _build_terrain(self) -> None:

@@ -25,7 +25,8 @@ previous shaping - engine costs`. Reaching the target (the lander's centre
 within the radius) replaces the step's reward with +100 (`scoring=blendbench`,
 blendbench's end rewards) or +1000 (`scoring=yoneda`, their code's); a crash
 (body contact, or |x| >= 1) with -100. Coming to rest on the ground ends
-nothing: the engines wake the lander again.
+nothing: the engines wake the lander again. As on the lander, `|x| >= 1` and the
+shaping are computed from the float32 observation (`lunar_lander.py`).
 """
 
 from __future__ import annotations
