@@ -15,8 +15,9 @@ comparison is of pairs.
   that this interval inverts (`newcombe_p`: the p at which the interval's nearer
   bound reaches 0). The interval is the one printed, so the test is read from it
   rather than the interval from a test: McNemar's exact test, a binomial test on
-  the discordant pairs, is more conservative than Newcombe's interval and parted
-  from it on 2 published rows; its p stays beside as `p_mcnemar`, giving no verdict.
+  the discordant pairs, is more conservative than Newcombe's interval (on 2 of the
+  876 published rate rows its Holm p was above 0.05 where the interval excluded 0);
+  its p stays beside as `p_mcnemar`, giving no verdict.
 
 **A verdict is the interval beside it** (`judge`). Holm's step-down correction
 runs within each family (the caller's: one pilot × one metric). Holm rejects the
@@ -27,7 +28,11 @@ level of the step where it stopped), so that an interval which inverts the test
 excludes 0 exactly where Holm rejects (the rates). The bootstrap interval does
 not invert the permutation test exactly, so a verdict of "better" or "worse"
 needs both Holm's p below alpha and the interval on that side of 0; where the
-two would part (at the margin) it is "no difference".
+two would part (at the margin; on none of the published reward rows when this
+rule was written) it is "no difference". At Holm's smallest levels (0.05/m, m up
+to 17 tests a family in the published tables) the bootstrap interval's bounds rest
+on the outermost 14 of its 10,000 resampled means each side, and the sign-flip p
+is at least 1/10,001.
 """
 
 from __future__ import annotations
