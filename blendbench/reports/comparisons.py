@@ -16,10 +16,11 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from blendbench.files import atomic_write
-from blendbench.stats.paired import METRICS, holm, pair_up, paired_rate, paired_reward, verdict
+from blendbench.stats.paired import METRICS, judge, pair_up, paired_rate, paired_reward
 from blendbench.reports.selection import Records
 
-COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "p_value", "p_holm", "verdict", "test", "pairs")
+COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "ci_level", "p_value", "p_holm", "verdict",
+           "test", "pairs", "p_wilcoxon", "p_mcnemar")
 
 
 BASELINES = ("bl", "ai")  # the pilot alone, the copilot alone
@@ -41,13 +42,12 @@ def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[
         family = []
         for condition, baseline in _tests(conditions, labels, baselines):
             x, y = pair_up(conditions[condition], conditions[baseline], metric)
-            test = paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)
-            family.append((condition, baseline, test))
-        for (condition, baseline, test), p_holm in zip(family, holm([t.p_value for _, _, t in family])):
+            family.append((condition, baseline, paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)))
+        for (condition, baseline, _), j in zip(family, judge([t for _, _, t in family], higher_is_better)):
             rows.append({"pilot": pilot, "condition": condition, "baseline": baseline, "metric": name,
-                         "difference": test.difference, "ci_low": test.ci_low, "ci_high": test.ci_high,
-                         "p_value": test.p_value, "p_holm": p_holm, "verdict": verdict(test.difference, p_holm, higher_is_better),
-                         "test": "mcnemar_exact" if is_rate else "wilcoxon", "pairs": test.pairs})
+                         "difference": j.test.difference, "ci_low": j.ci_low, "ci_high": j.ci_high, "ci_level": 1 - j.alpha,
+                         "p_value": j.test.p_value, "p_holm": j.p_holm, "verdict": j.verdict, "test": j.test.test,
+                         "pairs": j.test.pairs, "p_wilcoxon": "", "p_mcnemar": "", j.test.other_p[0]: j.test.other_p[1]})
     return rows
 
 

@@ -2,7 +2,7 @@
 `blendbench-compare --baseline` names others), a cell a comparison.
 
 A cell is a paired CSV row as `comparisons.paired_rows` gives it (from `stats/paired`):
-the difference, its 95% interval, p after Holm and the verdict. Shown for every
+the difference, its interval at Holm's level, p after Holm and the verdict. Shown for every
 task but the lander, and for the lander's pilots that the H1 table (`h1.py`) leaves out.
 """
 
@@ -44,8 +44,8 @@ def paired_table(rows: Sequence[dict], pilots: Sequence[str], paired_name: str, 
         "## Paired comparisons",
         "",
         f"Each condition against {_against(baselines)} over the same episode seeds: the paired",
-        "difference (condition − baseline), its 95% interval and its p-value after Holm's correction within the pilot ×",
-        f"metric family, as in the lander's H1 table. [`{paired_name}`]({paired_name}) has every comparison (also the crash rate).",
+        "difference (condition − baseline), its interval at Holm's level and its p-value after Holm's correction within the",
+        f"pilot × metric family, as in the lander's H1 table. [`{paired_name}`]({paired_name}) has every comparison (also the crash rate).",
         "",
     ] + table(header, body)
 
