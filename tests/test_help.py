@@ -6,7 +6,7 @@ from cli_helpers import run_plain
 
 COMMANDS = {
     ("blendbench", "--help"): ["Evaluate shared control", "blendbench +arbitrator=abeta beta=0.5 pilot=laggy", "+arbitrator  abeta, adaptive, ai, bl, blend, hoai, ida, qblend",
-                               "pilot        cloned, keyboard, laggy", "comparison   continuous, default, paper, published, table1, and <task>", "seed=0", "lanes=16",
+                               "pilot        cloned, keyboard, laggy", "comparison   continuous, paper, published, table1, and <task>", "seed=0", "lanes=16",
                                "hydra/launcher=joblib", "/state/blendbench/runs/"],
     ("blendbench-train", "-h"): ["Train a DDQN agent", "blendbench-train agent=reddy_laggy", "agent        lander_continuous_copilot, lander_continuous_expert, paper_copilot",
                                  "max_env_steps=1500000"],
