@@ -1,13 +1,14 @@
 # blendbench-train: train an agent with torchrl: DDQN (blendbench/copilots/ddqn/, docs/copilot.md, docs/reddy.md) or SAC (copilots/sac/).
-#   blendbench-train                             retrain the shipped paper copilot: writes blendbench/assets/paper_copilot.{pt,json,csv,state.pt}
-#   blendbench-train seed=1                      another training seed: blendbench/assets/paper_seed1_copilot.* (copilot=paper copilot.seed=1)
+#   blendbench-train                             train the paper copilot: writes copilots/paper_copilot.{pt,json,csv,state.pt} here
+#   blendbench-train seed=1                      another training seed: copilots/paper_seed1_copilot.*
 #   blendbench-train seed=1 out=runs/seed1.pt    another seed, somewhere else
-#   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): blendbench/assets/trained_pilot.*
+#   blendbench-train agent=trained_pilot         the trained pilot (sees the pad, real env): copilots/trained_pilot.*
 #   blendbench-train agent=reddy_laggy           Reddy's copilot for the laggy pilot (also reddy_noisy, reddy_noop, reddy_sensor)
-#   blendbench-train agent=reacher_copilot preset=fast   the discrete Lunar Reacher's goal-blind copilot: blendbench/assets/reacher_copilot.* (docs/copilot.md)
+#   blendbench-train agent=reacher_copilot preset=fast   the discrete Lunar Reacher's goal-blind copilot: copilots/reacher_copilot.*
 #   blendbench-train preset=fast                the same copilot (network, env, view, criterion), trained faster (conf/preset/fast.yaml, benchmarks/README.md)
 #   blendbench-train agent=reddy_noop keep=eval  keep the weights of the best greedy evaluation on held-out seeds (docs/copilot.md)
-#   blendbench-train agent=reddy_laggy resume=blendbench/assets/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
+#   blendbench-train agent=reddy_laggy resume=copilots/reddy_laggy_copilot.pt max_env_steps=500000   continue a run
+#   blendbench-train seed=0 ship=true            remake the shipped copilot: replaces blendbench/assets/paper_copilot.* in the package
 #   blendbench-train agent=lander_continuous_copilot    a goal-blind continuous copilot, trained with SAC (also reacher_continuous_copilot)
 # Below: what every agent has; the trainer's schema (conf/trainer/ddqn.yaml: the paper copilot's values, or conf/trainer/sac.yaml,
 # which a SAC agent picks) holds the rest; an `agent` (conf/agent/) overrides the ones its recipe changes.
@@ -22,8 +23,9 @@ defaults:
 seed: 0                                  # fixes torch (init, replay sampling), numpy (ε-greedy, pilots) and the env resets
 name: ${copilot.name}                    # the agent's name (in its metadata)
 observation: ${copilot.observation}      # what it sees: paper (7 values), reddy (15, needs a pilot), full (9, the pilot's view)
-out: blendbench/assets/${name}${seed_suffix:${seed}}_copilot.pt  # the checkpoint (seed k > 0: <name>_seed<k>_copilot.pt); its .json metadata, .csv log and .state.pt go beside it; relative to where the command runs
-progress: true                           # show a progress bar: episodes, running 100-episode mean, ε
+out: copilots/${name}${seed_suffix:${seed}}_copilot.pt  # the checkpoint (seed k > 0: <name>_seed<k>_copilot.pt), relative to where the command runs; its .json metadata, .csv log and .state.pt go beside it
+ship: false                              # true: write out's file name into the installed package's blendbench/assets/, replacing the shipped checkpoint (docs/copilot.md)
+progress: true                           # show a progress bar of env steps toward max_env_steps, with the episodes, the 100-episode mean and ε; false also quiets torchrl's log lines
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
 # (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/cli/run_dirs.py and docs/quickstart.md.

@@ -145,8 +145,11 @@ TRAIN_INTERRUPTED = "training stopped; the checkpoint files are as the last comp
 @one_line_errors("blendbench", TRAIN_INTERRUPTED)
 @leave_no_folder_when_refused
 def _train(cfg: DictConfig) -> None:
+    from blendbench.copilots.common.run_files import run_out
+
     check_train(cfg)
-    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / str(cfg.out))  # str: a bad out (5, null) is refused by the trainer
+    out = run_out(cfg.out, cfg.get("ship", False))  # the package's assets only with ship=true
+    _clean_train_leftovers(Path(hydra.utils.get_original_cwd()) / str(out))  # str: a bad out (5, null) is refused by the trainer
     trainer_of(cfg.get("algorithm", "ddqn"))(cfg)
 
 

@@ -10,7 +10,7 @@ defaults:
 task: lunarlander_continuous   # blendbench/tasks.py: the lander with continuous actions
 name: lander_continuous_expert
 observation: full         # all 9 values: it sees the pad
-out: blendbench/assets/${name}${seed_suffix:${seed}}.pt   # the checkpoint; its .json metadata and .csv log go beside it
+out: copilots/${name}${seed_suffix:${seed}}.pt   # the checkpoint (ship=true: blendbench/assets/<its name>); its .json metadata and .csv log go beside it
 flat: false               # the real task: random terrain and pad
 max_env_steps: 240000     # [ours] cap: 60k updates, about 12 minutes on one (shared) core here
 target_mean: null         # [ours] no criterion: train for the budget, keep the best greedy evaluation

@@ -6,7 +6,7 @@
 #   blendbench pilot=trained / pilot.base=trained   flies it (conf/pilot/trained.yaml)
 name: trained
 observation: full
-out: blendbench/assets/trained_pilot.pt
+out: copilots/trained_pilot.pt   # ship=true: blendbench/assets/trained_pilot.pt
 flat: false              # the real env
 target_mean: null        # no criterion: train for the budget ...
 keep: last               # ... and keep the last weights: the best 100-episode mean's snapshot flew far worse greedily (docs/reddy.md)

@@ -19,7 +19,7 @@ from blendbench.networks.network import MAX_WEIGHTS, layer_sizes, weight_count
 from blendbench.tasks import TASKS
 
 # the composed config's keys that train_from_config reads itself (conf/train.yaml's, and `algorithm`)
-NOT_SETTINGS = ("defaults", "algorithm", "copilot", "out", "name", "observation", "pilot", "resume", "hydra")
+NOT_SETTINGS = ("defaults", "algorithm", "copilot", "out", "ship", "name", "observation", "pilot", "resume", "hydra")
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 KEEP = ("best", "last", "eval")  # the weights kept: the best 100-episode mean's, the last, or the best greedy evaluation's
 REPLAYS = ("uniform", "prioritized")  # replay.py

@@ -44,7 +44,8 @@ from tqdm import tqdm
 from blendbench.copilots.common.interrupts import Interrupts
 from blendbench.copilots.common.keeper import EvalKeeper
 from blendbench.copilots.common.metadata import rounded, write_run_files
-from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, this_command
+from blendbench.copilots.common.run_files import check_finite, checked_out, close_bar, exit_if_interrupted, follow_progress, run_out, this_command
+from blendbench.copilots.common.summary import training_summary
 from blendbench.copilots.common.training_log import WINDOW, TrainingLog
 from blendbench.copilots.ddqn.collection import Batch, make_collection
 from blendbench.copilots.ddqn.greedy import eval_keeper
@@ -123,6 +124,7 @@ def train_copilot(
     layers = layer_sizes(observation_size(view, settings.task), settings.hidden)
     state = _resumed_state(resume, layers, settings.task) if resume is not None else None
     run_seed = settings.seed + (state["log"]["env_steps"] if state else 0)  # a resumed run draws new streams
+    follow_progress(settings.progress)
     torch.set_num_threads(1)
     torch.manual_seed(run_seed)  # network init, replay sampling
     network = make_network(observation_size(view, settings.task), settings.hidden)
@@ -140,7 +142,7 @@ def train_copilot(
     best_mean100 = _window_mean(log.returns, best[1]) if best else -math.inf
     evaluations = eval_keeper(settings, view, pilot) if settings.keep == "eval" else None  # a resumed run's start anew
     stopped = None
-    bar = tqdm(initial=log.episodes, total=settings.max_episodes, unit="episode", mininterval=1.0, disable=not settings.progress)
+    bar = tqdm(initial=log.env_steps, total=settings.max_env_steps, unit="step", unit_scale=True, mininterval=1.0, disable=not settings.progress)
     with Interrupts() as interrupts:
         collection = make_collection(collector, policy, network, settings.gamma, settings.n_steps, settings.pipeline)
         try:
@@ -149,8 +151,8 @@ def train_copilot(
                 batch = collection.receive()
                 ended = _record_episodes(batch, log)
                 buffer.extend(batch.frames)
-                bar.set_postfix(mean100=f"{log.mean100:.1f}", eps=f"{batch.epsilon:.3f}", steps=str(log.env_steps), refresh=False)
-                bar.update(ended)
+                bar.set_postfix(episodes=f"{log.episodes}/{settings.max_episodes}", mean100=f"{log.mean100:.1f}", eps=f"{batch.epsilon:.3f}", refresh=False)
+                bar.update(log.env_steps - bar.n)
 
                 # the weights that flew the latest episodes: keep them if they are the best, stop if they meet the criterion
                 if log.full_window and log.mean100 > best_mean100:
@@ -171,7 +173,7 @@ def train_copilot(
         finally:
             interrupts.stop_raising()  # a later signal must not cut the files short
             collection.close()
-            bar.close()
+            close_bar(bar, stopped)
 
         result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
         result.signal = interrupts.signal if stopped == "interrupted" else None
@@ -351,7 +353,7 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
     resume = values.get("resume")
     if resume is not None and not isinstance(resume, str):
         raise BlendbenchError(f"resume={resume!r} is not allowed: resume must be the path of a checkpoint written by blendbench-train")
-    out = checked_out(values.get("out"), STATE_SUFFIX)
+    out = checked_out(run_out(values.get("out"), values.get("ship", False)), STATE_SUFFIX)
     result = train_copilot(
         settings,
         view=values.get("observation", "paper"),
@@ -362,4 +364,5 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
         save_training_state=True,
     )
     exit_if_interrupted(result.stopped, result.signal, out, resumable=True)
+    print(training_summary(result, out, (".pt", ".json", ".csv", STATE_SUFFIX), values))
     return result

@@ -46,7 +46,8 @@ from tqdm import tqdm
 from blendbench.copilots.common.interrupts import Interrupts
 from blendbench.copilots.common.keeper import EvalKeeper
 from blendbench.copilots.common.metadata import rounded, write_run_files
-from blendbench.copilots.common.run_files import check_finite, checked_out, exit_if_interrupted, this_command
+from blendbench.copilots.common.run_files import RUN_SUFFIXES, check_finite, checked_out, close_bar, exit_if_interrupted, follow_progress, run_out, this_command
+from blendbench.copilots.common.summary import training_summary
 from blendbench.copilots.common.training_log import COLUMNS, WINDOW, TrainingLog
 from blendbench.copilots.sac.greedy import eval_keeper
 from blendbench.copilots.sac.lanes import OUTCOMES, ContinuousLanes, view_size
@@ -96,6 +97,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
     """
     s = settings
     commit = git_commit()  # before any file of the run is written (a rewritten shipped checkpoint would read as "-dirty")
+    follow_progress(s.progress)
     torch.set_num_threads(1)
     torch.manual_seed(s.seed)  # network init, the first frames' random actions, the actor's noise, replay sampling
     width = view_size(s.task, s.observation)
@@ -159,7 +161,7 @@ def train_sac(settings: SACSettings, *, name: str, out: str | Path | None = None
         finally:
             interrupts.stop_raising()  # a later signal must not cut the files short
             collector.shutdown()
-            bar.close()
+            close_bar(bar, stopped)
 
         result = _result(s, log, last100, stopped, best, evaluations, checkpoint_state_dict(loss))
         result.signal = interrupts.signal if stopped == "interrupted" else None
@@ -248,7 +250,8 @@ def train_from_config(cfg: DictConfig | Mapping) -> SACResult:
     `cfg.out` (a run a signal stopped then exits with 128 + its number)."""
     values = OmegaConf.to_container(cfg, resolve=True) if isinstance(cfg, DictConfig) else dict(cfg)
     settings = SACSettings.from_mapping(values)
-    out = checked_out(values.get("out"))
+    out = checked_out(run_out(values.get("out"), values.get("ship", False)))
     result = train_sac(settings, name=values.get("name", settings.task), out=out)
     exit_if_interrupted(result.stopped, result.signal, out, resumable=False)
+    print(training_summary(result, out, RUN_SUFFIXES, values))
     return result

@@ -1,0 +1,67 @@
+"""`blendbench-train` through the real command, from a folder of the user's: it writes there (copilots/), never into
+the package's assets nor a `blendbench/` folder, ends with a summary whose evaluate command runs, and its progress
+bar and torchrl's log lines follow `progress`."""
+
+import hashlib
+import shlex
+
+import pytest
+
+from blendbench.copilots.common.checkpoints import ASSETS
+from cli_helpers import run_cli, run_plain
+
+TINY = ["max_env_steps=300", "num_envs=2", "frames_per_batch=64", "learning_starts=64", "batch_size=32"]
+QUICK_EVAL = ["+arbitrator=ai", "episodes=2", "lanes=2", "bootstrap=100", "leaderboard.write=false"]
+
+
+def assets_hashes() -> dict[str, str]:
+    return {path.name: hashlib.sha256(path.read_bytes()).hexdigest() for path in sorted(ASSETS.iterdir()) if path.is_file()}
+
+
+def test_training_writes_to_the_users_folder_and_says_how_to_evaluate_it(tmp_path):
+    before = assets_hashes()
+    done = run_cli(*TINY, cwd=tmp_path, command="blendbench-train")
+    assert done.returncode == 0, done.stderr
+    assert assets_hashes() == before  # nothing shipped changed
+    assert not (tmp_path / "blendbench").exists()
+    written = sorted(p.name for p in (tmp_path / "copilots").iterdir())
+    assert written == ["paper_copilot.csv", "paper_copilot.json", "paper_copilot.pt", "paper_copilot.state.pt"]
+    summary = done.stdout.strip().splitlines()
+    assert summary[0].startswith("training: criterion NOT met") and "stopped at max_env_steps after" in summary[0]
+    assert summary[1] == "files: " + ", ".join(f"copilots/paper_copilot{s}" for s in (".pt", ".json", ".csv", ".state.pt"))
+    command = summary[2].removeprefix("evaluate them: ")
+    assert command == "blendbench copilot.checkpoint=copilots/paper_copilot.pt"
+    flown = run_cli(*shlex.split(command)[1:], *QUICK_EVAL, cwd=tmp_path)
+    assert flown.returncode == 0, flown.stderr
+    assert "copilot.checkpoint=copilots/paper_copilot.pt" in flown.stdout  # the table's header names the checkpoint flown
+    assert any(line.startswith("ai ") for line in flown.stdout.splitlines())
+
+
+def test_a_reddy_copilots_command_names_its_copilot_and_pilot(tmp_path):
+    done = run_cli("agent=reddy_laggy", *TINY, "seed=2", cwd=tmp_path, command="blendbench-train")
+    assert done.returncode == 0, done.stderr
+    command = done.stdout.strip().splitlines()[-1].removeprefix("evaluate them: ")
+    assert command == "blendbench copilot=reddy_laggy pilot=laggy copilot.checkpoint=copilots/reddy_laggy_seed2_copilot.pt"
+    assert run_cli(*shlex.split(command)[1:], *QUICK_EVAL, cwd=tmp_path).returncode == 0
+
+
+@pytest.mark.parametrize(
+    "out, says",
+    [
+        (str(ASSETS / "paper_copilot.pt"), "is inside the installed package's assets"),
+        ("blendbench/assets/paper_copilot.pt", "would make a blendbench/ folder here"),
+    ],
+)
+def test_writing_the_assets_takes_ship(tmp_path, out, says):
+    before = assets_hashes()
+    done = run_cli(*TINY, f"out={out}", cwd=tmp_path, command="blendbench-train")
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and says in done.stderr and "ship=true" in done.stderr
+    assert assets_hashes() == before and not (tmp_path / "blendbench").exists()
+
+
+def test_progress_false_quiets_torchrl_and_the_bar_ends_at_its_total(tmp_path):
+    quiet = run_plain(*TINY, "progress=false", cwd=tmp_path, state=tmp_path / "state", command="blendbench-train")
+    assert quiet.returncode == 0 and "torchrl" not in quiet.stderr and "%|" not in quiet.stderr
+    shown = run_plain(*TINY, cwd=tmp_path, state=tmp_path / "state", command="blendbench-train")
+    last_bar = shown.stderr.replace("\r", "\n").strip().splitlines()[-1]
+    assert last_bar.startswith("100%|") and "320/320" in last_bar and "episodes=2/5000" in last_bar
