@@ -26,7 +26,7 @@ lanes: 16          # episodes flown in lockstep (the same numbers as lanes=1, wh
 
 leaderboard:
   path: leaderboards/${env.name}.csv   # one board a task; relative to where the command runs
-  write: true
+  write: true     # false: no leaderboard row and no episode records (the table is still printed)
   episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench

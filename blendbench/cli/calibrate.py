@@ -3,54 +3,54 @@
     blendbench-calibrate pilot=novice target=paper_bl1 out=conf/pilot/novice.yaml
     blendbench-calibrate pilot=novice target=path/to/study out=my_novice.yaml   (that study's own BL1 trials)
 
-Settings (key=value): pilot (novice), target (paper_bl1, or a study folder),
-episodes (calibration episodes a grid point, 500), seed (of the calibration
-episodes, 7; keep it off the seed you check with), grid (full or tiny),
-out (the YAML to write; default <pilot>.yaml here), throttle (0.75).
+A Hydra command like the others: its settings and defaults are conf/calibrate.yaml's, `--help` lists them
+(help.py), and every mistake is refused in one line before the grid search (preflight.py), Hydra's log of the
+run going to the user's state folder (run_dirs.py).
 """
 
 from __future__ import annotations
 
 import sys
+from collections.abc import Mapping
 from pathlib import Path
 
+import hydra
+from omegaconf import DictConfig
+
+from blendbench.cli.run_dirs import leave_no_folder_when_refused, register_resolver
 from blendbench.files import check_name_lengths, check_writable_file
 from blendbench.errors import BlendbenchError, one_line_errors
 from blendbench.settings import seed_number, whole_number
 
-DEFAULTS = {"pilot": "novice", "target": "paper_bl1", "episodes": "500", "seed": "7", "grid": "full", "out": None, "throttle": "0.75"}
+PROG = "blendbench-calibrate"
 GRIDS = ("full", "tiny")
+register_resolver()  # `${blendbench_runs:}` in conf/calibrate.yaml's hydra.run.dir
 
 
-def parse(argv: list[str]) -> dict:
-    """key=value words into the settings, every key known, numbers numbers, and `out` writable."""
+def checked_settings(cfg: Mapping) -> dict:
+    """conf/calibrate.yaml's settings as composed (`pilot`: the pilot config's name), checked: a pilot with a grid, a known grid, numbers in range, `out` writable."""
     from blendbench.envs.lunar_lander import BlendLunarLander  # the throttle's range
 
-    settings = dict(DEFAULTS)
-    for word in argv:
-        key, eq, value = word.partition("=")
-        if not eq or key not in DEFAULTS:
-            raise BlendbenchError(f"{word!r} is not a setting: give key=value with key one of {', '.join(DEFAULTS)}")
-        settings[key] = value
+    settings = {key: cfg[key] for key in ("target", "episodes", "seed", "grid", "out", "throttle")}
+    settings["pilot"] = cfg.pilot.name
     if settings["pilot"] != "novice":
         raise BlendbenchError(f"pilot={settings['pilot']} cannot be calibrated: only novice has a search grid")
     if settings["grid"] not in GRIDS:
         raise BlendbenchError(f"grid={settings['grid']} is not allowed: allowed are {', '.join(GRIDS)}")
-    settings["episodes"] = whole_number("episodes", _read(settings["episodes"], int), 1)
-    settings["seed"] = seed_number("seed", _read(settings["seed"], int))
-    settings["throttle"] = BlendLunarLander.SETTINGS["throttle"].check("throttle", _read(settings["throttle"], float))
-    settings["out"] = Path(settings["out"] or f"{settings['pilot']}.yaml")
+    settings["target"] = str(settings["target"])
+    settings["episodes"] = whole_number("episodes", settings["episodes"], 1)
+    settings["seed"] = seed_number("seed", settings["seed"])
+    settings["throttle"] = BlendLunarLander.SETTINGS["throttle"].check("throttle", settings["throttle"])
+    settings["out"] = Path(str(settings["out"] or f"{settings['pilot']}.yaml"))
     check_name_lengths(settings["out"], "out")  # before the grid search, not after it
     check_writable_file(settings["out"], "out")
     return settings
 
 
-def _read(text: str, kind: type) -> int | float | str:
-    """`text` as a `kind` (int, float), or as typed when it is none, for the check to refuse by name."""
-    try:
-        return kind(text)
-    except ValueError:
-        return text
+def check_calibrate(cfg: DictConfig) -> None:
+    """The composed config checked, for preflight (before Hydra makes a folder) and again in the job."""
+    checked_settings(cfg)
+    target_rates(str(cfg.target))
 
 
 def target_rates(target: str) -> tuple[dict, str]:
@@ -98,10 +98,18 @@ def yaml_text(settings: dict, fit, target: dict, source: str, command: str) -> s
 
 
 def calibrate(argv: list[str]) -> Path:
+    """Fit as the command line `argv` (KEY=VALUE words) says, composed and checked as `blendbench-calibrate` does it."""
+    from blendbench.cli.preflight import preflight
+
+    [cfg] = preflight("calibrate", argv, check_calibrate)
+    return fit_and_write(checked_settings(cfg), f"{PROG} " + " ".join(argv))
+
+
+def fit_and_write(settings: dict, command: str) -> Path:
+    """Search the pilot's grid for the target's rates, printing each point, and write the fitted pilot's YAML."""
     from blendbench.files import atomic_write
     from blendbench.pilots.calibration import NOVICE_GRID, TINY_GRID, grid_search
 
-    settings = parse(argv)
     target, source = target_rates(settings["target"])
     grid = NOVICE_GRID if settings["grid"] == "full" else TINY_GRID
 
@@ -110,17 +118,26 @@ def calibrate(argv: list[str]) -> Path:
 
     fit = grid_search(settings["pilot"], grid, target, settings["episodes"], settings["seed"], settings["throttle"], report)
     out = settings["out"]
-    command = "blendbench-calibrate " + " ".join(argv)
     text = yaml_text(settings, fit, target, source, command)
     atomic_write(out, lambda file: file.write(text), mode="w")
     print(f"wrote {out}: " + " ".join(f"{k}={v}" for k, v in fit.params.items()))
     return out
 
 
-@one_line_errors("blendbench-calibrate")
-def main(argv: list[str] | None = None) -> None:
-    argv = sys.argv[1:] if argv is None else argv
-    if {"-h", "--help"} & set(argv):
-        print("usage: blendbench-calibrate [KEY=VALUE ...]\n\n" + __doc__.strip().replace("`", ""))
-        return
-    calibrate(argv)
+@hydra.main(config_path="pkg://blendbench.conf", config_name="calibrate", version_base="1.3")
+@one_line_errors(PROG)
+@leave_no_folder_when_refused
+def _calibrate(cfg: DictConfig) -> None:
+    check_calibrate(cfg)  # again in the job: preflight leaves some command lines to Hydra
+    fit_and_write(checked_settings(cfg), f"{PROG} " + " ".join(sys.argv[1:]))
+
+
+@one_line_errors(PROG)
+def main() -> None:
+    """`blendbench-calibrate`: `--help`, or the command line composed and checked, then fitted by Hydra's job."""
+    from blendbench.cli.help import print_help_if_asked
+    from blendbench.cli.preflight import preflight
+
+    print_help_if_asked(PROG, sys.argv[1:])
+    preflight("calibrate", sys.argv[1:], check_calibrate)
+    _calibrate()

@@ -17,6 +17,10 @@ from dataclasses import dataclass
 from importlib.resources import files
 
 HELP_FLAGS = ("--help", "-h")
+GROUP_SETTINGS = (
+    "Each group's option has settings of its own, set as GROUP.KEY=VALUE (pilot.lag_prob=0.85, env.flat=true): "
+    "`--cfg job` with the options picked prints them all with their values."
+)
 
 
 @dataclass(frozen=True)
@@ -28,7 +32,7 @@ class Command:
     config: str
     groups: tuple[str, ...]  # the config groups it reads, in the order shown; `+` marks one added with `+group=`
     logs: str = ""  # where Hydra's log and config of a run go; "" for runs_root()'s
-    schemas: tuple[str, ...] = ()  # the configs of its defaults whose settings are listed too (blendbench-train's DDQN schema)
+    schemas: tuple[str, ...] = ()  # the configs of its defaults whose settings are listed too: DDQN's schema, the rerun logger's
 
 
 COMMANDS = {
@@ -41,6 +45,7 @@ COMMANDS = {
         "(every built-in arbitrator of the task's actions); pick one condition with +arbitrator=NAME.",
         "config",
         ("+arbitrator", "pilot", "copilot", "comparison", "env", "logger"),
+        schemas=("copilot/paper", "logger/rerun"),
     ),
     "blendbench-train": Command(
         "blendbench-train [GROUP=OPTION | KEY=VALUE ...]",
@@ -50,6 +55,14 @@ COMMANDS = {
         "train",
         ("agent", "copilot"),
         schemas=("trainer/ddqn",),
+    ),
+    "blendbench-calibrate": Command(
+        "blendbench-calibrate [KEY=VALUE ...]",
+        "Fit a simulated pilot (novice) to people's solo rates, the paper's BL1 row or a study folder's own BL1 trials, "
+        "by a grid search that prints each point, and write the fitted pilot's YAML, which says what it was fitted to "
+        "and how close it came (copied to conf/pilot/, pilot=<its name> flies it; docs/study.md).",
+        "calibrate",
+        ("pilot",),
     ),
     "blendbench-study run": Command(
         "blendbench-study run participant=ID [GROUP=OPTION | KEY=VALUE ...]",
@@ -75,14 +88,18 @@ def help_text(command: str) -> str:
     text = files("blendbench.conf").joinpath(f"{spec.config}.yaml").read_text()
     lines = [f"usage: {spec.usage}", "", *_wrap(spec.summary), "", "Common command lines:"]
     lines += [f"  {example}" for example in _examples(text)]
-    lines += ["", "Config groups (GROUP=OPTION):"]
-    options = _group_options([g.lstrip("+") for g in spec.groups])
-    lines += [f"  {group:<12} {_listed(group, options.get(group.lstrip('+'), []))}" for group in spec.groups]
+    if spec.groups:
+        lines += ["", "Config groups (GROUP=OPTION):"]
+        options = _group_options([g.lstrip("+") for g in spec.groups])
+        lines += [f"  {group:<12} {_listed(group, options.get(group.lstrip('+'), []))}" for group in spec.groups]
     configs = [spec.config, *spec.schemas]
     lines += ["", f"Settings (KEY=VALUE; the defaults of {', '.join(f'conf/{name}.yaml' for name in configs)}):"]
     for name in configs:
         config_text = files("blendbench.conf").joinpath(f"{name}.yaml").read_text()
-        lines += [f"  {key + '=' + value:<24} {comment}" for key, value, comment in _settings(config_text)]
+        prefix = _package_prefix(name, config_text)
+        settings = [(k, v, c) for k, v, c in _settings(config_text) if not (prefix and k == "name")]  # a group's name: its option
+        lines += [f"  {prefix + key + '=' + value:<24} {comment}" for key, value, comment in settings]
+    lines += ["", *_wrap(GROUP_SETTINGS)] if spec.groups else []
     logs = spec.logs or f"Hydra keeps each run's log and config under {_runs_hint()} (docs/quickstart.md)."
     lines += ["", *_wrap(f"{logs} `--cfg job` prints the composed config; `--hydra-help` lists Hydra's own flags."), ""]
     return "\n".join(lines)
@@ -104,13 +121,33 @@ def _examples(config_text: str) -> list[str]:
 
 
 def _settings(config_text: str) -> list[tuple[str, str, str]]:
-    """(key, default, comment) of each top-level scalar setting of a config file."""
-    found = []
+    """(key, default, comment) of each scalar setting of a config file, top-level or one mapping down (`leaderboard.path`).
+
+    A comment goes on over the comment-only lines indented under it (a setting's second line of description).
+    """
+    found, section = [], None
     for line in config_text.splitlines():
-        match = re.match(r"^(\w+):\s*([^#\s][^#]*?)?\s*(?:#\s*(.*))?$", line)
-        if match and match[1] not in ("defaults", "hydra") and match[2] is not None:
-            found.append((match[1], match[2], match[3] or ""))
+        top = re.match(r"^(\w+):\s*([^#\s][^#]*?)?\s*(?:#\s*(.*))?$", line)
+        nested = re.match(r"^\s{2,}(\w+):\s*([^#\s][^#]*?)?\s*(?:#\s*(.*))?$", line)
+        more = re.match(r"^\s+#\s*(.*)$", line)
+        if top:
+            section = top[1] if top[2] is None and top[1] not in ("defaults", "hydra") else None
+            if top[1] not in ("defaults", "hydra") and top[2] is not None:
+                found.append((top[1], top[2], top[3] or ""))
+        elif nested and section and nested[2] is not None:
+            found.append((f"{section}.{nested[1]}", nested[2], nested[3] or ""))
+        elif more and found and found[-1][2]:
+            key, value, comment = found[-1]
+            found[-1] = (key, value, f"{comment} {more[1]}")
     return found
+
+
+def _package_prefix(name: str, config_text: str) -> str:
+    """How a config's keys are typed on the command line: as they are for `# @package _global_` (or the
+    command's own config), else under the group's name (`logger.path` for conf/logger/rerun.yaml)."""
+    if "/" not in name or "# @package _global_" in config_text:
+        return ""
+    return name.split("/")[0] + "."
 
 
 def _group_options(groups: Sequence[str]) -> dict[str, list[str]]:

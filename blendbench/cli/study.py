@@ -97,43 +97,67 @@ def _seconds(key: str, value, allowed: str, within) -> float:
     return seconds
 
 
+def _parser(command: str, description: str, examples: str) -> argparse.ArgumentParser:
+    """The argument parser of `blendbench-study COMMAND`, its help ending with its common command lines."""
+    return argparse.ArgumentParser(
+        prog=f"{PROG} {command}", description=description, epilog=f"common command lines:\n{examples}",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+
+
 @one_line_errors(PROG)
 def _analyze(argv: list[str]) -> None:
-    from blendbench.study.analysis import analyze_study, parse_channels
-
-    parser = argparse.ArgumentParser(prog=f"{PROG} analyze", description="The paper's Tables I-III, statistics and figures.")
-    parser.add_argument("study_dir", type=Path)
+    parser = _parser(
+        "analyze",
+        "The paper's Tables I-III, the statistical tests and the figures of a study folder, written to --out and printed as markdown.",
+        "  blendbench-study analyze study                           every participant of study/, into study/analysis/\n"
+        "  blendbench-study analyze study --last-n 10 --out t10     Table I over the last 10 episodes of each trial, into t10/\n"
+        "  blendbench-study analyze study --physio-channels HR=HeartRate,RR=BreathingRate   the streams' own channel labels",
+    )
+    parser.add_argument("study_dir", type=Path, help="the study folder: one subfolder per participant (blendbench-study run's dir)")
     parser.add_argument("--out", type=Path, default=None, help="where to write (default: STUDY_DIR/analysis)")
     parser.add_argument("--last-n", type=int, default=30, help="episodes per trial averaged for Table I (default: %(default)s)")
     parser.add_argument("--workload", choices=("raw", "weighted"), default="raw", help="Table I's workload: raw or weighted TLX (default: %(default)s)")
     parser.add_argument("--physio-channels", default="HR=HR,HRV=HRV,RR=RR",
                         help="Table III's columns as COLUMN=channel label (default: %(default)s)")
     args = parser.parse_args(argv)
+    from blendbench.study.analysis import analyze_study, parse_channels  # scipy and pandas: after --help
+
     report = analyze_study(args.study_dir, args.out, args.last_n, args.workload, parse_channels(args.physio_channels))
     print(report)
 
 
 @one_line_errors(PROG)
 def _clone(argv: list[str]) -> None:
-    from blendbench.study.cloning import train_clone
-
-    parser = argparse.ArgumentParser(prog=f"{PROG} clone", description="Train the `cloned` pilot on recorded trials.")
+    parser = _parser(
+        "clone",
+        "Train the `cloned` pilot (pilot=cloned) on recorded trials: every step's pilot observation and previous action in, the pilot's action out; a seeded 10% of the episodes held out.",
+        "  blendbench-study clone study/P01/BL1-v0 --out p01.pt                 one trial of participant P01\n"
+        "  blendbench-study clone study/P01/BL1-v0 study/P01/BL2-v0 --out p01.pt --epochs 50   two trials, longer",
+    )
     parser.add_argument("trials", type=Path, nargs="+", help="trial folders (e.g. study/P01/BL1-v0)")
     parser.add_argument("--out", type=Path, required=True, help="the model file (.pt; its .json goes beside it)")
-    parser.add_argument("--epochs", type=int, default=30)
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--epochs", type=int, default=30, help="passes over the recorded steps (default: %(default)s)")
+    parser.add_argument("--seed", type=int, default=0, help="fixes the held-out episodes and the initial weights (default: %(default)s)")
     args = parser.parse_args(argv)
+    from blendbench.study.cloning import train_clone  # torch: after --help
+
     metadata = train_clone(args.trials, args.out, args.epochs, args.seed)
     print(f"{args.out}: {metadata['examples']} examples, held-out accuracy {metadata['held_out_accuracy']}")
 
 
 @one_line_errors(PROG)
 def _streams(argv: list[str]) -> None:
-    import pylsl
-
-    parser = argparse.ArgumentParser(prog=f"{PROG} streams", description="List the LSL streams in reach.")
+    parser = _parser(
+        "streams",
+        "List the LSL streams in reach (name, type, source id, rate, channel labels, host), to set up a sensor.",
+        "  blendbench-study streams               listen 2 s\n"
+        "  blendbench-physio-sim & blendbench-study streams --wait 5   a simulated sensor, then the list",
+    )
     parser.add_argument("--wait", type=float, default=2.0, help="seconds to listen (default: %(default)s)")
     args = parser.parse_args(argv)
+    import pylsl
+
     from blendbench.study.physio import channel_labels
 
     found = pylsl.resolve_streams(args.wait)

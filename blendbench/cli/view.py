@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import subprocess
+import sys
 from pathlib import Path
 
 from blendbench.errors import BlendbenchError
@@ -16,7 +17,13 @@ from blendbench.viewer.files import check_recording, viewer_executable
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="blendbench-view", description="Open blendbench recordings in the Rerun viewer.")
+    parser = argparse.ArgumentParser(
+        prog="blendbench-view", description="Open blendbench recordings in the Rerun viewer (docs/viewer.md says what each panel shows).",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="common command lines:\n"
+        "  blendbench +arbitrator=abeta logger=rerun logger.path=runs/abeta.rrd && blendbench-view runs/abeta.rrd   record, then open\n"
+        "  blendbench-view runs/abeta.rrd runs/hoai.rrd      two recordings in one viewer",
+    )
     parser.add_argument("paths", nargs="+", type=Path, metavar="PATH", help="a .rrd file written by `blendbench logger=rerun`")
     args = parser.parse_args(argv)
     try:

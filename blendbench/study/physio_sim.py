@@ -52,11 +52,18 @@ def publish(name: str = "blendbench-physio-sim", rate: float = 1.0, seconds: flo
 
 
 def main(argv: list[str] | None = None) -> None:
-    parser = argparse.ArgumentParser(prog="blendbench-physio-sim", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="blendbench-physio-sim", description=__doc__.splitlines()[0], formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="common command lines:\n"
+        "  blendbench-physio-sim                        HR, HRV and RR once a second until Ctrl-C\n"
+        "  blendbench-physio-sim --seconds 60 --rate 4  a minute at 4 samples a second\n"
+        "  blendbench-physio-sim &                      in the background, then a session that records it (docs/study.md):\n"
+        "  blendbench-study run participant=S01 pilot=laggy 'physio.streams=[{name: blendbench-physio-sim}]'",
+    )
     parser.add_argument("--name", default="blendbench-physio-sim", help="the LSL stream name (default: %(default)s)")
     parser.add_argument("--rate", type=float, default=1.0, help="samples per second (default: %(default)s, a chest strap's summary rate)")
     parser.add_argument("--seconds", type=float, default=None, help="stop after this long (default: run until Ctrl-C)")
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--seed", type=int, default=0, help="fixes the three processes' noise (default: %(default)s)")
     args = parser.parse_args(argv)
     if args.rate <= 0:
         parser.error(f"--rate {args.rate:g} is not allowed: it must be > 0")

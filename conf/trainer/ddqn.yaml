@@ -50,6 +50,7 @@ num_envs: 8                  # [probe] landers stepped in lockstep: one numpy fo
 frames_per_batch: 64         # [probe] frames per batch (8 steps of each lander); ε, the criterion and updates run between batches
 updates_per_batch: 16        # [probe] gradient updates per batch: 0.25 per env step, SB3's default train_freq=4 (~2.4x faster than 1 per step)
 n_steps: 1                   # [paper] one-step TD targets; n > 1: torchrl's MultiStep n-step returns (blendbench/copilots/ddqn/replay.py)
-replay: uniform              # [paper] uniform replay; prioritized: torchrl's TensorDictPrioritizedReplayBuffer on the loss's td_error
+replay: uniform              # [paper] uniform replay; prioritized: torchrl's TensorDictPrioritizedReplayBuffer on the loss's td_error,
+                             # where torchrl's C++ extension loads (not against torch 2.13: refused in one line)
 priority_alpha: 0.6          # [ours, after Schaul et al.] prioritized replay: priority exponent
 priority_beta: 0.4           # [ours, after Schaul et al.] prioritized replay: importance-weight exponent (fixed)

@@ -30,8 +30,11 @@ def make_buffer(settings) -> TensorDictReplayBuffer:
             return TensorDictPrioritizedReplayBuffer(
                 alpha=settings.priority_alpha, beta=settings.priority_beta, storage=storage, priority_key="td_error"
             )
-        except RuntimeError as err:  # its sum trees are torchrl's C++ extension, which must match the installed torch
-            raise BlendbenchError(f"replay=prioritized is not available with this torchrl install ({err})") from None
+        except RuntimeError:  # its sum trees are torchrl's C++ extension, which must match the installed torch
+            raise BlendbenchError(
+                f"replay=prioritized is not available with this torchrl install: its sum trees are torchrl's C++ extension, "
+                f"which does not load against torch {torch.__version__} (torchrl's warning above says why); use replay=uniform"
+            ) from None
     return TensorDictReplayBuffer(storage=storage)
 
 
