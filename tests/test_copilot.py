@@ -3,6 +3,7 @@
 import copy
 import json
 import shutil
+import zipfile
 from pathlib import Path
 
 import gymnasium
@@ -15,7 +16,8 @@ from blendbench.networks.checkpoint import load_checkpoint, metadata_path, save_
 from blendbench.copilots.ddqn.copilot import SHIPPED, Copilot
 from blendbench.copilots.ddqn.loss import DoubleDQNLoss
 from blendbench.copilots.ddqn.train import _make_update, epsilon, train_copilot
-from blendbench.networks.network import make_network
+from blendbench.networks.network import layer_shapes, make_network
+from blendbench.networks.pt_reader import _rebuild_tensor, read_state_dict
 from blendbench.copilots.ddqn.settings import TrainSettings
 from blendbench.envs import LANDER_ID
 from blendbench.envs.observations import copilot_views
@@ -92,7 +94,7 @@ def test_compiled_training_runs_and_writes_a_loadable_checkpoint(tmp_path, monke
     copilot = Copilot.load(out)
     assert copilot.metadata["settings"]["compile"] is True and copilot.metadata["env_steps"] == result.env_steps
     saved, _ = load_checkpoint(out, "paper")
-    assert saved.keys() == result.state_dict.keys() and all(torch.equal(saved[k], v) for k, v in result.state_dict.items())
+    assert saved.keys() == result.state_dict.keys() and all(np.array_equal(saved[k], v.numpy()) for k, v in result.state_dict.items())
     q = copilot.q_values_batch(np.random.default_rng(0).normal(size=(8, 7)).astype(np.float32))
     assert q.shape == (8, 6) and np.isfinite(q).all()
 
@@ -156,7 +158,7 @@ def test_settings_check_types_and_ranges():
 def test_numpy_q_values_equal_the_torch_network():
     state_dict, _ = load_checkpoint(SHIPPED, "paper")
     network = make_network(7)
-    network.load_state_dict(state_dict)
+    network.load_state_dict({key: torch.from_numpy(weights.copy()) for key, weights in state_dict.items()})
     copilot = Copilot.load()
     obs = np.random.default_rng(0).normal(size=(256, 7)).astype(np.float32)
     with torch.no_grad():  # in float64, as the copilot computes (float32 would differ in the last bits)
@@ -222,6 +224,40 @@ def test_a_missing_checkpoint_is_a_one_line_error(tmp_path):
     with pytest.raises(BlendbenchError, match="not found") as error:
         Copilot.load(path)
     assert_one_line_naming(error, path)
+
+
+def test_checkpoints_are_read_without_torch_as_torch_reads_them(tmp_path):
+    shipped = sorted(p for p in (REPO / "blendbench" / "assets").glob("*.pt") if not p.name.endswith(".state.pt"))
+    odd = tmp_path / "odd.pt"  # a view with an offset and strides (a transposed slice), and other dtypes
+    torch.save({"t": torch.arange(12.0).reshape(3, 4)[1:, ::2].t(), "b": torch.tensor([True, False]), "i": torch.arange(3)}, odd)
+    for path in [*shipped, odd]:
+        ours, theirs = read_state_dict(path), torch.load(path, map_location="cpu", weights_only=True)
+        assert list(ours) == list(theirs), path
+        for key, tensor in theirs.items():
+            expected = tensor.numpy()
+            assert ours[key].dtype == expected.dtype and ours[key].shape == expected.shape and np.array_equal(ours[key], expected), (path, key)
+    assert len(shipped) > 20
+
+
+def test_the_shapes_a_checkpoint_is_checked_against_are_the_networks():
+    for in_features, hidden in [(7, (32, 64, 32, 16)), (15, (64, 64)), (9, (5,))]:
+        built = {key: tuple(value.shape) for key, value in make_network(in_features, hidden).state_dict().items()}
+        assert layer_shapes(in_features, hidden) == built
+
+
+def test_a_storage_shorter_than_its_tensor_is_refused_not_read(tmp_path):
+    path = tmp_path / "short.pt"
+    torch.save({"w": torch.zeros(4)}, path)
+    with zipfile.ZipFile(path) as archive:
+        entries = {name: archive.read(name) for name in archive.namelist()}
+    entries[next(name for name in entries if name.endswith("/data/0"))] = b"\0" * 8  # 2 float32 values where 4 are read
+    with zipfile.ZipFile(path, "w") as archive:
+        for name, data in entries.items():
+            archive.writestr(name, data)
+    with pytest.raises(ValueError):
+        read_state_dict(path)
+    with pytest.raises(ValueError, match="past its storage"):  # a view as_strided would take past the end
+        _rebuild_tensor(np.zeros(2, np.float32), 1, (2,), (1,))
 
 
 @pytest.mark.parametrize("damage", ["random bytes", "truncated"])

@@ -14,14 +14,15 @@ import json
 import os
 from pathlib import Path
 
-import torch
+import numpy as np
 
 from blendbench.files import atomic_write
-from blendbench.networks.network import HIDDEN, MAX_WEIGHTS, make_network, weight_count
+from blendbench.networks.network import HIDDEN, MAX_WEIGHTS, layer_shapes, weight_count
+from blendbench.networks.pt_reader import read_state_dict
 from blendbench.envs.observations import VIEW_SIZES, check_view
 from blendbench.errors import BlendbenchError
 
-StateDict = dict[str, torch.Tensor]
+StateDict = dict  # a network's weights by name: torch tensors while training, float32 numpy arrays once loaded (no torch)
 
 
 def metadata_path(path: str | os.PathLike) -> Path:
@@ -31,6 +32,8 @@ def metadata_path(path: str | os.PathLike) -> Path:
 
 def save_checkpoint(path: str | os.PathLike, state_dict: StateDict, metadata: dict) -> None:
     """Write the weights to `path` (.pt) and `metadata` to the .json beside it."""
+    import torch  # only the trainers write: evaluation reads without torch (pt_reader.py)
+
     atomic_write(path, lambda f: torch.save(state_dict, f))
     atomic_write(metadata_path(path), lambda f: json.dump(metadata, f, indent=2, allow_nan=False), mode="w")
 
@@ -69,7 +72,8 @@ def load_network(
 
 
 def load_weights(path: Path, kind: str, writer: str) -> StateDict:
-    """The state_dict at `path`, checked to hold finite float32 tensors (what every trainer writes)."""
+    """The state_dict at `path` as numpy arrays (read without torch), checked to hold finite float32 weights (what every
+    trainer writes)."""
     try:
         found = path.is_file()
     except OSError as err:  # a name too long for the file system, say
@@ -77,17 +81,17 @@ def load_weights(path: Path, kind: str, writer: str) -> StateDict:
     if not found:
         raise BlendbenchError(f"{kind} checkpoint {path} not found: expected a .pt file written by {writer}")
     try:
-        state_dict = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as err:  # any failure to unpickle means the file is not a checkpoint
+        state_dict = read_state_dict(path)
+    except (OSError, ValueError) as err:  # any failure to unpickle means the file is not a checkpoint
         raise BlendbenchError(
             f"{kind} checkpoint {path} is unreadable ({type(err).__name__}): expected a torch state_dict written by {writer}"
         ) from None
-    if not isinstance(state_dict, dict) or not all(isinstance(v, torch.Tensor) for v in state_dict.values()):
+    if not isinstance(state_dict, dict) or not all(isinstance(v, np.ndarray) for v in state_dict.values()):
         raise BlendbenchError(f"{kind} checkpoint {path} holds a {type(state_dict).__name__}: expected a state_dict of tensors")
     for key, tensor in state_dict.items():
-        if tensor.dtype != torch.float32:
-            raise BlendbenchError(f"{kind} checkpoint {path} holds {key} as {tensor.dtype}: expected float32 weights, as {writer} writes them")
-        if not torch.isfinite(tensor).all():
+        if tensor.dtype != np.float32:
+            raise BlendbenchError(f"{kind} checkpoint {path} holds {key} as torch.{tensor.dtype}: expected float32 weights, as {writer} writes them")
+        if not np.isfinite(tensor).all():
             raise BlendbenchError(f"{kind} checkpoint {path} holds non-finite weights (NaN or inf) in {key}: its training diverged; retrain it")
     return state_dict
 
@@ -114,8 +118,7 @@ def _hidden(metadata: dict, path: Path, kind: str) -> tuple[int, ...]:
 
 
 def _check_shapes(path: Path, state_dict: StateDict, in_features: int, hidden: tuple[int, ...], inputs: str, kind: str) -> None:
-    with torch.device("meta"):  # shapes only: metadata naming huge layers allocates nothing
-        expected = {k: tuple(v.shape) for k, v in make_network(in_features, hidden).state_dict().items()}
+    expected = layer_shapes(in_features, hidden)  # shapes only: metadata naming huge layers allocates nothing
     found = {k: tuple(v.shape) for k, v in state_dict.items()}
     if found == expected:
         return

@@ -26,6 +26,7 @@ from torchrl.modules import MLP, ProbabilisticActor, TanhNormal, ValueOperator
 from torchrl.objectives import SACLoss
 
 from blendbench.copilots.sac.lanes import ACTION_SIZE, OBSERVATION_SIZE
+from blendbench.networks.network import as_array
 
 Layers = list[tuple[np.ndarray, np.ndarray]]  # (W transposed, b) per Linear: x @ W + b
 Q_HEADS = 2
@@ -79,11 +80,11 @@ def expected_shapes(hidden: Sequence[int], in_features: int = OBSERVATION_SIZE) 
     return dict(sorted(shapes.items()))
 
 
-def numpy_layers(state_dict: Mapping[str, torch.Tensor], prefix: str, dtype=np.float64) -> Layers:
+def numpy_layers(state_dict: Mapping, prefix: str, dtype=np.float64) -> Layers:
     """The Linear layers under `prefix` (`actor`, `q0`, `q1`) as numpy (W transposed, b) copies of `dtype`."""
     indices = sorted({int(key.split(".")[1]) for key in state_dict if key.startswith(prefix + ".")})
     return [
-        (state_dict[f"{prefix}.{i}.weight"].detach().numpy().T.astype(dtype), state_dict[f"{prefix}.{i}.bias"].detach().numpy().astype(dtype))
+        (as_array(state_dict[f"{prefix}.{i}.weight"]).T.astype(dtype), as_array(state_dict[f"{prefix}.{i}.bias"]).astype(dtype))
         for i in indices
     ]
 
