@@ -1,15 +1,19 @@
 """How fast every command starts: each `--help` (median of 3 wall times, and which heavy libraries it imported),
 and a one-episode condition's run, which is a 100-episode condition's start-up plus one episode.
 
-    .venv/bin/python benchmarks/startup.py [--out benchmarks/results/startup.json]
+    .venv/bin/python benchmarks/startup.py --label after [--out benchmarks/results/startup.json]
+    git archive ec8dffd | tar -x -C /tmp/base && PYTHONPATH=/tmp/base .venv/bin/python benchmarks/startup.py --label before
 
-Each command runs in a fresh process, as a user types it (its console script), from an empty temp folder.
+Each command runs in a fresh process, as a user types it (its console script), from an empty temp folder; the
+figures go into the JSON file under `--label`, beside the other labels' (the second line: another tree's code,
+found first on PYTHONPATH, measured by the same interpreter).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import statistics
 import subprocess
@@ -73,15 +77,26 @@ def measure(command: str, cwd: str, runs: int = 3) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--out", default="benchmarks/results/startup.json", help="the JSON file the figures are written to")
+    parser.add_argument("--label", required=True, help="what is measured (e.g. before, after): the figures' key in --out")
+    parser.add_argument("--out", default="benchmarks/results/startup.json", help="the JSON file the figures are added to")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as cwd:
         helps = [{**measure(command, cwd), "imports": heavy_imports(command, cwd)} for command in HELPS]
         condition = measure(ONE_EPISODE, cwd)
     for row in [*helps, condition]:
         print(f"{row['median_s']:6.2f} s  {row['command']}  {' '.join(row.get('imports', []))}")
-    result = {"machine": platform.processor() or platform.machine(), "python": platform.python_version(), "help": helps, "one_episode": condition}
-    Path(args.out).write_text(json.dumps(result, indent=1) + "\n")
+    import blendbench
+
+    out = Path(args.out)
+    results = json.loads(out.read_text()) if out.exists() else {}
+    results[args.label] = {
+        "code": str(Path(blendbench.__file__).parent),
+        "machine": f"{platform.machine()}, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end",
+        "python": platform.python_version(),
+        "help": helps,
+        "one_episode": condition,
+    }
+    out.write_text(json.dumps(results, indent=1) + "\n")
 
 
 if __name__ == "__main__":
