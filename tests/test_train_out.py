@@ -46,6 +46,22 @@ def test_a_reddy_copilots_command_names_its_copilot_and_pilot(tmp_path):
 
 
 @pytest.mark.parametrize(
+    "agent, budget, command",
+    [
+        ("trained_pilot", [], "blendbench pilot=trained pilot.checkpoint=copilots/trained_pilot.pt"),
+        ("lander_continuous_expert", ["max_env_steps=128", "keep=last"],
+         "blendbench env=lunarlander_continuous +arbitrator=ida arbitrator.expert=copilots/lander_continuous_expert.pt"),
+    ],
+)
+def test_an_agent_that_sees_the_goal_is_evaluated_as_a_pilot_or_an_expert(tmp_path, agent, budget, command):
+    done = run_cli(f"agent={agent}", *TINY, *budget, cwd=tmp_path, command="blendbench-train")
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip().splitlines()[-1] == f"evaluate them: {command}"
+    quick = [arg for arg in QUICK_EVAL if not arg.startswith("+arbitrator") or "+arbitrator" not in command]
+    assert run_cli(*shlex.split(command)[1:], *quick, cwd=tmp_path).returncode == 0
+
+
+@pytest.mark.parametrize(
     "out, says",
     [
         (str(ASSETS / "paper_copilot.pt"), "is inside the installed package's assets"),

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 import shlex
 from collections.abc import Mapping
 from pathlib import Path
@@ -24,7 +25,7 @@ def training_summary(result, out: Path, suffixes: tuple[str, ...], values: Mappi
 
 
 def _ending(result, target: float | None) -> str:
-    mean = f"100-episode mean {result.mean100:.1f}"
+    mean = "no episode finished" if math.isnan(result.mean100) else f"100-episode mean {result.mean100:.1f}"
     if result.reached_criterion:
         return f"criterion met ({mean} >= {target})"
     if target is None:
