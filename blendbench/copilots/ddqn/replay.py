@@ -33,7 +33,7 @@ def make_buffer(settings) -> TensorDictReplayBuffer:
         except RuntimeError:  # its sum trees are torchrl's C++ extension, which must match the installed torch
             raise BlendbenchError(
                 f"replay=prioritized is not available with this torchrl install: its sum trees are torchrl's C++ extension, "
-                f"which does not load against torch {torch.__version__} (torchrl's warning above says why); use replay=uniform"
+                f"which does not load against torch {torch.__version__}; use replay=uniform"
             ) from None
     return TensorDictReplayBuffer(storage=storage)
 
