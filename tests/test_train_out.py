@@ -8,6 +8,8 @@ import shlex
 import pytest
 
 from blendbench.copilots.common.checkpoints import ASSETS
+from blendbench.copilots.common.run_files import run_out
+from blendbench.errors import BlendbenchError
 from cli_helpers import run_cli, run_plain
 
 TINY = ["max_env_steps=300", "num_envs=2", "frames_per_batch=64", "learning_starts=64", "batch_size=32"]
@@ -81,3 +83,10 @@ def test_progress_false_quiets_torchrl_and_the_bar_ends_at_its_total(tmp_path):
     shown = run_plain(*TINY, cwd=tmp_path, state=tmp_path / "state", command="blendbench-train")
     last_bar = shown.stderr.replace("\r", "\n").strip().splitlines()[-1]
     assert last_bar.startswith("100%|") and "320/320" in last_bar and "episodes=2/5000" in last_bar
+
+
+def test_ship_puts_outs_file_name_into_the_assets_and_is_a_flag():
+    assert run_out("copilots/paper_seed3_copilot.pt", True) == str(ASSETS / "paper_seed3_copilot.pt")
+    assert run_out("copilots/paper_copilot.pt", False) == "copilots/paper_copilot.pt"
+    with pytest.raises(BlendbenchError, match="ship='yes' is not allowed: ship must be true or false"):
+        run_out("copilots/paper_copilot.pt", "yes")
