@@ -113,7 +113,7 @@ def test_each_agent_config_trains_with_its_pilot_and_table2_alpha(pilot):
     with initialize_config_module("blendbench.conf", version_base="1.3"):
         cfg = compose("train", overrides=[f"agent=reddy_{pilot}"])
     assert (cfg.name, cfg.observation, cfg.pilot.name, cfg.alpha) == (f"reddy_{pilot}", "reddy", pilot, TABLE2_ALPHA[pilot])
-    assert cfg.out == f"blendbench/assets/reddy_{pilot}_copilot.pt" and cfg.flat is False and list(cfg.hidden) == [64, 64]
+    assert cfg.out == f"copilots/reddy_{pilot}_copilot.pt" and cfg.flat is False and list(cfg.hidden) == [64, 64]
     with initialize_config_module("blendbench.conf", version_base="1.3"):
         evaluation = compose("config", overrides=[f"copilot=reddy_{pilot}"])
     assert (evaluation.copilot.observation, evaluation.copilot.checkpoint) == ("reddy", None)
