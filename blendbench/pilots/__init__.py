@@ -12,7 +12,7 @@ from blendbench.pilots.surrogate import SurrogatePilot
 from blendbench.pilots.novice import NovicePilot
 from blendbench.pilots.noop import NoopPilot
 from blendbench.pilots.sensor import SensorPilot
-from blendbench.pilots.trained import TrainedPilot  # torch loads only when one is made
+from blendbench.pilots.trained import TrainedPilot  # its checkpoint is read when one is made (without torch)
 from blendbench.pilots.keyboard import KeyboardPilot  # pygame, minari and torch load only when used
 from blendbench.pilots.cloned import ClonedPilot
 

@@ -80,7 +80,7 @@ class ClonedPilot(Pilot):
 
 
 def _load(path: Path):
-    """The clone's layers (numpy, float32) and metadata, checked (torch loads only here)."""
+    """The clone's layers (numpy, float32) and metadata, checked (read without torch: networks/pt_reader.py)."""
     from blendbench.networks.checkpoint import load_network
     from blendbench.networks.network import numpy_layers
 

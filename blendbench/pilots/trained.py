@@ -24,7 +24,7 @@ OBSERVATION_SIZE = 9
 
 @functools.cache
 def load_trained(path: Path):
-    """The checkpoint's layers (float64) and metadata, read once per process (torch loads only here)."""
+    """The checkpoint's layers (float64) and metadata, read once per process (without torch: networks/pt_reader.py)."""
     from blendbench.networks.checkpoint import load_network
     from blendbench.networks.network import numpy_layers
 
