@@ -125,20 +125,24 @@ def _settings(config_text: str) -> list[tuple[str, str, str]]:
 
     A comment goes on over the comment-only lines indented under it (a setting's second line of description).
     """
-    found, section = [], None
+    found, section, continued = [], None, False  # continued: the line before was the last setting's (or its comment's)
     for line in config_text.splitlines():
         top = re.match(r"^(\w+):\s*([^#\s][^#]*?)?\s*(?:#\s*(.*))?$", line)
         nested = re.match(r"^\s{2,}(\w+):\s*([^#\s][^#]*?)?\s*(?:#\s*(.*))?$", line)
         more = re.match(r"^\s+#\s*(.*)$", line)
+        if more and continued:
+            key, value, comment = found[-1]
+            found[-1] = (key, value, f"{comment} {more[1]}")
+            continue
+        continued = False
         if top:
             section = top[1] if top[2] is None and top[1] not in ("defaults", "hydra") else None
             if top[1] not in ("defaults", "hydra") and top[2] is not None:
                 found.append((top[1], top[2], top[3] or ""))
+                continued = bool(top[3])
         elif nested and section and nested[2] is not None:
             found.append((f"{section}.{nested[1]}", nested[2], nested[3] or ""))
-        elif more and found and found[-1][2]:
-            key, value, comment = found[-1]
-            found[-1] = (key, value, f"{comment} {more[1]}")
+            continued = bool(nested[3])
     return found
 
 
