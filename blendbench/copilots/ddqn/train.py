@@ -149,7 +149,7 @@ def train_copilot(
             collection.request(_exploration(settings, log))
             while stopped is None:
                 batch = collection.receive()
-                ended = _record_episodes(batch, log)
+                _record_episodes(batch, log)
                 buffer.extend(batch.frames)
                 bar.set_postfix(episodes=f"{log.episodes}/{settings.max_episodes}", mean100=f"{log.mean100:.1f}", eps=f"{batch.epsilon:.3f}", refresh=False)
                 bar.update(log.env_steps - bar.n)
@@ -278,9 +278,10 @@ def _exploration(settings: TrainSettings, log: TrainingLog) -> float:
     return 0.0 if settings.alpha else epsilon(settings, log.episodes, log.env_steps)
 
 
-def _record_episodes(batch: Batch, log: TrainingLog) -> int:
-    """Add the batch's steps to the log, one lockstep step at a time; how many episodes ended."""
-    return sum(log.add(done_t, returns_t[done_t].tolist(), batch.epsilon) for done_t, returns_t in zip(batch.done, batch.returns))
+def _record_episodes(batch: Batch, log: TrainingLog) -> None:
+    """Add the batch's steps to the log, one lockstep step at a time."""
+    for done_t, returns_t in zip(batch.done, batch.returns):
+        log.add(done_t, returns_t[done_t].tolist(), batch.epsilon)
 
 
 def _window_mean(returns: list[float], episode: int) -> float:
