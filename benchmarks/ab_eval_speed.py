@@ -19,13 +19,13 @@ from pathlib import Path
 CODE = r"""
 import time
 from blendbench.copilots.ddqn.copilot import Copilot
-from blendbench.evaluation.condition import evaluate_condition
+from blendbench.evaluation.condition import Condition, evaluate
 copilot = Copilot.load()
 env = {"name": "lunarlander", "flat": False, "throttle": 0.75, "max_steps": 1000}
 pilot = {"name": "laggy", "lag_prob": 0.8, "base": "optimal"}
-evaluate_condition(env, pilot, copilot, {"name": "abeta", "beta": 0.5}, 0, 20, None, 100)
+evaluate(Condition(env, pilot, {"name": "abeta", "beta": 0.5}, episodes=20, bootstrap=100), copilot)
 start = time.perf_counter()
-result = evaluate_condition(env, pilot, copilot, {"name": "abeta", "beta": 0.5}, 0, 100, None, 100)
+result = evaluate(Condition(env, pilot, {"name": "abeta", "beta": 0.5}, episodes=100, bootstrap=100), copilot)
 print(sum(e.steps for e in result.episode_log) / (time.perf_counter() - start))
 """
 

@@ -22,7 +22,7 @@ from pathlib import Path  # noqa: E402
 
 from reddy_tables import config  # noqa: E402  (this folder is on sys.path when run as a script)
 from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
-from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
+from blendbench.evaluation.condition import Condition, evaluate  # noqa: E402
 
 RESULTS = Path(__file__).parent / "results"
 
@@ -30,8 +30,8 @@ RESULTS = Path(__file__).parent / "results"
 def score(path: str, pilot: str, episodes: int, seed: int) -> dict:
     copilot = Copilot.load(path, view="reddy")
     alpha = copilot.metadata["alpha"] or 0.0
-    result = evaluate_condition(config("env/lunarlander.yaml"), config(f"pilot/{pilot}.yaml"), copilot, {"name": "qblend", "alpha": alpha},
-                                seed, episodes)
+    result = evaluate(Condition(config("env/lunarlander.yaml"), config(f"pilot/{pilot}.yaml"), {"name": "qblend", "alpha": alpha},
+                                seed=seed, episodes=episodes), copilot)
     s = result.summaries
     return {
         "checkpoint": path,

@@ -24,7 +24,7 @@ import blendbench  # noqa: E402
 from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.copilots.ddqn.train import train_copilot  # noqa: E402
 from blendbench.copilots.ddqn.settings import TrainSettings  # noqa: E402
-from blendbench.evaluation.condition import evaluate_condition  # noqa: E402
+from blendbench.evaluation.condition import Condition, evaluate  # noqa: E402
 
 LAGGY = {"name": "laggy", "base": {"name": "optimal"}, "lag_prob": 0.8}
 NOISY = {"name": "noisy", "base": {"name": "optimal"}, "noise_prob": 0.15}
@@ -55,7 +55,7 @@ def evaluations() -> None:
     for name, pilot, arbitrator in CONDITIONS:
         copilot = Copilot.load(None) if name == "paper" else Copilot.from_config({"name": name, "observation": "reddy", "checkpoint": None})
         for lanes in (1, 16):
-            result = evaluate_condition({"name": "lunarlander"}, pilot, copilot, arbitrator, seed=3, episodes=24, resamples=10, lanes=lanes)
+            result = evaluate(Condition({"name": "lunarlander"}, pilot, arbitrator, seed=3, episodes=24, bootstrap=10), copilot, lanes=lanes)
             digest = hashlib.sha256()
             for e in result.episode_log:
                 for array in (e.states, e.pilot_actions, e.copilot_actions, e.executed_actions, e.sources, e.rewards, e.q_values):

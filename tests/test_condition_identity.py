@@ -1,10 +1,18 @@
 """Condition identity: every setting that changes a result is part of a row's key, and the table's header names it."""
 
 import csv
+import glob
+from pathlib import Path
 
+import yaml
 from cli_helpers import run_cli
+from hydra import compose, initialize_config_module
 
-from blendbench.evaluation.identity import condition_identity
+from blendbench.evaluation.condition import Condition
+from blendbench.evaluation.identity import CopilotProvenance, identify
+
+
+BOARDS = Path(__file__).resolve().parents[1] / "leaderboards"
 
 
 def rows(path):
@@ -12,19 +20,19 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
-def identity(**changes):
+def identity(copilot_seed=0, copilot_sha="abc", copilot_checkpoint=None, **changes):
+    """The identity of the default laggy Aβ condition with `changes` to its settings and copilot."""
     args = dict(env={"name": "lunarlander", "throttle": 0.75, "flat": False, "max_steps": 1000}, pilot={"name": "laggy", "lag_prob": 0.8, "base": "optimal"},
-                copilot_name="paper", copilot_seed=0, copilot_sha="abc", copilot_checkpoint=None, arbitrator={"name": "abeta", "beta": 0.5},
-                seed=0, episodes=100, last_n=None, bootstrap=10_000)
-    return condition_identity(**(args | changes))
+                arbitrator={"name": "abeta", "beta": 0.5}, seed=0, episodes=100, last_n=None, bootstrap=10_000)
+    return identify(Condition(**(args | changes)), CopilotProvenance("paper", copilot_seed, copilot_sha, copilot_checkpoint))
 
 
 def test_the_condition_text_names_only_non_default_settings_sorted():
     assert identity().condition == "arbitrator=abeta arbitrator.beta=0.5 copilot=paper env=lunarlander pilot=laggy"
-    changed = identity(env={"name": "lunarlander", "throttle": 0.9}, pilot={"name": "laggy", "lag_prob": 0.85, "base": "noisy"},
+    changed = identity(env={"name": "lunarlander", "throttle": 0.9}, pilot={"name": "laggy", "lag_prob": 0.85, "base": "sensor"},
                        copilot_seed=2, episodes=20, last_n=5, bootstrap=100)
     assert changed.condition == ("arbitrator=abeta arbitrator.beta=0.5 bootstrap=100 copilot=paper copilot.seed=2 env=lunarlander "
-                                 "env.throttle=0.9 episodes=20 last_n=5 pilot=laggy pilot.base=noisy pilot.lag_prob=0.85")
+                                 "env.throttle=0.9 episodes=20 last_n=5 pilot=laggy pilot.base=sensor pilot.lag_prob=0.85")
     assert changed.shared().startswith("bootstrap=100 copilot=paper copilot.seed=2")
 
 
@@ -32,7 +40,7 @@ def test_every_setting_changes_the_condition_id_and_the_same_condition_keeps_it(
     base = identity().condition_id
     assert identity().condition_id == base and len(base) == 12
     variants = [dict(seed=1), dict(copilot_sha="abd"), dict(copilot_seed=1), dict(episodes=20), dict(last_n=30), dict(bootstrap=100),
-                dict(arbitrator={"name": "abeta", "beta": 0.7}), dict(pilot={"name": "laggy", "lag_prob": 0.85}),
+                dict(arbitrator={"name": "abeta", "beta": 0.7}), dict(pilot={"name": "laggy", "lag_prob": 0.85, "base": "optimal"}),
                 dict(env={"name": "lunarlander", "throttle": 0.9}), dict(env={"name": "lunarlander", "max_steps": 500}),
                 dict(env={"name": "lunarlander", "flat": True}), dict(copilot_checkpoint="runs/mine.pt")]
     ids = {identity(**v).condition_id for v in variants}
@@ -73,3 +81,35 @@ def test_a_reddy_copilot_s_training_seed_is_chosen_by_copilot_seed_and_seed_0_ke
     assert "copilot.seed" not in seed0["condition"]  # the shipped seed's condition is the one the published boards hold
     seed4 = next(r for r in board if r["copilot_seed"] == "4")
     assert "copilot=reddy_laggy copilot.seed=4" in seed4["condition"] and "copilot.seed=4" in seeds[1].stdout.splitlines()[0]
+
+
+def published_rows(every=20):
+    """Every `every`th row of each published leaderboard that holds conditions."""
+    for path in sorted(glob.glob(str(BOARDS / "*.csv"))):
+        yield from (row for row in rows(path)[::every] if "condition_id" in row)
+
+
+def command_line(row):
+    """The overrides that compose a published row's condition, read back from its `condition` text and seed, and its
+    arbitrator's config (written as its terms say: a run from Python may have given only a name, where
+    `+arbitrator=<name>` would add the YAML's parameters). The copilot's name and training seed are its provenance's."""
+    terms = dict(t.split("=", 1) for t in row["condition"].split(" "))
+    picks = [f"env={terms.pop('env')}", f"pilot={terms.pop('pilot')}", f"seed={row['seed']}"]
+    terms.pop("copilot"), terms.pop("copilot.seed", None)
+    arbitrator = {"name": terms.pop("arbitrator")} | {k.split(".", 1)[1]: yaml.safe_load(terms.pop(k)) for k in list(terms) if k.startswith("arbitrator.")}
+    return picks + [f"{k}={v.replace('=', ':')}" for k, v in terms.items()], arbitrator  # a nested {k=v} config as Hydra's {k:v}
+
+
+def test_published_rows_keep_their_condition_id_when_run_again_from_their_command_line():
+    """The published leaderboards' condition_id column is the reference: a sample of every board's rows, each composed
+    by Hydra from its own command line and built as a run builds it (`Condition.from_config`), keep their text and id."""
+    checked = 0
+    with initialize_config_module("blendbench.conf", version_base="1.3"):
+        for row in published_rows():
+            overrides, arbitrator = command_line(row)
+            condition = Condition.from_config(compose("config", overrides), arbitrator)
+            seed = int(row["copilot_seed"]) if row["copilot_seed"] else None
+            identity = identify(condition, CopilotProvenance(row["copilot"], seed, row["copilot_sha"]))
+            assert (identity.condition, identity.condition_id) == (row["condition"], row["condition_id"])
+            checked += 1
+    assert checked > 80

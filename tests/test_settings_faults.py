@@ -4,12 +4,7 @@ setting is typed and range-checked in one line before any work, and one conditio
 The refusals come in the preflight (no Hydra folder, no torch), so each subprocess costs about two seconds.
 """
 
-import csv
-import glob
-from pathlib import Path
-
 import pytest
-import yaml
 
 from cli_helpers import run_plain
 from test_cli_mistakes import assert_one_line_refusal
@@ -18,12 +13,12 @@ from blendbench.arbitrators import PILOT, Arbitrator, Decision, make_arbitrator
 from blendbench.cli.preflight import preflight
 from blendbench.envs.landers import checked_env
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation.identity import condition_identity
+from blendbench.evaluation.condition import Condition
+from blendbench.evaluation.identity import CopilotProvenance, identify
 from blendbench.pilots.factory import checked_pilot
 from blendbench.cli.run_settings import check_evaluate
 from blendbench.settings import number_in
 
-BOARDS = Path(__file__).resolve().parents[1] / "leaderboards"
 
 
 def refused(tmp_path, *args):
@@ -130,8 +125,7 @@ def test_a_valid_value_is_flown_as_the_setting_s_type():
 
 def test_a_base_pilot_given_by_name_or_as_a_config_of_its_name_is_one_condition():
     spellings = [{"name": "laggy", "base": base} for base in ("optimal", {"name": "optimal"})]
-    env = checked_env({"name": "lunarlander"})
-    ids = {condition_identity(env, checked_pilot(p), "paper", 0, "abc", None, {"name": "bl"}, 0, 100, None, 10_000).condition_id
+    ids = {identify(Condition({"name": "lunarlander"}, p, {"name": "bl"}), CopilotProvenance("paper", 0, "abc")).condition_id
            for p in spellings}
     assert len(ids) == 1
 
@@ -157,44 +151,3 @@ def test_a_third_party_arbitrator_s_declared_settings_are_checked_before_it_is_b
             make_arbitrator({"_target_": f"{__name__}.Gentle", "margin": bad})
     assert Gentle.built == 0
     assert make_arbitrator({"_target_": f"{__name__}.Gentle", "margin": 2}).margin == 2.0 and Gentle.built == 1  # given as 2: flown as 2.0
-
-
-def published_rows(every=6):
-    """Every `every`th row of each published leaderboard, with its condition's terms."""
-    for path in sorted(glob.glob(str(BOARDS / "*.csv"))):
-        with open(path, newline="") as f:
-            for row in list(csv.DictReader(f))[::every]:
-                if "condition_id" in row:
-                    yield row, dict(t.split("=", 1) for t in row["condition"].split(" "))
-
-
-def configs_of(terms):
-    """The env, pilot and arbitrator configs of a condition's terms, as Hydra composes them: `conf/env/<env>.yaml` and
-    `conf/pilot/<pilot>.yaml` with the terms' `env.` and `pilot.` settings over them, the pilot's interpolations resolved."""
-    from omegaconf import OmegaConf
-
-    conf = Path(__file__).resolve().parents[1] / "conf"
-    root = OmegaConf.create({"env": yaml.safe_load((conf / "env" / f"{terms['env']}.yaml").read_text()),
-                             "pilot": yaml.safe_load((conf / "pilot" / f"{terms['pilot']}.yaml").read_text())})
-    for key, value in terms.items():
-        if key.startswith(("env.", "pilot.")):
-            OmegaConf.update(root, key, yaml.safe_load(value))
-    plain = OmegaConf.to_container(root, resolve=True)
-    arbitrator = {"name": terms["arbitrator"]} | {k.split(".", 1)[1]: yaml.safe_load(v) for k, v in terms.items() if k.startswith("arbitrator.")}
-    return plain["env"], plain["pilot"], arbitrator
-
-
-def test_published_rows_keep_their_condition_id():
-    """The published leaderboards' condition_id column is the reference: a sample of every board's rows, each condition's
-    configs checked and normalised as a run checks them, keep their condition text and id."""
-    checked = 0
-    for row, terms in published_rows():
-        env, pilot, arbitrator = configs_of(terms)
-        env = checked_env(env)
-        pilot = checked_pilot(pilot, env["name"])
-        identity = condition_identity(env, pilot, row["copilot"], int(row["copilot_seed"]) if row["copilot_seed"] else None,
-                                      row["copilot_sha"], None, arbitrator, int(row["seed"]), int(row["episodes"]),
-                                      int(row["last_n"]) if row["last_n"] else None, int(row["bootstrap"]))
-        assert (identity.condition, identity.condition_id) == (row["condition"], row["condition_id"])
-        checked += 1
-    assert checked > 250

@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation.condition import evaluate_condition
+from blendbench.evaluation.condition import Condition, evaluate
 from blendbench.pilots import make_pilot
 from blendbench.study.cloning import train_clone
 from blendbench.study.recording import read_dataset
@@ -26,7 +26,7 @@ def recorded(tmp_path_factory):
 
 
 def fly(pilot, arbitrator, seed, episodes):
-    return evaluate_condition(ENV, pilot, LinearCopilot(), arbitrator, seed=seed, episodes=episodes, resamples=10).episode_log
+    return evaluate(Condition(ENV, pilot, arbitrator, seed=seed, episodes=episodes, bootstrap=10), LinearCopilot()).episode_log
 
 
 def test_replaying_a_trial_under_its_own_arbitrator_gives_back_the_same_episodes(recorded):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from blendbench.envs.lunar_reacher import BlendLunarReacher
-from blendbench.evaluation.condition import evaluate_condition
+from blendbench.evaluation.condition import Condition, evaluate
 from blendbench.errors import BlendbenchError
 from blendbench.pilots import Pilot, make_pilot
 from blendbench.pilots.base import register_pilot
@@ -69,7 +69,7 @@ class CommandCopilot:
 
 def test_a_continuous_trial_writes_and_reads_back_its_commands_and_replays(tmp_path, monkeypatch):
     env = {"name": "lunarlander_continuous", "max_steps": 200}
-    result = evaluate_condition(env, {"name": "test_study_commands"}, CommandCopilot(), {"name": "abeta", "beta": 0.5}, episodes=2, resamples=10)
+    result = evaluate(Condition(env, {"name": "test_study_commands"}, {"name": "abeta", "beta": 0.5}, episodes=2, bootstrap=10), CommandCopilot())
     recorded = [RecordedEpisode(ep, np.arange(ep.steps + 1.0), np.arange(ep.steps + 1.0)) for ep in result.episode_log]
     record = {"participant": "S09", "position": 0, "env": env, "pilot": {"name": "test_study_commands"}, "copilot": {"name": "zero_commands"},
               "trial": {"name": "A0.5", "arbitrator": {"name": "abeta", "beta": 0.5}, "seed": 0, "index": 0, "human": True}}  # as a session writes it

@@ -6,7 +6,8 @@ import subprocess
 
 from cli_helpers import run_cli
 
-from blendbench.evaluation.condition import ConditionResult
+from blendbench.evaluation.condition import Condition, ConditionResult
+from blendbench.evaluation.identity import CopilotProvenance, identify
 from blendbench.results.leaderboard import upsert
 from blendbench.provenance import git_commit
 from blendbench.evaluation.metrics import METRICS, Summary
@@ -20,7 +21,8 @@ def rows(path):
 def fake_result(beta, seed, reward):
     """A real ConditionResult with made-up numbers: this test is about the file, not the metrics."""
     summaries = {m: Summary(reward, 1.0, reward - 1, reward + 1) for m in METRICS}
-    return ConditionResult("lunarlander", "laggy", "paper", "abeta", {"beta": beta}, seed, 10, None, summaries, 0.1)
+    condition = Condition({"name": "lunarlander"}, "laggy", {"name": "abeta", "beta": beta}, seed=seed, episodes=10)
+    return ConditionResult(condition, identify(condition, CopilotProvenance("paper")), "paper", "abeta", {"beta": beta}, summaries, 0.1)
 
 
 def _writer(path, worker):

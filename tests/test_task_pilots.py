@@ -8,7 +8,8 @@ from hydra import compose, initialize_config_module
 from omegaconf import OmegaConf
 
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation.identity import condition_identity
+from blendbench.evaluation.condition import Condition
+from blendbench.evaluation.identity import CopilotProvenance, identify
 from blendbench.pilots import Pilot, make_pilot
 from blendbench.pilots.keyboard import keys_action
 from blendbench.tasks import TASKS
@@ -157,7 +158,7 @@ def composed(*overrides):
 
 
 def condition(env, pilot):
-    return condition_identity(env, pilot, "paper", 0, "abc", None, {"name": "abeta", "beta": 0.5}, 0, 100, None, 10_000).condition
+    return identify(Condition(env, pilot, {"name": "abeta", "beta": 0.5}), CopilotProvenance("paper", 0, "abc")).condition
 
 
 @pytest.mark.parametrize("task, pilot, settings", [

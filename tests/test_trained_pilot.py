@@ -12,7 +12,7 @@ from blendbench.copilots.ddqn.settings import TrainSettings
 from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.envs.lunar_lander import BlendLunarLander
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation.condition import evaluate_condition
+from blendbench.evaluation.condition import Condition, evaluate
 from blendbench.pilots import LaggyPilot, TrainedPilot, make_pilot
 from blendbench.pilots.trained import SHIPPED
 from cli_helpers import run_cli
@@ -88,5 +88,5 @@ def test_the_shipped_trained_pilot_lands_and_says_how_it_was_made():
     meta = TrainedPilot().metadata
     assert meta["command"].startswith("blendbench-train agent=trained_pilot") and meta["observation"] == "full"
     assert SHIPPED.stat().st_size < 50_000
-    result = evaluate_condition({"name": "lunarlander"}, {"name": "trained"}, Copilot.load(), {"name": "bl"}, episodes=20, resamples=10)
+    result = evaluate(Condition({"name": "lunarlander"}, {"name": "trained"}, {"name": "bl"}, episodes=20, bootstrap=10), Copilot.load())
     assert result.summaries["success_rate"].mean >= 0.5

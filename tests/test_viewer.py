@@ -13,7 +13,7 @@ from rerun.chunk import RrdReader
 from blendbench.arbitrators import SOURCES
 from blendbench.envs.lunar_reacher import TARGET_RADIUS, BlendLunarReacher
 from blendbench.errors import BlendbenchError
-from blendbench.evaluation.condition import evaluate_condition
+from blendbench.evaluation.condition import Condition, evaluate
 from blendbench.evaluation.metrics import episode_metrics
 from blendbench.pilots import Pilot
 from blendbench.pilots.base import register_pilot
@@ -61,7 +61,7 @@ def recorded(tmp_path_factory):
     with recording(run_config(path), CONDITIONS) as recorder:
         for condition in CONDITIONS:
             log = functools.partial(recorder.log_episode, condition=condition)
-            result = evaluate_condition(ENV, PILOT, LinearCopilot(), condition, episodes=EPISODES, resamples=10, on_episode=log)
+            result = evaluate(Condition(ENV, PILOT, condition, episodes=EPISODES, bootstrap=10), LinearCopilot(), on_episode=log)
             episodes[condition_key(condition)] = result.episode_log
     return path, episodes
 
@@ -272,7 +272,7 @@ def task_recorded(request, tmp_path_factory):
     with recording(cfg, conditions) as recorder:
         for condition in conditions:
             log = functools.partial(recorder.log_episode, condition=condition)
-            result = evaluate_condition(env, pilot, copilot(), condition, episodes=2, resamples=10, on_episode=log)
+            result = evaluate(Condition(env, pilot, condition, episodes=2, bootstrap=10), copilot(), on_episode=log)
             episodes[condition_key(condition)] = result.episode_log
     return path, task, episodes
 

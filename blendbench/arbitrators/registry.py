@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Mapping
 from typing import Any
 
@@ -16,30 +17,52 @@ arbitrator_registry: Registry[Arbitrator] = Registry("arbitrator", "blendbench.a
 register_arbitrator = arbitrator_registry.register
 
 
-def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
-    """Build an arbitrator from a name or a config, named the same however it was loaded.
+def checked_arbitrator(config: Mapping[str, Any] | str) -> tuple[type[Arbitrator], str, dict[str, Any]]:
+    """The class, name and checked parameters an arbitrator config describes, without building it.
 
     A config is either `{"name": <registered name>, **params}` or a Hydra-style
     `{"_target_": "package.module.Class", **params}` naming any Arbitrator subclass.
     A `_target_` one is named by the config's `name` if it has one, else by the
     name its class is registered under (an entry point's, a built-in's), else
-    `module.Class` (`arbitrator_registry.name_of`). The class's declared
-    `settings` are checked before it is built.
+    `module.Class` (`arbitrator_registry.name_of`): one class has one name however it
+    is loaded. The class's declared `settings` are checked, and a parameter its
+    constructor does not take is refused on one line naming the ones it does.
     """
     if isinstance(config, str):
         config = {"name": config}
     params = dict(config)
     if "_target_" in params:
         cls = _target_class(params.pop("_target_"))
-        name = params.pop("name", None)
+        name = str(params.pop("name", None) or arbitrator_registry.name_of(cls))
     elif "name" in params:
-        cls, name = arbitrator_registry.get(params.pop("name")), None
+        name = str(params.pop("name"))
+        cls = arbitrator_registry.get(name)
     else:
         raise BlendbenchError("an arbitrator config needs 'name' (a registered arbitrator) or '_target_' (a class)")
-    arbitrator = _built(cls, checked("arbitrator.", cls.settings, params))
-    if "_target_" in config:
-        arbitrator.name = str(name) if name else arbitrator_registry.name_of(cls)
+    params = checked("arbitrator.", cls.settings, params)
+    _check_taken(cls, name, params)
+    return cls, name, params
+
+
+def make_arbitrator(config: Mapping[str, Any] | str) -> Arbitrator:
+    """Build an arbitrator from a name or a config (`checked_arbitrator`), named the same however it was loaded."""
+    cls, name, params = checked_arbitrator(config)
+    arbitrator = _built(cls, name, params)
+    arbitrator.name = name
     return arbitrator
+
+
+def _check_taken(cls: type[Arbitrator], name: str, params: Mapping[str, Any]) -> None:
+    """A one-line error naming the arbitrator and the parameters it takes unless its constructor takes `params`."""
+    signature = inspect.signature(cls)
+    try:
+        signature.bind(**params)
+    except TypeError:
+        taken = [p for p, spec in signature.parameters.items() if spec.kind in (spec.POSITIONAL_OR_KEYWORD, spec.KEYWORD_ONLY)]
+        unknown = [k for k in params if k not in signature.parameters]
+        given = f"arbitrator.{unknown[0]}" if unknown else "its parameters (" + ", ".join(params) + ")"
+        raise BlendbenchError(f"arbitrator '{name}' does not take {given}: "
+                              f"it takes {', '.join(taken) if taken else 'no parameters'}") from None
 
 
 def _target_class(target: Any) -> type[Arbitrator]:
@@ -59,11 +82,9 @@ def _target_class(target: Any) -> type[Arbitrator]:
     return found
 
 
-def _built(cls: type[Arbitrator], params: dict[str, Any]) -> Arbitrator:
-    """`cls(**params)`, its refusal of a parameter as one line."""
+def _built(cls: type[Arbitrator], name: str, params: dict[str, Any]) -> Arbitrator:
+    """`cls(**params)`, a plugin's own refusal of a parameter (a ValueError) as one line."""
     try:
         return cls(**params)
-    except TypeError as err:
-        raise BlendbenchError(f"arbitrator '{cls.name}' does not take these parameters: {err}") from None
-    except ValueError as err:  # a plugin's own check of its parameters
-        raise BlendbenchError(f"arbitrator '{cls.name}' refused {params}: {str(err).splitlines()[0] if str(err) else 'ValueError'}") from None
+    except ValueError as err:
+        raise BlendbenchError(f"arbitrator '{name}' refused {params}: {str(err).splitlines()[0] if str(err) else 'ValueError'}") from None

@@ -21,7 +21,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from blendbench.errors import one_line_errors
 from blendbench.cli.run_dirs import leave_no_folder_when_refused, register_resolver
-from blendbench.cli.run_settings import check_evaluate, check_train
+from blendbench.cli.run_settings import check_evaluate, check_run, check_train
 
 CONFIG_PATH = "pkg://blendbench.conf"
 INTERRUPTED = "the run stopped before its end: the leaderboard was not touched"
@@ -69,45 +69,37 @@ def _recording_path(cfg: DictConfig) -> Path | None:
 def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
 
-    from blendbench.arbitrators import make_arbitrator
     from blendbench.cli.console import print_whole
+    from blendbench.cli.table import format_table
     from blendbench.copilots.common.loading import load_copilot
-    from blendbench.evaluation.condition import check_episode_counts, evaluate_condition
+    from blendbench.evaluation.condition import conditions_of, evaluate
     from blendbench.results.episode_store import store_path, write_run
     from blendbench.results.leaderboard import upsert
     from blendbench.results.output_checks import check_run_outputs
-    from blendbench.cli.table import format_table
     from blendbench.viewer import recording
 
-    check_evaluate(cfg)  # again in the job: preflight leaves some command lines to Hydra
-    conditions = [cfg.arbitrator] if "arbitrator" in cfg else cfg.comparison.conditions
-    conditions = [OmegaConf.to_container(c, resolve=True) for c in conditions]
-    check_episode_counts(cfg.episodes, cfg.last_n)
-    for condition in conditions:
-        make_arbitrator(condition)  # every condition's parameters are checked before any episode runs
-    copilot = load_copilot(cfg.copilot, cfg.env.name)
+    check_run(cfg)  # again in the job: preflight leaves some command lines to Hydra
+    conditions = conditions_of(cfg)  # each built and checked once, before any episode
+    copilot = load_copilot(conditions[0].copilot, conditions[0].task)
     board = _in_launch_dir(cfg.leaderboard.path) if cfg.leaderboard.write else None
     store = store_path(board) if board and cfg.leaderboard.episodes else None
     check_run_outputs(board, store, _recording_path(cfg), Path(hydra.core.hydra_config.HydraConfig.get().runtime.output_dir))
     _clean_leftovers(cfg)
-    pilot = OmegaConf.to_container(cfg.pilot, resolve=True)
-    env = OmegaConf.to_container(cfg.env, resolve=True)
+    arbitrators = [c.arbitrator for c in conditions]
     results = []
     with (
-        recording(cfg, conditions, hydra.utils.get_original_cwd()) as recorder,
+        recording(cfg, arbitrators, hydra.utils.get_original_cwd()) as recorder,
         tqdm(total=len(conditions) * cfg.episodes, unit="episode", delay=2, disable=not cfg.progress) as bar,
     ):
         for condition in conditions:
-            bar.set_description(condition.get("name", "arbitrator"), refresh=False)
+            bar.set_description(condition.arbitrator["name"], refresh=False)
 
-            def on_episode(episode, condition=condition):
+            def on_episode(episode, arbitrator=condition.arbitrator):
                 bar.update()
                 if recorder:
-                    recorder.log_episode(episode, condition)
+                    recorder.log_episode(episode, arbitrator)
 
-            results.append(
-                evaluate_condition(env, pilot, copilot, condition, cfg.seed, cfg.episodes, cfg.last_n, cfg.bootstrap, on_episode, cfg.lanes)
-            )
+            results.append(evaluate(condition, copilot, on_episode, cfg.lanes))
     report = [format_table(results)]
     if recorder:
         report.append(f"recording: {len(conditions) * cfg.episodes} episode(s) written to {recorder.target}")

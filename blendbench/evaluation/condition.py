@@ -1,67 +1,135 @@
-"""Evaluating one condition: an env, a pilot, a copilot and an arbitrator over seeded episodes."""
+"""One condition (an env, a pilot, a copilot and an arbitrator over seeded episodes), and evaluating it.
+
+A `Condition` is built and checked once, from the composed Hydra config
+(`Condition.from_config`) or from its parts: every setting is checked and
+normalised as it is built (one line naming a bad value, before anything is
+flown), so the values flown are the ones its identity (`identity.identify`) names.
+"""
 
 from __future__ import annotations
 
 import time
-from pathlib import Path
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from blendbench.envs.landers import checked_env
 from blendbench.envs.shared_control import SharedLunarLander
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.batched import run_episodes_batched
 from blendbench.evaluation.episode import Episode, QCopilot, run_episode
-from blendbench.evaluation.identity import ConditionIdentity, condition_identity
+from blendbench.evaluation.identity import ConditionIdentity, CopilotProvenance, identify
 from blendbench.evaluation.metrics import METRICS, Summary, episode_metrics, summarize_metrics
-from blendbench.pilots import make_pilot
-from blendbench.pilots.factory import checked_pilot
-from blendbench.provenance import file_sha256
-from blendbench.seeding import episode_seeds
+from blendbench.settings import seed_number, shown, whole_number
+
+
+@dataclass(frozen=True)
+class Condition:
+    """Every setting of one condition but the copilot's weights, checked and normalised when it is built.
+
+    `arbitrator` is `{name, **params}` (a `_target_` one keeps its `_target_`), named as
+    `checked_arbitrator` names it; `copilot` is the copilot's config (conf/copilot/), which
+    `load_copilot` reads. `last_n`: summarise only the last `last_n` episodes.
+    """
+
+    env: Mapping[str, Any]
+    pilot: Mapping[str, Any]
+    arbitrator: Mapping[str, Any]
+    copilot: Mapping[str, Any] = field(default_factory=dict)
+    seed: int = 0
+    episodes: int = 100
+    last_n: int | None = None
+    bootstrap: int = 10_000
+
+    def __post_init__(self) -> None:
+        from blendbench.arbitrators.base import check_supports
+        from blendbench.arbitrators.registry import checked_arbitrator
+        from blendbench.envs.landers import checked_env
+        from blendbench.pilots.factory import checked_pilot
+        from blendbench.tasks import get_task
+
+        seed_number("seed", self.seed)
+        whole_number("episodes", self.episodes, 1)
+        if self.last_n is not None and not 1 <= whole_number("last_n", self.last_n, 1) <= self.episodes:
+            raise BlendbenchError(f"last_n={self.last_n} is not allowed: it must be null or a whole number in 1..episodes ({self.episodes})")
+        whole_number("bootstrap", self.bootstrap, 1)
+        env = checked_env({"name": "lunarlander", **self.env})
+        _check_numbers(self.arbitrator)
+        cls, name, params = checked_arbitrator(self.arbitrator)
+        check_supports(cls, get_task(env["name"]))
+        target = {"_target_": self.arbitrator["_target_"]} if "_target_" in self.arbitrator else {}
+        object.__setattr__(self, "env", env)
+        object.__setattr__(self, "pilot", checked_pilot(self.pilot, env["name"]))
+        object.__setattr__(self, "arbitrator", {"name": name, **target, **params})
+        object.__setattr__(self, "copilot", dict(self.copilot))
+
+    @classmethod
+    def from_config(cls, cfg: Mapping[str, Any], arbitrator: Mapping[str, Any]) -> Condition:
+        """The condition of the composed config `cfg` (conf/config.yaml) with one of its arbitrator configs."""
+        return cls(_plain(cfg["env"]), _plain(cfg["pilot"]), _plain(arbitrator), _plain(cfg["copilot"]), cfg["seed"], cfg["episodes"],
+                   cfg["last_n"], cfg["bootstrap"])
+
+    @property
+    def task(self) -> str:
+        return self.env["name"]
+
+
+def conditions_of(cfg: Mapping[str, Any]) -> list[Condition]:
+    """The run's conditions: the `+arbitrator=` one, else one per arbitrator of the comparison."""
+    arbitrators = [cfg["arbitrator"]] if "arbitrator" in cfg else list(cfg["comparison"]["conditions"])
+    return [Condition.from_config(cfg, arbitrator) for arbitrator in arbitrators]
+
+
+def _plain(config: Any) -> Any:
+    """A composed (OmegaConf) config as plain dicts and lists, its interpolations resolved; a plain one as it is."""
+    from omegaconf import OmegaConf
+
+    return OmegaConf.to_container(config, resolve=True) if OmegaConf.is_config(config) else config
+
+
+def _check_numbers(arbitrator: Mapping[str, Any]) -> None:
+    """β and α given to an arbitrator are numbers: `true` is not taken for 1."""
+    for key in ("beta", "alpha"):
+        if key in arbitrator and isinstance(arbitrator[key], (bool, str)):
+            raise BlendbenchError(f"arbitrator.{key}={shown(arbitrator[key])} is not allowed: {key} must be a number in [0, 1]")
 
 
 @dataclass
 class ConditionResult:
-    """A condition's identity, its summaries, and the episodes they came from."""
+    """A condition, its identity, its summaries, and the episodes (with their metrics) they came from."""
 
-    env: str
-    pilot: str
-    copilot: str
-    arbitrator: str
-    params: dict[str, float]
-    seed: int
-    episodes: int
-    last_n: int | None
+    condition: Condition
+    identity: ConditionIdentity
+    copilot: str  # the copilot's name
+    arbitrator: str  # the arbitrator's name
+    params: dict[str, float]  # the arbitrator's own parameters (`Arbitrator.params`)
     summaries: dict[str, Summary]
     wall_s: float
     episode_log: list[Episode] = field(repr=False, default_factory=list)
-    identity: ConditionIdentity | None = None  # None: made from the fields above (a result built by hand)
-    bootstrap: int = 10_000  # the resamples of its bootstrap intervals
+    metrics: list[dict[str, float]] = field(repr=False, default_factory=list)  # `episode_metrics` of each episode, in order
 
-    def __post_init__(self) -> None:
-        if self.identity is None:
-            arbitrator = {"name": self.arbitrator, **self.params}
-            self.identity = condition_identity({"name": self.env}, {"name": self.pilot}, self.copilot, None, "", None, arbitrator,
-                                               self.seed, self.episodes, self.last_n, self.bootstrap)
+    @property
+    def env(self) -> str:
+        return self.condition.task
 
+    @property
+    def pilot(self) -> str:
+        return self.condition.pilot["name"]
 
-def copilot_provenance(copilot) -> tuple[int | None, str, str | None]:
-    """The copilot's training seed (its metadata's), checkpoint content hash, and its path unless it is a shipped one."""
-    from blendbench.copilots.common.checkpoints import ASSETS
+    @property
+    def seed(self) -> int:
+        return self.condition.seed
 
-    path = getattr(copilot, "checkpoint", None)
-    seed = getattr(copilot, "metadata", {}).get("seed")
-    if path is None:
-        return seed, "", None
-    return seed, file_sha256(path), None if Path(path).resolve().parent == ASSETS else str(path)
+    @property
+    def episodes(self) -> int:
+        return self.condition.episodes
 
+    @property
+    def last_n(self) -> int | None:
+        return self.condition.last_n
 
-def check_episode_counts(episodes: int, last_n: int | None) -> None:
-    if not isinstance(episodes, int) or episodes < 1:
-        raise BlendbenchError(f"episodes={episodes!r} is not allowed: it must be a whole number >= 1")
-    if last_n is not None and (not isinstance(last_n, int) or not 1 <= last_n <= episodes):
-        raise BlendbenchError(f"last_n={last_n!r} is not allowed: it must be null or a whole number in 1..episodes ({episodes})")
+    @property
+    def bootstrap(self) -> int:
+        return self.condition.bootstrap
 
 
 def _one_at_a_time(env: SharedLunarLander, pilot, copilot: QCopilot, seeds: list[int], on_episode) -> list[Episode]:
@@ -81,62 +149,46 @@ def _one_at_a_time(env: SharedLunarLander, pilot, copilot: QCopilot, seeds: list
     return log
 
 
-def evaluate_condition(
-    env_config: Mapping[str, Any],
-    pilot_config: Mapping[str, Any],
+def evaluate(
+    condition: Condition,
     copilot: QCopilot,
-    arbitrator_config: Mapping[str, Any],
-    seed: int = 0,
-    episodes: int = 100,
-    last_n: int | None = None,
-    resamples: int = 10_000,
     on_episode: Callable[[Episode], None] | None = None,
     lanes: int = 16,
 ) -> ConditionResult:
-    """Fly `episodes` seeded episodes and summarise them (only the last `last_n`, if given).
+    """Fly the condition's seeded episodes and summarise them (only the last `last_n`, if it has one).
 
     `lanes` > 1 flies that many episodes in lockstep (`run_episodes_batched`, the
-    same episodes, faster); `lanes=1` flies them one at a time through the
-    PettingZoo API, as it always does for a pilot that needs a window (a person
+    same episodes, faster), each lane with its own arbitrator and pilot (each holds
+    per-episode state); `lanes=1` flies them one at a time through the PettingZoo
+    API, with one of each, as it always does for a pilot that needs a window (a person
     at the keyboard). `on_episode` is called after every episode (a progress bar, a recorder).
-    The env and pilot configs are checked and normalised first (`checked_env`, `checked_pilot`): the
-    values flown are the ones the identity names.
     """
-    check_episode_counts(episodes, last_n)
-    if not isinstance(lanes, int) or lanes < 1:
-        raise BlendbenchError(f"lanes={lanes!r} is not allowed: it must be a whole number >= 1")
-    env_config = checked_env(env_config)
-    pilot_config = checked_pilot(pilot_config, env_config.get("name", "lunarlander"))
-    pilot = make_pilot(pilot_config, env_config.get("name", "lunarlander"))
+    from blendbench.pilots import make_pilot, pilot_registry
+    from blendbench.seeding import episode_seeds
+
+    whole_number("lanes", lanes, 1)
+    windowed = pilot_registry.get(condition.pilot["name"]).needs_window
 
     def make_env() -> SharedLunarLander:
-        return SharedLunarLander.from_config(env_config, arbitrator_config, copilot.view, "rgb_array" if pilot.needs_window else None)
+        return SharedLunarLander.from_config(condition.env, condition.arbitrator, copilot.view, "rgb_array" if windowed else None)
 
-    seeds = episode_seeds(seed, episodes)
-    env = make_env()
+    seeds = episode_seeds(condition.seed, condition.episodes)
     start = time.perf_counter()
-    if lanes > 1 and not pilot.needs_window:
-        log = run_episodes_batched(make_env, lambda: make_pilot(pilot_config, pilot.task), copilot, seeds, lanes, on_episode)
+    if lanes > 1 and not windowed:
+        log = run_episodes_batched(make_env, lambda: make_pilot(condition.pilot, condition.task), copilot, seeds, lanes, on_episode)
     else:
-        log = _one_at_a_time(env, pilot, copilot, seeds, on_episode)
-    arbitrator = env.arbitrator
-    scored = [episode_metrics(ep) for ep in (log[-last_n:] if last_n else log)]
-    copilot_seed, copilot_sha, checkpoint = copilot_provenance(copilot)
-    name = getattr(copilot, "name", "copilot")
-    identity = condition_identity(env_config, pilot_config, name, copilot_seed, copilot_sha, checkpoint, arbitrator_config,
-                                  seed, episodes, last_n, resamples)
+        log = _one_at_a_time(make_env(), make_pilot(condition.pilot, condition.task), copilot, seeds, on_episode)
+    metrics = [episode_metrics(ep) for ep in log]
+    scored = metrics[-condition.last_n:] if condition.last_n else metrics
+    provenance = CopilotProvenance.of(copilot)
     return ConditionResult(
-        env=env_config.get("name", "lunarlander"),
-        pilot=pilot_config["name"],
-        copilot=name,
-        arbitrator=arbitrator.name,
-        params=arbitrator.params(),
-        seed=seed,
-        episodes=episodes,
-        last_n=last_n,
-        summaries=summarize_metrics({m: [e[m] for e in scored] for m in METRICS}, seed, resamples),
+        condition=condition,
+        identity=identify(condition, provenance),
+        copilot=provenance.name,
+        arbitrator=condition.arbitrator["name"],
+        params=log[0].params,  # an arbitrator's parameters are its config's: the same in every episode
+        summaries=summarize_metrics({m: [e[m] for e in scored] for m in METRICS}, condition.seed, condition.bootstrap),
         wall_s=time.perf_counter() - start,
         episode_log=log,
-        identity=identity,
-        bootstrap=resamples,
+        metrics=metrics,
     )

@@ -1,11 +1,17 @@
-"""A condition's identity: every setting that can change its numbers, as a canonical text and a short hash.
+"""A condition's label and identity: every setting that can change its numbers, as a canonical text and a short hash.
 
-The `condition` text lists, sorted by key, the env, pilot, copilot and arbitrator
-names, the arbitrator's parameters, and every other setting whose value differs
-from its default: the env's (`env.throttle=0.9`), the pilot's (`pilot.lag_prob=0.85`,
-`pilot.base=...`), the copilot's training seed (`copilot.seed=2`) or a checkpoint
-path of its own, `episodes`, `last_n` and the bootstrap's resamples. Defaults are
-the config files' (`conf/env/<env>.yaml`, `conf/pilot/<pilot>.yaml`, `conf/config.yaml`).
+The `condition` text (also the condition's label: two conditions never share it
+unless they are one) lists, sorted by key, the env, pilot, copilot and
+arbitrator names, the arbitrator's parameters, and every other setting whose
+value differs from its default: the env's (`env.throttle=0.9`), the pilot's
+(`pilot.lag_prob=0.85`, `pilot.base=...`), the copilot's training seed
+(`copilot.seed=2`) or a checkpoint path of its own, `episodes`, `last_n` and the
+bootstrap's resamples. An env's and a pilot's defaults are their config groups'
+(`env=<env> pilot=<pilot>` as Hydra composes them with no other override), a
+pilot's resolved against the run's env (a laggy pilot's `lag_prob` defaults to
+the task's `env.pilot_settings.lag_prob`); the run's are conf/config.yaml's.
+An arbitrator is named as `checked_arbitrator` names it, so a class has one
+identity however it is loaded (by name or by `_target_`).
 
 `condition_id` hashes that text with the run's `seed` and the copilot checkpoint's
 content hash (`copilot_sha`), so a copilot retrained in place is a new condition.
@@ -20,19 +26,21 @@ import hashlib
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from importlib.resources import files
-from typing import Any
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
-from omegaconf import OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from blendbench.provenance import file_sha256
+
+if TYPE_CHECKING:
+    from blendbench.evaluation.condition import Condition
 
 RUN_DEFAULTS = {"episodes": 100, "last_n": None, "bootstrap": 10_000}  # conf/config.yaml's
-NOT_SETTINGS = ("name", "id")  # a config's name is its own key; the env's gymnasium id follows from its name
+NOT_SETTINGS = ("name", "id", "_target_")  # a config's name is its own key; the env's gymnasium id follows from its name
 
 
 @dataclass(frozen=True)
 class ConditionIdentity:
-    condition: str  # the canonical text (the seed excluded: it has its own column)
+    condition: str  # the canonical text (the seed excluded: it has its own column); the condition's label
     condition_id: str  # 12 hex digits of the hash of condition, seed and copilot_sha
     copilot_seed: int | None  # the copilot's training seed, from its metadata (None: unknown)
     copilot_sha: str  # 12 hex digits of the checkpoint's SHA-256 ('' without a checkpoint file)
@@ -40,6 +48,28 @@ class ConditionIdentity:
     def shared(self) -> str:
         """The condition's text without the arbitrator's settings: what every condition of one run has in common."""
         return " ".join(t for t in self.condition.split(" ") if not t.startswith("arbitrator"))
+
+
+@dataclass(frozen=True)
+class CopilotProvenance:
+    """Which copilot flew: its name, training seed (its metadata's), checkpoint hash, and a checkpoint path of its own."""
+
+    name: str
+    seed: int | None = None
+    sha: str = ""  # '' without a checkpoint file
+    checkpoint: str | None = None  # None: a shipped checkpoint (or none)
+
+    @classmethod
+    def of(cls, copilot) -> CopilotProvenance:
+        """The provenance of a loaded copilot (`checkpoint` and `metadata` where it has them)."""
+        from blendbench.copilots.common.checkpoints import ASSETS
+
+        path = getattr(copilot, "checkpoint", None)
+        seed = getattr(copilot, "metadata", {}).get("seed")
+        name = getattr(copilot, "name", "copilot")
+        if path is None:
+            return cls(name, seed)
+        return cls(name, seed, file_sha256(path), None if Path(path).resolve().parent == ASSETS else str(path))
 
 
 def canonical(value: Any) -> str:
@@ -58,29 +88,41 @@ def canonical(value: Any) -> str:
 
 
 @functools.cache
-def _config_file(group: str, name: str) -> dict[str, Any] | None:
-    """`conf/<group>/<name>.yaml` as written (interpolations unresolved); None if there is none."""
-    path = files("blendbench.conf").joinpath(f"{group}/{name}.yaml")
-    return OmegaConf.to_container(OmegaConf.load(str(path)), resolve=False) if path.is_file() else None
+def _group_configs(env: str, pilot: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The env's config (resolved) and the pilot's (its interpolations unresolved) that Hydra composes for
+    `env=<env> pilot=<pilot>` alone; {} for a group option Hydra does not know (a pilot given in Python only)."""
+    from hydra import compose, initialize_config_module
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.errors import HydraException
+    from omegaconf import OmegaConf
+
+    def group(name: str, option: str, resolve: bool) -> dict[str, Any]:
+        try:
+            cfg = compose("config", [f"{name}={option}"])
+        except HydraException:
+            return {}
+        return OmegaConf.to_container(cfg[name], resolve=resolve)
+
+    def both() -> tuple[dict[str, Any], dict[str, Any]]:
+        return group("env", env, True), group("pilot", pilot, False)
+
+    if GlobalHydra.instance().is_initialized():  # inside a Hydra job: its own search path
+        return both()
+    with initialize_config_module("blendbench.conf", version_base="1.3"):
+        return both()
 
 
-def _config_defaults(group: str, name: str, env: Mapping[str, Any] | None = None) -> dict[str, Any]:
-    """The settings of `conf/<group>/<name>.yaml`; {} if none.
+def _pilot_defaults(written: Mapping[str, Any], env: Mapping[str, Any]) -> dict[str, Any]:
+    """The pilot's `written` settings resolved against the run's `env` (one that does not resolve there has no fixed default)."""
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
 
-    An interpolation is resolved as the run resolves it, against the run's `env`
-    config over its file's (a pilot's `${oc.select:env.pilot_settings.lag_prob,0.8}`
-    is 0.85 on a task that publishes 0.85); one that does not resolve here has no fixed default and is left out.
-    """
-    written = _config_file(group, name)
-    if written is None:
-        return {}
-    env = {**(_config_file("env", str(env.get("name", "lunarlander"))) or {}), **env} if env is not None else {}
-    root = OmegaConf.create({"env": env, group: written})
+    root = OmegaConf.create({"env": dict(env), "pilot": dict(written)})
     defaults = {}
     for key in written:
         try:
-            value = OmegaConf.select(root, f"{group}.{key}", throw_on_resolution_failure=True)
-        except OmegaConfBaseException:  # an interpolation of a setting outside the env
+            value = OmegaConf.select(root, f"pilot.{key}", throw_on_resolution_failure=True)
+        except OmegaConfBaseException:
             continue
         defaults[key] = OmegaConf.to_container(value, resolve=True) if OmegaConf.is_config(value) else value
     return defaults
@@ -96,33 +138,21 @@ def _differing(prefix: str, settings: Mapping[str, Any], defaults: Mapping[str, 
     return out
 
 
-def condition_identity(
-    env: Mapping[str, Any],
-    pilot: Mapping[str, Any],
-    copilot_name: str,
-    copilot_seed: int | None,
-    copilot_sha: str,
-    copilot_checkpoint: str | None,
-    arbitrator: Mapping[str, Any],
-    seed: int,
-    episodes: int,
-    last_n: int | None,
-    bootstrap: int,
-) -> ConditionIdentity:
-    """The identity of one condition from its configs (`copilot_checkpoint`: a path given instead of the shipped file)."""
-    env_name = env.get("name", "lunarlander")
-    arbitrator_name = arbitrator.get("name", arbitrator.get("_target_", "arbitrator"))  # a Hydra `_target_` one may have no name
-    terms = {"env": env_name, "pilot": canonical(pilot["name"]), "copilot": copilot_name, "arbitrator": arbitrator_name}
-    terms |= _differing("env", env, _config_defaults("env", env_name))
-    terms |= _differing("pilot", pilot, _config_defaults("pilot", str(pilot["name"]), env))
-    terms |= {f"arbitrator.{k}": canonical(v) for k, v in arbitrator.items() if k != "name"}
-    if copilot_seed:
-        terms["copilot.seed"] = str(copilot_seed)
-    if copilot_checkpoint:
-        terms["copilot.checkpoint"] = canonical(copilot_checkpoint)
-    for key, value in {"episodes": episodes, "last_n": last_n, "bootstrap": bootstrap}.items():
+def identify(condition: Condition, copilot: CopilotProvenance) -> ConditionIdentity:
+    """The label and identity of `condition` flown by `copilot`."""
+    env, pilot, arbitrator = condition.env, condition.pilot, condition.arbitrator
+    env_defaults, pilot_written = _group_configs(env["name"], str(pilot["name"]))
+    terms = {"env": env["name"], "pilot": canonical(pilot["name"]), "copilot": copilot.name, "arbitrator": arbitrator["name"]}
+    terms |= _differing("env", env, env_defaults)
+    terms |= _differing("pilot", pilot, _pilot_defaults(pilot_written, {**env_defaults, **env}))
+    terms |= {f"arbitrator.{k}": canonical(v) for k, v in arbitrator.items() if k not in NOT_SETTINGS}
+    if copilot.seed:
+        terms["copilot.seed"] = str(copilot.seed)
+    if copilot.checkpoint:
+        terms["copilot.checkpoint"] = canonical(copilot.checkpoint)
+    for key, value in {"episodes": condition.episodes, "last_n": condition.last_n, "bootstrap": condition.bootstrap}.items():
         if canonical(value) != canonical(RUN_DEFAULTS[key]):
             terms[key] = canonical(value)
-    condition = " ".join(f"{k}={v}" for k, v in sorted(terms.items()))
-    digest = hashlib.sha256(f"{condition} seed={seed} copilot.sha256={copilot_sha}".encode()).hexdigest()[:12]
-    return ConditionIdentity(condition, digest, copilot_seed, copilot_sha)
+    text = " ".join(f"{k}={v}" for k, v in sorted(terms.items()))
+    digest = hashlib.sha256(f"{text} seed={condition.seed} copilot.sha256={copilot.sha}".encode()).hexdigest()[:12]
+    return ConditionIdentity(text, digest, copilot.seed, copilot.sha)

@@ -30,22 +30,11 @@ from blendbench.files import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.results.leaderboard import KEY, read_leaderboard, summary_row, target_of, upsert_rows
-from blendbench.evaluation.metrics import METRICS
-from blendbench.results.records import episode_records, summaries_of
+from blendbench.results.records import RECORD, episode_records, summaries_of
 from blendbench.files import remove_stale_temps
 
-SCHEMA = pa.schema(
-    [("condition_id", pa.string()), ("condition", pa.string()), ("env", pa.string()), ("pilot", pa.string()),
-     ("copilot", pa.string()), ("copilot_seed", pa.int64()), ("copilot_sha", pa.string()), ("arbitrator", pa.string()),
-     ("beta", pa.float64()), ("alpha", pa.float64()), ("params", pa.string()), ("seed", pa.int64()),
-     ("episodes", pa.int64()), ("last_n", pa.int64()), ("bootstrap", pa.int64()), ("commit", pa.string()),
-     ("version", pa.string()), ("episode", pa.int64()), ("episode_seed", pa.int64()), ("scored", pa.bool_()),
-     ("steps", pa.int64()), ("outcome", pa.string()), ("on_pad", pa.bool_()), ("timeout", pa.bool_()),
-     ("hover_over_pad", pa.bool_())]
-    + [(m, pa.float64()) for m in METRICS]
-    + [("written", pa.string())]
-)
-NULLABLE = ("copilot_seed", "beta", "alpha", "last_n")  # empty where a condition has none; every other cell has a value
+SCHEMA = pa.schema([(c.name, pa.type_for_alias(c.kind)) for c in RECORD])
+NULLABLE = tuple(c.name for c in RECORD if c.nullable)  # empty where a condition has none; every other cell has a value
 
 
 def store_path(leaderboard: str | Path) -> Path:

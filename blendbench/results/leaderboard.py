@@ -32,7 +32,6 @@ from blendbench.results.records import IDENTITY_COLUMNS, identity_columns
 from blendbench.provenance import git_commit
 
 KEY = "condition_id"
-KEY_COLUMNS = IDENTITY_COLUMNS  # kept for filtering; the key is `condition_id` alone
 LOCK_TIMEOUT_S = 120
 _REWARD = ("reward_mean", "reward_std", "reward_ci_low", "reward_ci_high")
 _OTHERS = [m for m in METRICS if m != "reward"]

@@ -11,16 +11,38 @@ the leaderboard shows, with the same numbers as the run that flew them.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import blendbench
 from blendbench.evaluation.condition import ConditionResult
-from blendbench.evaluation.metrics import METRICS, Summary, episode_metrics, summarize_metrics
+from blendbench.evaluation.metrics import METRICS, Summary, summarize_metrics
 from blendbench.provenance import git_commit
 
-IDENTITY_COLUMNS = ("condition_id", "condition", "env", "pilot", "copilot", "copilot_seed", "copilot_sha", "arbitrator",
-                    "beta", "alpha", "params", "seed", "episodes", "last_n", "bootstrap")
-EPISODE_COLUMNS = ("episode", "episode_seed", "scored", "steps", "outcome", "on_pad", "timeout", "hover_over_pad")
+
+@dataclass(frozen=True)
+class Column:
+    """One column of a record: its name, its type (pyarrow's alias: string, int64, float64, bool), and whether it may be empty."""
+
+    name: str
+    kind: str
+    nullable: bool = False
+
+
+IDENTITY = (
+    Column("condition_id", "string"), Column("condition", "string"), Column("env", "string"), Column("pilot", "string"),
+    Column("copilot", "string"), Column("copilot_seed", "int64", nullable=True), Column("copilot_sha", "string"),
+    Column("arbitrator", "string"), Column("beta", "float64", nullable=True), Column("alpha", "float64", nullable=True),
+    Column("params", "string"), Column("seed", "int64"), Column("episodes", "int64"), Column("last_n", "int64", nullable=True),
+    Column("bootstrap", "int64"),
+)
+EPISODE = (
+    Column("commit", "string"), Column("version", "string"), Column("episode", "int64"), Column("episode_seed", "int64"),
+    Column("scored", "bool"), Column("steps", "int64"), Column("outcome", "string"), Column("on_pad", "bool"),
+    Column("timeout", "bool"), Column("hover_over_pad", "bool"),
+)
+RECORD = IDENTITY + EPISODE + tuple(Column(m, "float64") for m in METRICS) + (Column("written", "string"),)  # the store's schema
+IDENTITY_COLUMNS = tuple(c.name for c in IDENTITY)  # the leaderboard's first columns
 
 
 def _params_text(params: Mapping[str, Any]) -> str:
@@ -29,7 +51,7 @@ def _params_text(params: Mapping[str, Any]) -> str:
 
 
 def identity_columns(result: ConditionResult) -> dict[str, Any]:
-    """The columns that say which condition a row or record belongs to."""
+    """The `IDENTITY` columns of `result`: which condition a row or record belongs to."""
     identity = result.identity
     return {
         "condition_id": identity.condition_id,
@@ -51,12 +73,12 @@ def identity_columns(result: ConditionResult) -> dict[str, Any]:
 
 
 def episode_records(result: ConditionResult) -> list[dict[str, Any]]:
-    """One record per episode of `result` (its `episode_log`), in episode order."""
+    """One record per episode of `result` (its `episode_log`, with the metrics its run computed), in episode order;
+    every `RECORD` column but `written`."""
     ident = identity_columns(result) | {"commit": git_commit(), "version": blendbench.__version__}
     first_scored = len(result.episode_log) - (result.last_n or len(result.episode_log))
     records = []
-    for i, ep in enumerate(result.episode_log):
-        metrics = episode_metrics(ep)
+    for i, (ep, metrics) in enumerate(zip(result.episode_log, result.metrics, strict=True)):
         records.append(ident | {
             "episode": i,
             "episode_seed": int(ep.seed),
@@ -71,6 +93,6 @@ def episode_records(result: ConditionResult) -> list[dict[str, Any]]:
 
 
 def summaries_of(records: Sequence[Mapping[str, Any]], seed: int, resamples: int) -> dict[str, Summary]:
-    """The summaries of the scored records (one condition's, in episode order), as `evaluate_condition` computes them."""
+    """The summaries of the scored records (one condition's, in episode order), as `evaluate` computes them."""
     scored = [r for r in records if r["scored"]]
     return summarize_metrics({m: [float(r[m]) for r in scored] for m in METRICS}, seed, resamples)
