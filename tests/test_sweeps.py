@@ -21,14 +21,14 @@ def rows(path):
 def fake_result(beta, seed, reward):
     """A real ConditionResult with made-up numbers: this test is about the file, not the metrics."""
     summaries = {m: Summary(reward, 1.0, reward - 1, reward + 1) for m in METRICS}
-    condition = Condition({"name": "lunarlander"}, "laggy", {"name": "abeta", "beta": beta}, seed=seed, episodes=10)
+    condition = Condition({"name": "lunarlander"}, {"name": "laggy", "base": "optimal"}, {"name": "abeta", "beta": beta}, seed=seed, episodes=10)
     return ConditionResult(condition, identify(condition, CopilotProvenance("paper")), "paper", "abeta", {"beta": beta}, summaries, 0.1)
 
 
 def _writer(path, worker):
     for round_ in range(5):
         # every worker writes its own rows, and all of them fight over one shared row
-        upsert(path, [fake_result(0.1 * worker, round_, float(worker)), fake_result(0.99, 0, float(worker))])
+        upsert(path, [fake_result(0.05 * worker, round_, float(worker)), fake_result(0.99, 0, float(worker))])
 
 
 def test_sixteen_processes_upserting_at_once_lose_no_row_and_duplicate_none(tmp_path):
@@ -42,7 +42,7 @@ def test_sixteen_processes_upserting_at_once_lose_no_row_and_duplicate_none(tmp_
         assert w.exitcode == 0
     board = rows(path)
     keys = [(float(r["beta"]), int(r["seed"])) for r in board]
-    expected = {(round(0.1 * w, 6), s) for w in range(16) for s in range(5)} | {(0.99, 0)}
+    expected = {(round(0.05 * w, 6), s) for w in range(16) for s in range(5)} | {(0.99, 0)}
     assert len(keys) == len(set(keys)) and {(round(b, 6), s) for b, s in keys} == expected
     assert not list(tmp_path.glob(".board.csv.*.tmp"))
 
