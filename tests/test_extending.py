@@ -4,7 +4,9 @@ import csv
 import re
 from pathlib import Path
 
+import pyarrow.parquet as pq
 import pytest
+from rerun.chunk import RrdReader
 
 from cli_helpers import run_cli
 
@@ -85,3 +87,30 @@ def test_entry_point_arbitrator_builds_in_python(outside_package, monkeypatch):
     arbitrator = make_arbitrator({"name": "margin", "margin": 1.5})
     assert isinstance(arbitrator, Arbitrator) and arbitrator.params() == {"margin": 1.5}
     assert type(arbitrator).__module__ == "my_arbitrators" and "my_arbitrators" in sys.modules
+
+
+def test_one_class_by_its_entry_point_or_its_target_is_one_condition_in_the_table_csv_records_and_recording(tmp_path, outside_package):
+    env = {"PYTHONPATH": str(outside_package)}
+    outs = []
+    for i, way in enumerate(("+arbitrator=margin", "+arbitrator._target_=my_arbitrators.MarginSwitch")):
+        outs.append(run_cli(way, "+arbitrator.margin=2.0", "pilot=noisy", "episodes=2", "logger=rerun", f"logger.path=run{i}.rrd",
+                            cwd=tmp_path, env_extra=env))
+        assert outs[-1].returncode == 0, outs[-1].stderr
+    [row] = board(tmp_path)  # the second run replaced the first one's row: one condition_id
+    assert row["arbitrator"] == "margin" and "_target_" not in row["condition"]
+    records = pq.read_table(tmp_path / "leaderboards" / "lunarlander-episodes").to_pydict()
+    assert set(records["condition_id"]) == {row["condition_id"]} and set(records["arbitrator"]) == {"margin"}
+    assert outs[0].stdout.splitlines()[4] == outs[1].stdout.splitlines()[4]  # the table's row: its label and its numbers
+    paths = [{p for p in RrdReader(str(tmp_path / f"run{i}.rrd")).store().schema().entity_paths() if "margin" in p} for i in (0, 1)]
+    assert paths[0] and paths[0] == paths[1]
+
+
+@pytest.mark.parametrize("way, says", [
+    (("+arbitrator=margin", "+arbitrator.margn=2.0"), "arbitrator 'margin' does not take arbitrator.margn: it takes margin"),
+    (("+arbitrator._target_=my_arbitrators.MarginSwitch", "+arbitrator.margn=2.0"), "arbitrator 'margin' does not take arbitrator.margn: it takes margin"),
+    (("+arbitrator=bl", "+arbitrator.margin=0.5"), "arbitrator 'bl' does not take arbitrator.margin: it takes no parameters"),
+])
+def test_a_parameter_an_arbitrator_does_not_take_is_one_line_naming_it_and_what_it_takes(tmp_path, outside_package, way, says):
+    out = run_cli(*way, "episodes=1", cwd=tmp_path, env_extra={"PYTHONPATH": str(outside_package)})
+    assert out.returncode == 2 and out.stderr == f"blendbench: error: {says}\n", out.stderr
+    assert not (tmp_path / "leaderboards").exists()

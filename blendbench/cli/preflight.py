@@ -188,12 +188,14 @@ def _drop_hydra(node):
 
 
 def _group_choices(overrides: Sequence[str]) -> list[str]:
-    """The overrides that pick one option of a config group (`agent=lander_continuous_copilot`): they decide which keys there are."""
+    """The overrides that pick one option of a config group (`agent=lander_continuous_copilot`, `+arbitrator=ida`): they
+    decide which keys there are."""
     from importlib.resources import files
 
     conf = files(CONFIG_MODULE)
-    picks = [override.partition("=") for override in overrides if "=" in override and not override.startswith(("+", "~"))]
-    return [f"{key}={value}" for key, _, value in picks if "," not in value and "." not in key and conf.joinpath(key).is_dir()]
+    picks = [override.partition("=") for override in overrides if "=" in override and not override.startswith(("++", "~"))]
+    return [f"{key}={value}" for key, _, value in picks
+            if "," not in value and "." not in key and conf.joinpath(key.lstrip("+")).is_dir()]
 
 
 def _keys_at(config_name: str, path: str, choices: list[str]) -> list[str]:
