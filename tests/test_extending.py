@@ -2,6 +2,7 @@
 
 import csv
 import re
+import tomllib
 from pathlib import Path
 
 import pyarrow.parquet as pq
@@ -25,8 +26,9 @@ def outside_package(tmp_path):
     site = tmp_path / "site"
     site.mkdir()
     (site / "my_arbitrators.py").write_text(code_block("python", "class MarginSwitch"))
-    toml = code_block("toml", "blendbench.arbitrators")
-    name, target = re.search(r'^(\w+) = "([^"]+)"', toml, flags=re.M).groups()
+    project = tomllib.loads(code_block("toml", "blendbench.arbitrators"))
+    assert project["project"]["version"] and project["tool"]["setuptools"]["py-modules"] == ["my_arbitrators"]  # complete: pip builds it
+    [(name, target)] = project["project"]["entry-points"]["blendbench.arbitrators"].items()
     dist = site / "my_arbitrators-0.1.dist-info"
     dist.mkdir()
     (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: my-arbitrators\nVersion: 0.1\n")
