@@ -1,6 +1,7 @@
 """Condition identity: every setting that changes a result is part of a row's key, and the table's header names it."""
 
 import csv
+import dataclasses
 import glob
 from pathlib import Path
 
@@ -10,6 +11,7 @@ from hydra import compose, initialize_config_module
 
 from blendbench.evaluation.condition import Condition
 from blendbench.evaluation.identity import CopilotProvenance, identify
+from blendbench.results.setting_columns import condition_of_text
 
 
 BOARDS = Path(__file__).resolve().parents[1] / "leaderboards"
@@ -113,3 +115,17 @@ def test_published_rows_keep_their_condition_id_when_run_again_from_their_comman
             assert (identity.condition, identity.condition_id) == (row["condition"], row["condition_id"])
             checked += 1
     assert checked > 80
+
+
+def test_published_conditions_read_back_from_their_text_keep_their_id():
+    """The reader of records written before the setting columns (results/setting_columns.py) rebuilds each published
+    condition from its text, every setting it leaves out at its default: the same condition, so the same text and id."""
+    checked = 0
+    for row in published_rows(every=3):
+        condition, checkpoint = condition_of_text(row["condition"])
+        condition = dataclasses.replace(condition, seed=int(row["seed"]))
+        seed = int(row["copilot_seed"]) if row["copilot_seed"] else None
+        identity = identify(condition, CopilotProvenance(row["copilot"], seed, row["copilot_sha"], checkpoint))
+        assert (identity.condition, identity.condition_id) == (row["condition"], row["condition_id"])
+        checked += 1
+    assert checked > 500

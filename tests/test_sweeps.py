@@ -22,7 +22,8 @@ def fake_result(beta, seed, reward):
     """A real ConditionResult with made-up numbers: this test is about the file, not the metrics."""
     summaries = {m: Summary(reward, 1.0, reward - 1, reward + 1) for m in METRICS}
     condition = Condition({"name": "lunarlander"}, {"name": "laggy", "base": "optimal"}, {"name": "abeta", "beta": beta}, seed=seed, episodes=10)
-    return ConditionResult(condition, identify(condition, CopilotProvenance("paper")), "paper", "abeta", {"beta": beta}, summaries, 0.1)
+    copilot = CopilotProvenance("paper")
+    return ConditionResult(condition, identify(condition, copilot), copilot, "abeta", {"beta": beta}, summaries, 0.1)
 
 
 def _writer(path, worker):

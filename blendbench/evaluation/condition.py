@@ -99,13 +99,17 @@ class ConditionResult:
 
     condition: Condition
     identity: ConditionIdentity
-    copilot: str  # the copilot's name
+    provenance: CopilotProvenance  # which copilot flew it
     arbitrator: str  # the arbitrator's name
     params: dict[str, float]  # the arbitrator's own parameters (`Arbitrator.params`)
     summaries: dict[str, Summary]
     wall_s: float
     episode_log: list[Episode] = field(repr=False, default_factory=list)
     metrics: list[dict[str, float]] = field(repr=False, default_factory=list)  # `episode_metrics` of each episode, in order
+
+    @property
+    def copilot(self) -> str:
+        return self.provenance.name
 
     @property
     def env(self) -> str:
@@ -184,7 +188,7 @@ def evaluate(
     return ConditionResult(
         condition=condition,
         identity=identify(condition, provenance),
-        copilot=provenance.name,
+        provenance=provenance,
         arbitrator=condition.arbitrator["name"],
         params=log[0].params,  # an arbitrator's parameters are its config's: the same in every episode
         summaries=summarize_metrics({m: [e[m] for e in scored] for m in METRICS}, condition.seed, condition.bootstrap),

@@ -112,20 +112,22 @@ def _group_configs(env: str, pilot: str) -> tuple[dict[str, Any], dict[str, Any]
         return both()
 
 
-def _pilot_defaults(written: Mapping[str, Any], env: Mapping[str, Any]) -> dict[str, Any]:
-    """The pilot's `written` settings resolved against the run's `env` (one that does not resolve there has no fixed default)."""
+def group_defaults(env: Mapping[str, Any], pilot: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The defaults of `env`'s settings and of pilot `pilot`'s: their config groups' (`_group_configs`), the pilot's
+    resolved against `env` over its group's (a setting that does not resolve there has no fixed default and is left out)."""
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
-    root = OmegaConf.create({"env": dict(env), "pilot": dict(written)})
-    defaults = {}
+    env_defaults, written = _group_configs(str(env["name"]), pilot)
+    root = OmegaConf.create({"env": {**env_defaults, **env}, "pilot": written})
+    pilot_defaults = {}
     for key in written:
         try:
             value = OmegaConf.select(root, f"pilot.{key}", throw_on_resolution_failure=True)
         except OmegaConfBaseException:
             continue
-        defaults[key] = OmegaConf.to_container(value, resolve=True) if OmegaConf.is_config(value) else value
-    return defaults
+        pilot_defaults[key] = OmegaConf.to_container(value, resolve=True) if OmegaConf.is_config(value) else value
+    return env_defaults, pilot_defaults
 
 
 def _differing(prefix: str, settings: Mapping[str, Any], defaults: Mapping[str, Any]) -> dict[str, str]:
@@ -141,10 +143,10 @@ def _differing(prefix: str, settings: Mapping[str, Any], defaults: Mapping[str, 
 def identify(condition: Condition, copilot: CopilotProvenance) -> ConditionIdentity:
     """The label and identity of `condition` flown by `copilot`."""
     env, pilot, arbitrator = condition.env, condition.pilot, condition.arbitrator
-    env_defaults, pilot_written = _group_configs(env["name"], str(pilot["name"]))
+    env_defaults, pilot_defaults = group_defaults(env, str(pilot["name"]))
     terms = {"env": env["name"], "pilot": canonical(pilot["name"]), "copilot": copilot.name, "arbitrator": arbitrator["name"]}
     terms |= _differing("env", env, env_defaults)
-    terms |= _differing("pilot", pilot, _pilot_defaults(pilot_written, {**env_defaults, **env}))
+    terms |= _differing("pilot", pilot, pilot_defaults)
     terms |= {f"arbitrator.{k}": canonical(v) for k, v in arbitrator.items() if k not in NOT_SETTINGS}
     if copilot.seed:
         terms["copilot.seed"] = str(copilot.seed)

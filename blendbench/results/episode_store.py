@@ -5,7 +5,8 @@ hash of its conditions' ids: no lock is needed, and re-running the same
 conditions replaces the same file atomically. Read back (`read_store`), a
 condition's records come from the newest file that holds it, so a condition
 re-run inside a different set of conditions replaces its older records too.
-The files read with `pandas.read_parquet(folder)` and `pyarrow.dataset.dataset(folder)`.
+`read_records` gives them with a column per setting (`setting_columns.py`). The files also read with
+`pandas.read_parquet(folder)` and `pyarrow.dataset.dataset(folder)`, which count a condition once per file that holds it.
 
 Each file is checked against `SCHEMA` as it is read: a missing or mistyped
 column, or an empty cell where every record has a value, is refused on one line
@@ -30,7 +31,9 @@ from blendbench.files import atomic_write
 from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.results.leaderboard import KEY, read_leaderboard, summary_row, target_of, upsert_rows
+from blendbench.evaluation.identity import CopilotProvenance
 from blendbench.results.records import RECORD, episode_records, summaries_of
+from blendbench.results.setting_columns import condition_of_text, setting_columns
 from blendbench.files import remove_stale_temps
 
 SCHEMA = pa.schema([(c.name, pa.type_for_alias(c.kind)) for c in RECORD])
@@ -59,7 +62,7 @@ def write_run(store: str | Path, results: Sequence[ConditionResult]) -> Path:
     """
     written = dt.datetime.now(dt.timezone.utc).isoformat(timespec="microseconds")
     records = [rec | {"written": written} for r in results for rec in episode_records(r)]
-    table = pa.Table.from_pylist(records, schema=SCHEMA)
+    table = _table(records)
     buffer = io.BytesIO()
     pq.write_table(table, buffer)
     path = run_file(Path(store), results)
@@ -69,22 +72,65 @@ def write_run(store: str | Path, results: Sequence[ConditionResult]) -> Path:
 
 
 def read_store(store: str | Path) -> list[dict[str, Any]]:
-    """Every condition's records (the newest file's where it is in several), sorted by condition_id and episode."""
-    store = Path(store)
+    """Every condition's records (the newest file's where it is in several), sorted by condition_id and episode: the
+    `SCHEMA` columns alone."""
+    return _newest(Path(store), SCHEMA.names)
+
+
+def read_records(store: str | Path) -> pa.Table:
+    """Every condition's records, as `read_store` keeps them, with every column, and a column per setting
+    (`setting_columns.py`), read from the `condition` text for records written before those columns were.
+
+    `read_records(folder).to_pandas()` counts each episode once, where `pandas.read_parquet(folder)` counts a
+    condition's episodes once per file that holds it (a repeated run writes a second file).
+    """
+    records = _newest(Path(store), None)
+    for group in _by_condition(records).values():
+        if not any(key.startswith("env.") for key in group[0]):
+            settings = _settings_of_text(group[0])
+            for record in group:
+                record |= settings
+    return _table(records)
+
+
+def _settings_of_text(record: dict[str, Any]) -> dict[str, Any]:
+    """The setting columns of a record that has none, from its `condition` text and copilot columns."""
+    condition, checkpoint = condition_of_text(record["condition"])
+    return setting_columns(condition, CopilotProvenance(record["copilot"], record["copilot_seed"], record["copilot_sha"], checkpoint))
+
+
+def _newest(store: Path, columns: Sequence[str] | None) -> list[dict[str, Any]]:
+    """The records of each condition in the newest file that holds it (`columns` of them, None: all), by condition_id and episode."""
     files = sorted(store.glob("*.parquet")) if store.is_dir() else []
     newest: dict[str, tuple[str, list[dict[str, Any]]]] = {}
     for path in files:
-        for cid, records in _by_condition(_read_file(path).to_pylist()).items():
+        for cid, records in _by_condition(_read_file(path, columns).to_pylist()).items():
             if cid not in newest or records[0]["written"] > newest[cid][0]:
                 newest[cid] = (records[0]["written"], records)
     return [rec for cid in sorted(newest) for rec in sorted(newest[cid][1], key=lambda r: r["episode"])]
 
 
-def _read_file(path: Path) -> pa.Table:
-    """A record file's `SCHEMA` columns (others ignored), refused on one line naming it unless each is there, typed and filled."""
+def _table(records: Sequence[dict[str, Any]]) -> pa.Table:
+    """`records` as a table of `SCHEMA`'s columns, then their other (setting) columns sorted, each typed by its values."""
+    names = sorted({key for record in records for key in record} - set(SCHEMA.names))
+    fields = [pa.field(name, _kind([record.get(name) for record in records])) for name in names]
+    return pa.Table.from_pylist(records, schema=pa.schema(list(SCHEMA) + fields))
+
+
+def _kind(values: Sequence[Any]) -> pa.DataType:
+    """The type of a setting column: bool, int64 or float64 where every value given is one, else string; null if none is."""
+    kinds = {type(v) for v in values if v is not None}
+    for kind, arrow in (({bool}, pa.bool_()), ({int}, pa.int64()), ({int, float}, pa.float64())):
+        if kinds and kinds <= kind:
+            return arrow
+    return pa.string() if kinds else pa.null()
+
+
+def _read_file(path: Path, columns: Sequence[str] | None) -> pa.Table:
+    """A record file's `columns` (None: all), refused on one line naming it unless each `SCHEMA` column is there, typed and filled."""
     try:
         problem = _schema_problem(pq.read_schema(path))
-        table = None if problem else pq.read_table(path, columns=SCHEMA.names)
+        table = None if problem else pq.read_table(path, columns=columns)
     except (pa.ArrowException, OSError) as err:
         raise BlendbenchError(f"per-episode file {path} is unreadable ({type(err).__name__}): expected Parquet written by blendbench") from None
     problem = problem or _empty_cells(table)
@@ -119,11 +165,11 @@ def _by_condition(records: Sequence[dict[str, Any]]) -> dict[str, list[dict[str,
 def restore_rows(board: str | Path) -> int:
     """Add to `board` the rows of the conditions its records hold and it lacks (a run killed between the two writes); how many.
 
-    A restored row has the numbers its run wrote, the run's commit and version, and no `wall_s` (not recorded).
+    A restored row has the numbers its run wrote, its setting columns, the run's commit and version, and no `wall_s` (not recorded).
     """
     present = {row[KEY] for row in read_leaderboard(board)}
     rows = [summary_row(g[0], summaries_of(g, g[0]["seed"], g[0]["bootstrap"]), None, g[0]["commit"], g[0]["version"])
-            for cid, g in _by_condition(read_store(store_path(board))).items() if cid not in present]
+            for cid, g in _by_condition(read_records(store_path(board)).to_pylist()).items() if cid not in present]
     if rows:
         upsert_rows(board, rows)
     return len(rows)

@@ -29,6 +29,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS, Summary
 from blendbench.results.records import IDENTITY_COLUMNS, identity_columns
+from blendbench.results.setting_columns import SECTIONS, setting_columns
 from blendbench.provenance import git_commit
 
 KEY = "condition_id"
@@ -52,8 +53,10 @@ def _fmt(value) -> str:
 
 
 def summary_row(identity: Mapping, summaries: Mapping[str, Summary], wall_s: float | None, commit: str, version: str) -> dict[str, str]:
-    """A leaderboard row from a condition's identity columns and summaries (`wall_s` None: not known, left empty)."""
+    """A leaderboard row from a condition's identity columns (and its setting columns where `identity` has them) and
+    summaries (`wall_s` None: not known, left empty)."""
     row = {k: _fmt(identity[k]) for k in IDENTITY_COLUMNS}
+    row |= {k: _fmt(v) for k, v in identity.items() if k.partition(".")[0] in SECTIONS}
     s = summaries
     row |= {"reward_mean": _fmt(s["reward"].mean), "reward_std": _fmt(s["reward"].std),
             "reward_ci_low": _fmt(s["reward"].ci_low), "reward_ci_high": _fmt(s["reward"].ci_high)}
@@ -63,7 +66,9 @@ def summary_row(identity: Mapping, summaries: Mapping[str, Summary], wall_s: flo
 
 
 def result_row(result: ConditionResult) -> dict[str, str]:
-    return summary_row(identity_columns(result), result.summaries, result.wall_s, git_commit(), blendbench.__version__)
+    """A result's row, with a column per setting (`setting_columns`, written after the fixed `COLUMNS`)."""
+    identity = identity_columns(result) | setting_columns(result.condition, result.provenance)
+    return summary_row(identity, result.summaries, result.wall_s, git_commit(), blendbench.__version__)
 
 
 def _parse(path: Path, text: str) -> list[dict[str, str]]:

@@ -18,6 +18,7 @@ import blendbench
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.evaluation.metrics import METRICS, Summary, summarize_metrics
 from blendbench.provenance import git_commit
+from blendbench.results.setting_columns import setting_columns
 
 
 @dataclass(frozen=True)
@@ -74,8 +75,9 @@ def identity_columns(result: ConditionResult) -> dict[str, Any]:
 
 def episode_records(result: ConditionResult) -> list[dict[str, Any]]:
     """One record per episode of `result` (its `episode_log`, with the metrics its run computed), in episode order;
-    every `RECORD` column but `written`."""
+    every `RECORD` column but `written`, and a column per setting (`setting_columns`)."""
     ident = identity_columns(result) | {"commit": git_commit(), "version": blendbench.__version__}
+    ident |= setting_columns(result.condition, result.provenance)
     first_scored = len(result.episode_log) - (result.last_n or len(result.episode_log))
     records = []
     for i, (ep, metrics) in enumerate(zip(result.episode_log, result.metrics, strict=True)):
