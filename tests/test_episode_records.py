@@ -12,7 +12,8 @@ from cli_helpers import run_cli
 from blendbench.copilots.ddqn.copilot import Copilot
 from blendbench.evaluation.condition import Condition, evaluate
 from blendbench.evaluation.episode import Episode
-from blendbench.results.episode_store import read_records, read_store, write_run
+from blendbench.results import read_records  # as docs/concepts.md reads them
+from blendbench.results.episode_store import read_store, write_run
 from blendbench.results.leaderboard import summary_row
 from blendbench.evaluation.metrics import episode_metrics
 from blendbench.results.records import summaries_of
