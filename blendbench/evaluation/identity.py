@@ -96,15 +96,17 @@ def _group_configs(env: str, pilot: str) -> tuple[dict[str, Any], dict[str, Any]
     from hydra.errors import HydraException
     from omegaconf import OmegaConf
 
-    def group(name: str, option: str, resolve: bool) -> dict[str, Any]:
+    def composed(*overrides: str):
         try:
-            cfg = compose("config", [f"{name}={option}"])
+            return compose("config", list(overrides))
         except HydraException:
-            return {}
-        return OmegaConf.to_container(cfg[name], resolve=resolve)
+            return None
 
     def both() -> tuple[dict[str, Any], dict[str, Any]]:
-        return group("env", env, True), group("pilot", pilot, False)
+        cfg = composed(f"env={env}", f"pilot={pilot}")
+        env_cfg, pilot_cfg = (cfg, cfg) if cfg is not None else (composed(f"env={env}"), composed(f"pilot={pilot}"))
+        return ({} if env_cfg is None else OmegaConf.to_container(env_cfg.env, resolve=True),
+                {} if pilot_cfg is None else OmegaConf.to_container(pilot_cfg.pilot, resolve=False))
 
     if GlobalHydra.instance().is_initialized():  # inside a Hydra job: its own search path
         return both()
