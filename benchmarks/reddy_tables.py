@@ -35,7 +35,7 @@ from omegaconf import OmegaConf  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
-from blendbench.evaluation.condition import Condition, evaluate  # noqa: E402
+from blendbench.evaluation import condition as run  # noqa: E402
 from blendbench.results.episode_store import store_path, write_run  # noqa: E402
 from blendbench.results.leaderboard import upsert  # noqa: E402
 from blendbench.reports.publish import render, reddy_sections  # noqa: E402
@@ -60,7 +60,7 @@ def main() -> None:
     bar = tqdm(total=(len(ALPHAS) + len(PILOTS)) * len(PILOTS) * args.episodes * len(args.copilot_seeds), unit="episode")
 
     def evaluate(pilot: str, copilot: Copilot, alpha: float):
-        return evaluate(Condition(env, pilots[pilot], {"name": "qblend", "alpha": alpha}, seed=args.seed, episodes=args.episodes), copilot,
+        return run.evaluate(run.Condition(env, pilots[pilot], {"name": "qblend", "alpha": alpha}, seed=args.seed, episodes=args.episodes), copilot,
                         on_episode=lambda _: bar.update())
 
     for copilot_seed in args.copilot_seeds:

@@ -29,7 +29,7 @@ import numpy as np
 import rerun as rr
 from omegaconf import OmegaConf
 
-from blendbench.evaluation.condition import Condition, evaluate
+from blendbench.evaluation import condition as run
 from blendbench.viewer import recording
 
 ENV = {"name": "lunarlander", "flat": False, "throttle": 0.75, "max_steps": 1000}
@@ -74,7 +74,7 @@ def evaluate(copilot, episodes: int, path: Path | None) -> tuple[float, int]:
     with recording(cfg, CONDITIONS) as recorder:
         for condition in CONDITIONS:
             log = functools.partial(recorder.log_episode, condition=condition) if recorder else None
-            result = evaluate(Condition(ENV, PILOT, condition, seed=SEED, episodes=episodes, bootstrap=1000), copilot, on_episode=log)
+            result = run.evaluate(run.Condition(ENV, PILOT, condition, seed=SEED, episodes=episodes, bootstrap=1000), copilot, on_episode=log)
             steps += sum(episode.steps for episode in result.episode_log)
     return time.perf_counter() - start, steps
 

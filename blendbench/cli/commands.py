@@ -17,7 +17,7 @@ from pathlib import Path
 
 import hydra
 import hydra.core.hydra_config
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
 from blendbench.errors import one_line_errors
 from blendbench.cli.run_dirs import leave_no_folder_when_refused, register_resolver
