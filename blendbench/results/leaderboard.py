@@ -56,7 +56,7 @@ def summary_row(identity: Mapping, summaries: Mapping[str, Summary], wall_s: flo
     """A leaderboard row from a condition's identity columns (and its setting columns where `identity` has them) and
     summaries (`wall_s` None: not known, left empty)."""
     row = {k: _fmt(identity[k]) for k in IDENTITY_COLUMNS}
-    row |= {k: _fmt(v) for k, v in identity.items() if k.partition(".")[0] in SECTIONS}
+    row |= {k: _fmt(v) for k, v in identity.items() if "." in k and k.split(".", 1)[0] in SECTIONS}
     s = summaries
     row |= {"reward_mean": _fmt(s["reward"].mean), "reward_std": _fmt(s["reward"].std),
             "reward_ci_low": _fmt(s["reward"].ci_low), "reward_ci_high": _fmt(s["reward"].ci_high)}
