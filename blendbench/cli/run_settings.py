@@ -1,8 +1,9 @@
-"""Checks of a run's top-level settings (seed, bootstrap, lanes, β, α, ...), made on the composed config.
+"""Checks of a run's settings (lanes, progress, the leaderboard, β, α; a condition's own on its `Condition`), made on the composed config.
 
 They run before Hydra starts the run (`cli_preflight`) and again at the top of
-each job, so a bad value stops the run before the first episode, on one line
-that names the value and what is allowed. They import nothing heavy (no torch),
+each job (where the conditions are built once, `evaluation.condition.conditions_of`),
+so a bad value stops the run before the first episode, on one line that names the
+value and what is allowed. They import nothing heavy (no torch),
 so a refusal costs little more than the config's composition.
 """
 
