@@ -22,7 +22,10 @@ def rows(path):
 def test_one_condition_prints_a_table_and_writes_a_leaderboard_row(tmp_path):
     out = run_cli("+arbitrator=abeta", "beta=0.5", "pilot=laggy", "episodes=3", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    assert "abeta beta=0.5" in out.stdout and "reward (95% CI)" in out.stdout
+    assert "abeta beta=0.5" in out.stdout and "reward mean ± sd [95% CI]" in out.stdout and "on pad [95% CI]" in out.stdout
+    lines = out.stdout.splitlines()
+    legend = lines.index(next(line for line in lines if line.startswith("reward: mean ± sd [95% bootstrap CI of the mean]; ")))
+    assert set(lines[legend - 1]) == {"-"} and "hover: timed out over the pad" in lines[legend]  # right under the table
     [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
     assert (row["env"], row["pilot"], row["copilot"], row["arbitrator"], row["beta"], row["alpha"]) == ("lunarlander", "laggy", "paper", "abeta", "0.5", "")
     assert row["episodes"] == "3" and row["seed"] == "0"
@@ -30,6 +33,14 @@ def test_one_condition_prints_a_table_and_writes_a_leaderboard_row(tmp_path):
                    "success_rate", "pad_rate", "delta_actions_per_min", "copilot_share", "agreement", "version", "commit"]:
         assert row[column] != "", column
     assert float(row["reward_ci_low"]) <= float(row["reward_mean"]) <= float(row["reward_ci_high"])
+
+
+def test_linear_blending_shows_its_weight_where_the_copilot_share_would_read_0(tmp_path):
+    """Every step of `blend` is a blend: no step executes the copilot's proposal as it is; the cell gives β."""
+    out = run_cli("env=lunarlander_continuous", "+arbitrator=blend", "beta=0.3", "episodes=2", "leaderboard.write=false", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    [row] = [line for line in out.stdout.splitlines() if line.startswith("blend beta=0.3")]
+    assert "β 0.30" in row and "copilot's weight β" in out.stdout
 
 
 def test_default_run_compares_every_built_in_and_a_rerun_replaces_rows(tmp_path):

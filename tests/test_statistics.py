@@ -17,6 +17,11 @@ def test_wilson_matches_the_textbook_and_is_never_of_width_zero():
     assert all(wilson(k, n)[1] - wilson(k, n)[0] > 0 for n in (1, 2, 30, 300) for k in range(n + 1))
 
 
+def test_wilson_ends_are_exact_zeros_and_ones():
+    """0 of 100 read 3.46945e-18 in the published CSVs: the formula's rounding, not a bound."""
+    assert all(wilson(0, n)[0] == 0.0 and wilson(n, n)[1] == 1.0 for n in range(1, 1001))
+
+
 def test_wilcoxon_and_the_paired_bootstrap_on_known_data():
     rng = np.random.default_rng(3)
     y = rng.normal(0, 10, 40)

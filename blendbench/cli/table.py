@@ -1,43 +1,64 @@
-"""The table `blendbench` prints: a header naming every setting of the run's condition, then one line per condition."""
+"""The table `blendbench` prints: a header naming every setting of the run's condition, one line per condition, and a legend.
+
+Each column header says what its cells hold; the legend under the table says what
+each short name means. Only the metrics that mean something on the run's task are
+columns (`Task.metrics`: no pad, no `on pad` or `hover`).
+"""
 
 from __future__ import annotations
 
+import numpy as np
+
+from blendbench.arbitrators import BLEND, SOURCES
 from blendbench.evaluation.condition import ConditionResult
 from blendbench.reports.selection import labels
-from blendbench.tasks import TARGET, get_task
+from blendbench.tasks import get_task
 
-_REACHER_COLUMNS = (  # no pad on the reacher: success (the target reached) gets the interval; no pad or hover columns
-    ("reward", "reward (95% CI)", "{s.mean:8.1f} ± {s.std:5.1f} [{s.ci_low:6.1f}, {s.ci_high:6.1f}]"),
-    ("time_per_episode_s", "time s", "{s.mean:6.2f}"),
-    ("crash_rate", "crash", "{s.mean:5.2f}"),
-    ("success_rate", "reached (95% CI)", "{s.mean:4.2f} [{s.ci_low:4.2f}, {s.ci_high:4.2f}]"),
-    ("timeout_rate", "timeout", "{s.mean:7.2f}"),
-    ("delta_actions_per_min", "Δa/min", "{s.mean:7.1f}"),
-    ("copilot_share", "copilot", "{s.mean:7.2f}"),
-    ("agreement", "agree", "{s.mean:5.2f}"),
-)
-_COLUMNS = (
-    ("reward", "reward (95% CI)", "{s.mean:8.1f} ± {s.std:5.1f} [{s.ci_low:6.1f}, {s.ci_high:6.1f}]"),
-    ("time_per_episode_s", "time s", "{s.mean:6.2f}"),
-    ("crash_rate", "crash", "{s.mean:5.2f}"),
-    ("success_rate", "success", "{s.mean:7.2f}"),
-    ("pad_rate", "on pad (95% CI)", "{s.mean:4.2f} [{s.ci_low:4.2f}, {s.ci_high:4.2f}]"),
-    ("timeout_rate", "timeout", "{s.mean:7.2f}"),
-    ("hover_rate", "hover", "{s.mean:5.2f}"),
-    ("delta_actions_per_min", "Δa/min", "{s.mean:7.1f}"),
-    ("copilot_share", "copilot", "{s.mean:7.2f}"),
-    ("agreement", "agree", "{s.mean:5.2f}"),
+_BLEND = SOURCES.index(BLEND)
+_MEAN_SD_CI = "{s.mean:8.1f} ± {s.std:5.1f} [{s.ci_low:6.1f}, {s.ci_high:6.1f}]"
+_RATE_CI = "{s.mean:4.2f} [{s.ci_low:4.2f}, {s.ci_high:4.2f}]"
+_COLUMNS = {  # metric: (header, cell); the task's headline rate (`_headline`) gets its interval instead
+    "reward": ("reward mean ± sd [95% CI]", _MEAN_SD_CI),
+    "time_per_episode_s": ("s/episode", "{s.mean:6.2f}"),
+    "crash_rate": ("crash", "{s.mean:5.2f}"),
+    "success_rate": ("success", "{s.mean:7.2f}"),
+    "pad_rate": ("on pad", "{s.mean:4.2f}"),
+    "timeout_rate": ("timeout", "{s.mean:7.2f}"),
+    "hover_rate": ("hover", "{s.mean:5.2f}"),
+    "delta_actions_per_min": ("Δa/min", "{s.mean:7.1f}"),
+    "copilot_share": ("copilot", "{s.mean:7.2f}"),
+    "agreement": ("agree", "{s.mean:5.2f}"),
+}
+_HEADLINE = {"pad_rate": "on pad [95% CI]", "success_rate": "reached [95% CI]"}  # the pad tasks' headline, the reacher's
+LEGEND = (
+    "reward: mean ± sd [95% bootstrap CI of the mean]; rates: share of episodes, [95% Wilson CI]; timeout: hit the step "
+    "limit{hover}; Δa/min: changes of the executed action per minute; copilot: share of steps executing the copilot's "
+    "proposal (β: every step blended, with the copilot's weight β); agree: share of steps on which both proposed the same action"
 )
 
 
 def format_table(results: list[ConditionResult]) -> str:
-    """A plain-text table: reward as mean ± std [95% bootstrap CI], on pad (the reacher: reached) with its Wilson interval, the others as means.
+    """The title line, the table and its legend.
 
     The title line gives the env, pilot, copilot, seed and episodes, then every
     other setting the conditions share that is not at its default (`identity.py`),
-    and the copilot checkpoint's hash; `hover` is the rate of timeouts that end over the pad.
+    and the copilot checkpoint's hash.
     """
     first = results[0]
+    metrics = get_task(first.env).metrics
+    headline = "pad_rate" if "pad_rate" in metrics else "success_rate"
+    header = ["condition"] + [_HEADLINE[m] if m == headline else _COLUMNS[m][0] for m in metrics]
+    names = labels([(r.identity.condition, r.identity.copilot_sha) for r in results])
+    lines = [[name] + [_cell(r, m, m == headline) for m in metrics] for name, r in zip(names, results)]
+    widths = [max(len(row[i]) for row in [header] + lines) for i in range(len(header))]
+    render = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
+    title = _title(first)
+    rule = "-" * max(len(render(header)), len(title))
+    legend = LEGEND.format(hover="; hover: timed out over the pad" if "hover_rate" in metrics else "")
+    return "\n".join([title, rule, render(header), rule] + [render(row) for row in lines] + [rule, legend])
+
+
+def _title(first: ConditionResult) -> str:
     scope = f"last {first.last_n} of {first.episodes}" if first.last_n else f"{first.episodes}"
     title = f"env={first.env} pilot={first.pilot} copilot={first.copilot} seed={first.seed} episodes={scope}"
     named = {f"env={first.env}", f"pilot={first.pilot}", f"copilot={first.copilot}", f"episodes={first.episodes}", f"last_n={first.last_n}"}
@@ -46,11 +67,16 @@ def format_table(results: list[ConditionResult]) -> str:
         title += "  non-default: " + " ".join(others)
     if first.identity.copilot_sha:
         title += f"  (copilot sha256 {first.identity.copilot_sha})"
-    columns = _REACHER_COLUMNS if get_task(first.env).goal == TARGET else _COLUMNS
-    header = ["condition"] + [name for _, name, _ in columns]
-    names = labels([(r.identity.condition, r.identity.copilot_sha) for r in results])
-    lines = [[name] + [fmt.format(s=r.summaries[key]) for key, _, fmt in columns] for name, r in zip(names, results)]
-    widths = [max(len(row[i]) for row in [header] + lines) for i in range(len(header))]
-    render = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
-    rule = "-" * max(len(render(header)), len(title))
-    return "\n".join([title, rule, render(header), rule] + [render(row) for row in lines] + [rule])
+    return title
+
+
+def _cell(result: ConditionResult, metric: str, headline: bool) -> str:
+    """`metric`'s cell; the copilot share of a rule that blends every step (linear blending) is its weight, `β 0.50`."""
+    if metric == "copilot_share" and "beta" in result.params and _always_blended(result):
+        return f"β {result.params['beta']:.2f}"
+    return (_RATE_CI if headline else _COLUMNS[metric][1]).format(s=result.summaries[metric])
+
+
+def _always_blended(result: ConditionResult) -> bool:
+    """Whether every step of every episode of `result` executed a blend of both proposals (False without episodes)."""
+    return bool(result.episode_log) and all(np.all(ep.sources == _BLEND) for ep in result.episode_log)

@@ -19,12 +19,18 @@ Z95 = 1.959963984540054  # the standard normal's 97.5% quantile
 
 
 def wilson(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
-    """The Wilson score interval of a proportion `successes / n` (n >= 1): always inside [0, 1], never of width 0."""
+    """The Wilson score interval of a proportion `successes / n` (n >= 1): always inside [0, 1], never of width 0.
+
+    At 0 successes the lower bound is exactly 0 and at n the upper exactly 1 (the
+    formula's centre - half is 0 there, but rounds to about 3e-18 in floating point).
+    """
     p = successes / n
     denominator = 1 + z * z / n
     centre = (p + z * z / (2 * n)) / denominator
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denominator
-    return max(0.0, centre - half), min(1.0, centre + half)
+    low = 0.0 if successes == 0 else max(0.0, centre - half)
+    high = 1.0 if successes == n else min(1.0, centre + half)
+    return low, high
 
 
 def bootstrap_mean(values: Sequence[float], rng: np.random.Generator, resamples: int = 10_000) -> tuple[float, float]:
