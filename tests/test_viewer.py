@@ -129,11 +129,10 @@ def test_actions_and_the_control_lane_match_the_episode(recorded):
             assert lane["pilot"] == [str(a) for a in episode.pilot_actions]
             assert lane["copilot"] == [str(a) for a in episode.copilot_actions]
             control = per_step(path, paths.control, timeline, episode.steps)
-            agreed = episode.pilot_actions == episode.copilot_actions
-            assert control == [("agreed" if same else SOURCES[s]) for same, s in zip(agreed, episode.sources)]
+            assert control == [SOURCES[s] for s in episode.sources]  # the rule's choice, also where the two agreed
             for t, who in enumerate(control):  # the lane is what the env executed
-                if who in ("pilot", "copilot", "agreed"):
-                    assert lane["executed"][t] == lane["copilot" if who == "copilot" else "pilot"][t]
+                if who in ("pilot", "copilot"):
+                    assert lane["executed"][t] == lane[who][t]
 
 
 def test_q_values_rewards_and_beta_are_the_episodes(recorded):
@@ -209,7 +208,7 @@ def test_the_command_line_records_every_episode(tmp_path):
     assert f"recording: 2 episode(s) written to {path}" in out.stdout
     lander = ConditionPaths("abeta_beta0.5").lander
     timelines = {t for chunk in RrdReader(path).store().stream() if chunk.entity_path == lander for t in chunk.timeline_names}
-    assert sorted(t[:5] for t in timelines) == ["ep000", "ep001"]
+    assert sorted(t[:5] for t in timelines) == ["ep000", "ep001", "step"]  # each episode's, and the one across them
     config = read(path, CONFIG)["TextDocument:text"][0][0]
     assert "beta: 0.5" in config and "name: rerun" in config
 
@@ -309,8 +308,7 @@ def test_continuous_commands_are_two_scalars_and_discrete_actions_a_lane(task_re
                 else:
                     assert per_step(path, paths.action(whose), timeline, episode.steps) == [str(a) for a in actions]
             control = per_step(path, paths.control, timeline, episode.steps)
-            agreed = (episode.pilot_actions == episode.copilot_actions).reshape(episode.steps, -1).all(axis=1)
-            assert control == [("agreed" if same else SOURCES[s]) for same, s in zip(agreed, episode.sources)]
+            assert control == [SOURCES[s] for s in episode.sources]
             has_q = read(path, paths.q_values, timeline)
             assert (len(has_q.get(timeline, [])) == episode.steps) == (task == "lunarreacher")
 

@@ -28,6 +28,7 @@ Q_VALUES = "/q_values"
 PARAMS = "/params"
 REWARD = "/reward"
 EPISODE = "/episode"
+STEPS = "/steps"
 ACTION_LANES = ("pilot", "copilot", "executed")
 
 
@@ -96,3 +97,8 @@ class ConditionPaths:
     @property
     def episode(self) -> str:
         return f"{EPISODE}/{self.key}"
+
+    @property
+    def steps(self) -> str:
+        """The per-step table (`steps.py`)."""
+        return f"{STEPS}/{self.key}"

@@ -2,7 +2,9 @@
 
 An Episode already holds every step as arrays, so each entity gets one `send_columns`
 call per episode, after the episode ends: no per-step logging calls. Where each thing
-goes is in `paths.py`; how it looks, in `style.py`.
+goes is in `paths.py`; how it looks, in `style.py`; the per-step table for analysis, in
+`steps.py`. Every entity of a condition is on the episode's own timeline and on the `step`
+timeline across the condition's episodes (the world's terrain and goal: the episode's only).
 
 A run flies one task (`tasks.py`). The world shows the pad's flags on the pad tasks and the
 target's circle on the reacher's; 6-way actions are state lanes, continuous commands two
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -26,6 +29,7 @@ from blendbench.evaluation.metrics import episode_metrics
 from blendbench.tasks import Task, get_task
 from blendbench.viewer import style
 from blendbench.viewer.paths import ACTION_LANES, CONFIG, PAD, TARGET, TERRAIN, WORLD, ConditionPaths, condition_key, episode_timeline
+from blendbench.viewer.steps import STEP, step_columns
 from blendbench.viewer.world import TO_METRES, lander_outlines, pad_flags, path_segments, target_circle
 
 
@@ -42,6 +46,7 @@ class RerunRecorder:
         self.target = target
         self.task = get_task(task)
         self._episodes_logged: Counter[str] = Counter()
+        self._steps_logged: Counter[str] = Counter()  # each condition's steps so far: where its next episode starts on `step`
         self._worlds_logged: set[str] = set()  # timelines whose terrain and flags are in
         stream.log(WORLD, TO_METRES, static=True)
         for i, condition in enumerate(conditions):
@@ -52,19 +57,21 @@ class RerunRecorder:
         self.stream.log(CONFIG, rr.TextDocument(markdown, media_type=rr.MediaType.MARKDOWN), static=True)
 
     def log_episode(self, episode: Episode, condition: Mapping[str, Any]) -> None:
-        """Every step of `episode` on its own timeline, under `condition`'s entities."""
+        """Every step of `episode` on its own timeline and on `step`, under `condition`'s entities."""
         key = condition_key(condition)
         index = self._episodes_logged[key]
         self._episodes_logged[key] += 1
-        timeline = episode_timeline(index, episode.seed)
-        if timeline not in self._worlds_logged:
-            self._log_world(episode, timeline)
-            self._worlds_logged.add(timeline)
+        clock = _Clock(episode_timeline(index, episode.seed), self._steps_logged[key])
+        self._steps_logged[key] += episode.steps
+        if clock.timeline not in self._worlds_logged:
+            self._log_world(episode, clock.timeline)
+            self._worlds_logged.add(clock.timeline)
         paths = ConditionPaths(key)
-        self._log_flight(paths, episode, timeline)
-        self._log_lanes(paths, episode, timeline)
-        self._log_series(paths, episode, timeline)
-        self._log_summary(paths, episode, timeline, index)
+        self._log_flight(paths, episode, clock)
+        self._log_lanes(paths, episode, clock)
+        self._log_series(paths, episode, clock)
+        self._log_summary(paths, episode, clock, index)
+        self.stream.send_columns(paths.steps, indexes=clock.at(np.arange(episode.steps)), columns=step_columns(episode, self.task, index))
 
     def close(self) -> None:
         """Send everything logged and let go of the sink (a file gets its footer)."""
@@ -107,34 +114,31 @@ class RerunRecorder:
         flags = rr.LineStrips2D.columns(strips=pad_flags(episode.terrain, episode.pad_bounds), colors=[style.PAD_COLOR] * 2)
         self.stream.send_columns(PAD, indexes=start, columns=flags.partition([2]))
 
-    def _log_flight(self, paths: ConditionPaths, episode: Episode, timeline: str) -> None:
+    def _log_flight(self, paths: ConditionPaths, episode: Episode, clock: _Clock) -> None:
         """The lander at every state (steps 0..T) and the path, one segment per step."""
-        states = rr.TimeColumn(timeline, sequence=np.arange(episode.steps + 1))
-        self.stream.send_columns(paths.lander, indexes=[states], columns=rr.LineStrips2D.columns(strips=lander_outlines(episode.states)))
-        moves = rr.TimeColumn(timeline, sequence=np.arange(1, episode.steps + 1))
-        self.stream.send_columns(paths.path, indexes=[moves], columns=rr.LineStrips2D.columns(strips=path_segments(episode.states)))
+        states = clock.at(np.arange(episode.steps + 1))
+        self.stream.send_columns(paths.lander, indexes=states, columns=rr.LineStrips2D.columns(strips=lander_outlines(episode.states)))
+        moves = clock.at(np.arange(1, episode.steps + 1))
+        self.stream.send_columns(paths.path, indexes=moves, columns=rr.LineStrips2D.columns(strips=path_segments(episode.states)))
 
-    def _log_lanes(self, paths: ConditionPaths, episode: Episode, timeline: str) -> None:
-        """Who was in control, and each action, as state lanes that change only where the value does (commands: scalars)."""
-        agreed = episode.pilot_actions == episode.copilot_actions
-        if agreed.ndim == 2:  # commands: the same pair
-            agreed = agreed.all(axis=1)
-        lanes = {paths.control: np.where(agreed, style.AGREED, np.asarray(SOURCES)[episode.sources])}
+    def _log_lanes(self, paths: ConditionPaths, episode: Episode, clock: _Clock) -> None:
+        """Who was in control (the source as the rule chose it), and each action, as state lanes that change only where
+        the value does (commands: scalars)."""
+        lanes = {paths.control: np.asarray(SOURCES)[episode.sources]}
         actions = {"pilot": episode.pilot_actions, "copilot": episode.copilot_actions, "executed": episode.executed_actions}
         if self.task.continuous:
-            steps = [rr.TimeColumn(timeline, sequence=np.arange(episode.steps))]
+            steps = clock.at(np.arange(episode.steps))
             for whose, commands in actions.items():
                 self.stream.send_columns(paths.action(whose), indexes=steps, columns=rr.Scalars.columns(scalars=commands))
         else:
             lanes.update({paths.action(whose): values.astype(str) for whose, values in actions.items()})
         for entity, values in lanes.items():
             steps, states = _state_changes(values)
-            changes = [rr.TimeColumn(timeline, sequence=steps)]
-            self.stream.send_columns(entity, indexes=changes, columns=rr.StateChange.columns(state=states))
+            self.stream.send_columns(entity, indexes=clock.at(steps), columns=rr.StateChange.columns(state=states))
 
-    def _log_series(self, paths: ConditionPaths, episode: Episode, timeline: str) -> None:
+    def _log_series(self, paths: ConditionPaths, episode: Episode, clock: _Clock) -> None:
         """Per step: the copilot's Q-value of every action (if it has them), β or α, the reward and the return so far."""
-        steps = [rr.TimeColumn(timeline, sequence=np.arange(episode.steps))]
+        steps = clock.at(np.arange(episode.steps))
         send = self.stream.send_columns
         if episode.q_values.shape[1]:  # a continuous task's copilot has none
             send(paths.q_values, indexes=steps, columns=rr.Scalars.columns(scalars=episode.q_values))
@@ -143,7 +147,7 @@ class RerunRecorder:
         send(paths.reward, indexes=steps, columns=rr.Scalars.columns(scalars=episode.rewards))
         send(paths.episode_return, indexes=steps, columns=rr.Scalars.columns(scalars=np.cumsum(episode.rewards)))
 
-    def _log_summary(self, paths: ConditionPaths, episode: Episode, timeline: str, index: int) -> None:
+    def _log_summary(self, paths: ConditionPaths, episode: Episode, clock: _Clock, index: int) -> None:
         """The episode's seed, outcome and metrics: a document to read and values to query."""
         facts = {"episode": index, "seed": episode.seed, "outcome": episode.outcome, "on_pad": episode.on_pad, "steps": episode.steps}
         metrics = episode_metrics(episode)
@@ -151,7 +155,19 @@ class RerunRecorder:
             *rr.TextDocument.columns(text=[_summary_markdown(facts, metrics)], media_type=[rr.MediaType.MARKDOWN]),
             *rr.AnyValues.columns(**{name: [value] for name, value in {**facts, **metrics}.items()}),
         ]
-        self.stream.send_columns(paths.episode, indexes=[rr.TimeColumn(timeline, sequence=[0])], columns=columns)
+        self.stream.send_columns(paths.episode, indexes=clock.at(np.array([0])), columns=columns)
+
+
+@dataclass(frozen=True)
+class _Clock:
+    """Where one episode's steps lie: `timeline`, the episode's own, and the condition's `step`, from `first_step`."""
+
+    timeline: str
+    first_step: int
+
+    def at(self, steps: np.ndarray) -> list[rr.TimeColumn]:
+        """The index columns of rows at the episode's `steps`."""
+        return [rr.TimeColumn(self.timeline, sequence=steps), rr.TimeColumn(STEP, sequence=steps + self.first_step)]
 
 
 def _state_changes(values: np.ndarray) -> tuple[np.ndarray, list[str]]:
