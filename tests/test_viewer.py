@@ -146,6 +146,36 @@ def test_q_values_rewards_and_beta_are_the_episodes(recorded):
     assert set(np.ravel(read(path, paths.param("beta"), timeline)["Scalars:scalars"])) == {0.5}
 
 
+def doc_block(heading):
+    """The first python block under `heading` in docs/viewer.md."""
+    text = (Path(__file__).resolve().parents[1] / "docs" / "viewer.md").read_text()
+    return text.split(heading, 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+
+
+def test_the_step_table_reads_into_pandas_as_the_doc_shows(recorded, capsys):
+    """The doc's block, run as it stands: every step of every episode, in order on `step`, with the episode's numbers."""
+    path, episodes = recorded
+    namespace = {}
+    exec(doc_block("### The step table, into pandas").replace("runs/abeta.rrd", str(path)), namespace)
+    steps = namespace["steps"]
+    assert "pilot" in capsys.readouterr().out
+    for key, flown in episodes.items():
+        rows = steps[steps["condition"] == key]
+        assert rows["step"].tolist() == list(range(sum(e.steps for e in flown)))  # one timeline across the episodes
+        assert rows["episode"].tolist() == [i for i, e in enumerate(flown) for _ in range(e.steps)]
+        joined = {name: np.concatenate([getattr(e, name) for e in flown]) for name in ("executed_actions", "pilot_actions", "sources", "rewards")}
+        assert rows["executed_action"].tolist() == joined["executed_actions"].tolist()
+        assert rows["pilot_action"].tolist() == joined["pilot_actions"].tolist()
+        assert rows["source"].tolist() == [SOURCES[s] for s in joined["sources"]]
+        np.testing.assert_allclose(rows["reward"], joined["rewards"])
+        states = np.concatenate([e.states[:-1] for e in flown])
+        np.testing.assert_allclose(rows[["x", "y", "vx", "vy", "angle", "angular_velocity", "left_leg", "right_leg", "pad_x"]], states, rtol=1e-6)
+        agreed = np.concatenate([e.pilot_actions == e.copilot_actions for e in flown])
+        assert rows["agreed"].tolist() == agreed.tolist()
+    abeta = steps[steps["condition"] == "abeta_beta0.5"]
+    assert set(abeta[abeta["agreed"]]["source"]) == {"pilot", "copilot"}  # the coin's choice, also where the two agreed
+
+
 def test_each_episode_carries_its_seed_outcome_and_metrics(recorded):
     path, episodes = recorded
     for key, flown in episodes.items():
@@ -292,6 +322,9 @@ def test_the_reacher_shows_its_target_and_no_flags(task_recorded):
         assert np.allclose(((circle - centre) / [rx, ry]) ** 2 @ [1, 1], 1.0, atol=1e-5)  # on the circle of the target's radius
         metres = (circle - centre) * METRES_PER_UNIT
         assert np.allclose(np.hypot(*metres.T), TARGET_RADIUS, rtol=1e-5)  # a circle in metres
+        table = read(path, ConditionPaths(next(iter(episodes))).steps, timeline)
+        np.testing.assert_allclose(np.ravel(table["target_x"]), episode.states[:-1, 8], rtol=1e-6)  # the goal, named
+        np.testing.assert_allclose(np.ravel(table["target_y"]), episode.states[:-1, 9], rtol=1e-6)
 
 
 def test_continuous_commands_are_two_scalars_and_discrete_actions_a_lane(task_recorded):
@@ -302,6 +335,9 @@ def test_continuous_commands_are_two_scalars_and_discrete_actions_a_lane(task_re
             timeline = episode_timeline(index, episode.seed)
             for whose, actions in (("pilot", episode.pilot_actions), ("copilot", episode.copilot_actions), ("executed", episode.executed_actions)):
                 if task == "lunarlander_continuous":
+                    table = read(path, paths.steps, timeline)
+                    np.testing.assert_allclose(np.ravel(table[f"{whose}_main"]), actions[:, 0], rtol=1e-6)
+                    np.testing.assert_allclose(np.ravel(table[f"{whose}_lateral"]), actions[:, 1], rtol=1e-6)
                     rows = read(path, paths.action(whose), timeline)
                     assert rows[timeline] == list(range(episode.steps))
                     np.testing.assert_allclose(rows["Scalars:scalars"], actions, rtol=1e-6)

@@ -3,8 +3,9 @@
 Left: the world (every condition's lander over the episode's terrain, each leaving its
 path so far) above one lane per condition of who was in control. Right: a tab per
 condition with its pilot's, copilot's and executed actions as lanes, the copilot's
-Q-values for every action (in the lanes' colours) and the episode's summary, a tab
-with the run's config; below them β or α, and the reward with the return so far.
+Q-values for every action (in the lanes' colours), and the episode's summary beside a
+table of its steps' numbers (`steps.py`); a tab with the run's config; below them β or α,
+and the reward with the return so far.
 On a continuous task the actions are a plot of the three [main, lateral] commands,
 and there are no Q-values.
 """
@@ -53,17 +54,16 @@ def default_blueprint(condition_keys: Sequence[str], timelines: Sequence[str], t
 
 def _condition_details(key: str, task: Task) -> rrb.Vertical:
     paths = ConditionPaths(key)
+    episode = rrb.Tabs(
+        rrb.TextDocumentView(name=f"{key}: episode", origin=paths.episode),
+        rrb.DataframeView(name=f"{key}: steps", origin=paths.steps),
+    )
     if task.continuous:
-        return rrb.Vertical(
-            rrb.TimeSeriesView(name=f"{key}: commands [main, lateral]", origin=paths.actions),
-            rrb.TextDocumentView(name=f"{key}: episode", origin=paths.episode),
-            name=key,
-            row_shares=[7, 2],
-        )
+        return rrb.Vertical(rrb.TimeSeriesView(name=f"{key}: commands [main, lateral]", origin=paths.actions), episode, name=key, row_shares=[7, 2])
     return rrb.Vertical(
         rrb.StateTimelineView(name=f"{key}: actions", origin=paths.actions),
         rrb.TimeSeriesView(name=f"{key}: copilot's Q-values", origin=paths.q_values),
-        rrb.TextDocumentView(name=f"{key}: episode", origin=paths.episode),
+        episode,
         name=key,
         row_shares=[3, 4, 2],
     )
