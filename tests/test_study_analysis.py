@@ -11,6 +11,7 @@ from scipy import stats
 from blendbench.errors import BlendbenchError
 from blendbench.study.analysis import analyze_study, kruskal_tests, per_participant, spearman_tests, table1, table2, table3
 from blendbench.study.physio import read_csv
+from blendbench.study.report import markdown_report
 from blendbench.study.session import run_session
 from blendbench.study.study_data import StudyData
 from blendbench.study.tlx import SUBSCALES
@@ -106,6 +107,25 @@ def test_table2_is_relative_to_each_participants_bl1_and_table3_averages_partici
     assert physio.loc["HoAI", ("HR", "sd")] == pytest.approx(hr.std(ddof=1))
 
 
+def report_of(data, values):
+    data = StudyData(data.episodes, data.trials.assign(tlx_by="person"))  # the generated trials say nothing of who answered
+    tables = {"table1": table1(values, CONDITIONS), "table2": table2(values, CONDITIONS), "table3": table3(values, CONDITIONS)}
+    tests = {"kruskal": kruskal_tests(values, ["reward", "HR"]), "spearman": spearman_tests(values)}
+    return markdown_report(data, values, tables, tests, [], 30, "raw")
+
+
+def test_the_report_says_when_a_test_has_too_few_participants_to_mean_anything(generated):
+    data, values = generated
+    six = report_of(data, values)
+    assert "Too few participants" not in six and "One participant" not in six  # six per condition
+    one = values[values.participant == "P01"]
+    tests = kruskal_tests(one, ["reward"])
+    assert tests.smallest.tolist() == [1] and np.isfinite(tests.H[0])  # scipy gives an H all the same
+    report = report_of(StudyData(data.episodes[data.episodes.participant == "P01"], data.trials[data.trials.participant == "P01"]), one)
+    assert "> **Too few participants to test.**" in report and "the smallest condition has 1" in report
+    assert "> **One participant.** These correlations are P01's conditions" in report
+
+
 @pytest.fixture(scope="module")
 def mini_study(tmp_path_factory):
     """Two scripted participants (real time, 2 episodes a trial) with a synthetic physiology stream, then analysed."""
@@ -123,6 +143,7 @@ def test_a_real_study_folder_gives_the_tables_and_says_its_pilots_were_simulated
     root, report = mini_study
     out = root / "analysis"
     assert "**Simulated data.**" in report and "S01, S02" in report
+    assert "the smallest condition has 2" in report  # two participants: the tests are printed, and said to mean nothing
     for name in ["table1", "table2", "table3", "kruskal", "spearman", "per_participant"]:
         assert (out / f"{name}.csv").is_file()
     for name in ["table1", "table2", "table3", "correlations"]:

@@ -12,6 +12,9 @@ Statistics (scipy): a Kruskal-Wallis test per measure across the conditions a
 person flew (the paper's H(5): six groups, the AI trial left out), and Spearman
 correlations over all (participant, condition) pairs a person flew: workload,
 HR, HRV and RR against reward. sd is the sample standard deviation (n - 1).
+Kruskal-Wallis's p comes from its chi-square approximation, which needs about
+`MIN_GROUP` participants in every condition; each test records its smallest
+group, and the report says where a test had fewer (`study/report.py`).
 """
 
 from __future__ import annotations
@@ -39,6 +42,7 @@ TABLE1 = {
 PHYSIO = ("HR", "HRV", "RR")
 CORRELATIONS = (("workload", "reward"), ("HR", "reward"), ("HRV", "reward"), ("RR", "reward"))
 BASELINE = "BL1"
+MIN_GROUP = 5  # participants per condition below which a Kruskal-Wallis p tests nothing (its chi-square approximation)
 
 
 def per_participant(data: StudyData, last_n: int, workload: str = "raw") -> pd.DataFrame:
@@ -83,7 +87,8 @@ def table3(values: pd.DataFrame, conditions: Sequence[str]) -> pd.DataFrame:
 
 
 def kruskal_tests(values: pd.DataFrame, measures: Sequence[str]) -> pd.DataFrame:
-    """H, its degrees of freedom and p per measure (that was measured), across the conditions a person flew."""
+    """H, its degrees of freedom and p per measure (that was measured), across the conditions a person flew; `smallest`:
+    the fewest participants in one condition (below `MIN_GROUP` the p means nothing)."""
     flown = values[values.human]
     rows = []
     for measure in (m for m in measures if m in values):
@@ -92,7 +97,8 @@ def kruskal_tests(values: pd.DataFrame, measures: Sequence[str]) -> pd.DataFrame
         if not groups:
             continue  # not measured (no physiology, no TLX)
         h, p = _kruskal(groups)
-        rows.append({"measure": measure, "H": h, "df": len(groups) - 1, "p": p, "groups": len(groups), "n": sum(map(len, groups))})
+        rows.append({"measure": measure, "H": h, "df": len(groups) - 1, "p": p, "groups": len(groups), "n": sum(map(len, groups)),
+                     "smallest": min(map(len, groups))})
     return pd.DataFrame(rows)
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from blendbench.study.analysis import TABLE1
+from blendbench.study.analysis import MIN_GROUP, TABLE1
 from blendbench.study.study_data import StudyData
 from blendbench.study.answers import MODEL
 from blendbench.study.tlx import TITLES as TLX_TITLES
@@ -44,12 +44,23 @@ def markdown_report(data: StudyData, values: pd.DataFrame, tables: Mapping[str, 
         lines += [f"## {TITLES[name]}", ""]
         lines += _table(table, labels.get(name, {}), arbitrators) if not table.empty else ["(not measured)"]
         lines.append("")
-    lines += ["## Kruskal-Wallis across the conditions a person flew", ""]
-    lines += _plain(tests["kruskal"], {"measure": "{}", "H": "{:.4f}", "df": "{}", "p": "{:.4g}", "groups": "{}", "n": "{}"})
+    lines += ["## Kruskal-Wallis across the conditions a person flew", ""] + _too_few(tests["kruskal"])
+    lines += _plain(tests["kruskal"], {"measure": "{}", "H": "{:.4f}", "df": "{}", "p": "{:.4g}", "groups": "{}", "n": "{}", "smallest": "{}"})
     lines += ["", "## Spearman correlations over (participant, condition)", ""]
+    if len(participants) == 1:
+        lines += [f"> **One participant.** These correlations are {participants[0]}'s conditions, not a population's.", ""]
     lines += _plain(tests["spearman"], {"x": "{}", "y": "{}", "rho": "{:.4f}", "p": "{:.4g}", "n": "{}"})
     lines += ["", "## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures]
     return "\n".join(lines) + "\n"
+
+
+def _too_few(kruskal: pd.DataFrame) -> list[str]:
+    """A warning where a test had fewer than MIN_GROUP participants in some condition, else nothing."""
+    if kruskal.empty or kruskal.smallest.min() >= MIN_GROUP:
+        return []
+    return [f"> **Too few participants to test.** Kruskal-Wallis's p needs about {MIN_GROUP} participants in every condition "
+            f"(its chi-square approximation); here the smallest condition has {kruskal.smallest.min()}: read H and p as a "
+            "description of these data, not as evidence of a difference.", ""]
 
 
 def _table(table: pd.DataFrame, labels: Mapping[str, str], arbitrators: Mapping[str, str]) -> list[str]:
