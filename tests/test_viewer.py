@@ -116,6 +116,11 @@ def test_each_episode_has_its_own_timeline_with_a_row_per_step(recorded):
             assert len(read(path, paths.lander, timeline)[timeline]) == episode.steps + 1  # from reset to the end
             for entity in (paths.path, paths.q_values, paths.reward, paths.episode_return):
                 assert len(read(path, entity, timeline)[timeline]) == episode.steps, entity
+        total = sum(e.steps for e in flown)
+        for entity in (paths.q_values, paths.reward, paths.episode_return, paths.steps):  # and on `step`, end to end
+            steps = [t for chunk in RrdReader(path).store().stream() if chunk.entity_path == entity and not chunk.is_static
+                     for t in chunk.to_record_batch().column("step").to_pylist()]
+            assert sorted(steps) == list(range(total)), entity
 
 
 def test_actions_and_the_control_lane_match_the_episode(recorded):
