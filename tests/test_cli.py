@@ -43,6 +43,14 @@ def test_linear_blending_shows_its_weight_where_the_copilot_share_would_read_0(t
     assert "β 0.30" in row and "copilot's weight β" in out.stdout
 
 
+def test_the_reachers_table_has_no_pad_columns_and_gives_reached_its_interval(tmp_path):
+    out = run_cli("env=lunarreacher", "+arbitrator=hoai", "episodes=1", "leaderboard.write=false", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    [header] = [line for line in out.stdout.splitlines() if line.startswith("condition ")]
+    assert "reached [95% CI]" in header and "on pad" not in header and "hover" not in header
+    assert "hover:" not in out.stdout  # nor in the legend
+
+
 def test_default_run_compares_every_built_in_and_a_rerun_replaces_rows(tmp_path):
     for _ in range(2):
         out = run_cli("episodes=2", "pilot=noisy", cwd=tmp_path)
