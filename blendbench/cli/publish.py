@@ -32,6 +32,7 @@ examples:
   blendbench-publish --out runs/mine --render-only    # the same for your own sweep's folder (blendbench leaderboard.path=runs/mine/lunarlander.csv)
   blendbench-publish --env lunarreacher --jobs 2      # another task's sweep (tasks: {', '.join(TASKS)})
   blendbench-publish --out DIR --restore-rows         # give a board the rows its records hold and it lacks (a run killed between its writes)
+  blendbench-publish --rebuild-rows                   # rewrite every row from its records (after a change to how rows summarize them)
   blendbench-publish --check                          # fly one condition of each arbitrator of every board again: same bits?
   blendbench-publish --launcher submitit_slurm --launcher-args "hydra.launcher.partition=cpu hydra.launcher.timeout_min=30"
 
@@ -58,6 +59,8 @@ def parser() -> argparse.ArgumentParser:
     parser.add_argument("--render-only", action="store_true", help="skip the sweeps; re-aggregate every task's tables and plots from the per-episode records")
     parser.add_argument("--restore-rows", action="store_true",
                         help="only give each board in --out the rows of the conditions its per-episode records hold and it lacks (a run killed between its two writes)")
+    parser.add_argument("--rebuild-rows", action="store_true",
+                        help="only rewrite every row of each board in --out from its per-episode records with this code (its commit and wall time kept)")
     parser.add_argument("--check", action="store_true",
                         help="only fly one condition of each arbitrator of every board in --out again with this code and compare its episodes with the records, bit for bit (exit 1 if any differs)")
     parser.add_argument("--check-episodes", type=int, default=5, help="episodes of each condition --check flies (default: 5)")
@@ -67,8 +70,8 @@ def parser() -> argparse.ArgumentParser:
 @one_line_errors("blendbench-publish")
 def main(argv: list[str] | None = None) -> None:
     args = parser().parse_args(argv)
-    if args.restore_rows:
-        restore_boards(args.out)
+    if args.restore_rows or args.rebuild_rows:
+        restore_boards(args.out, rebuild=args.rebuild_rows)
         return
     if args.check:
         raise SystemExit(check_boards(args.out, args.check_episodes))
@@ -87,13 +90,15 @@ def main(argv: list[str] | None = None) -> None:
     print(f"wrote {render(args.out)}")
 
 
-def restore_boards(out_dir: Path) -> None:
-    """Give each board in `out_dir` with per-episode records the rows they hold and it lacks (`restore_rows`), saying how many."""
-    from blendbench.results.episode_store import restore_rows, store_path
+def restore_boards(out_dir: Path, rebuild: bool = False) -> None:
+    """Give each board in `out_dir` with per-episode records the rows they hold and it lacks (`restore_rows`), or rewrite
+    every row from them (`rebuild_rows`), saying how many."""
+    from blendbench.results.episode_store import rebuild_rows, restore_rows, store_path
 
     for board in sorted(out_dir.glob("*.csv")):
         if store_path(board).is_dir():
-            print(f"{board}: {restore_rows(board)} row(s) restored from {store_path(board)}")
+            done = rebuild_rows(board) if rebuild else restore_rows(board)
+            print(f"{board}: {done} row(s) {'rebuilt' if rebuild else 'restored'} from {store_path(board)}")
 
 
 def launcher_overrides(launcher: str, extra: str, jobs: int) -> list[str]:

@@ -173,3 +173,20 @@ def restore_rows(board: str | Path) -> int:
     if rows:
         upsert_rows(board, rows)
     return len(rows)
+
+
+def rebuild_rows(board: str | Path) -> int:
+    """Rewrite every row of `board` whose records it holds from those records, by the code of today; how many.
+
+    A row is a summary of its records (`summary_row`): rebuilding gives the numbers the row's run wrote wherever
+    the summaries' code is the same, and today's where it changed (an exact 0 for a Wilson bound once written
+    3.5e-18; the setting columns). Its commit and version stay the run's, which flew the episodes; `wall_s`, not
+    recorded, stays the row's.
+    """
+    wall = {row[KEY]: row.get("wall_s") for row in read_leaderboard(board)}
+    rows = [summary_row(g[0], summaries_of(g, g[0]["seed"], g[0]["bootstrap"]), float(wall[cid]) if wall.get(cid) else None,
+                        g[0]["commit"], g[0]["version"])
+            for cid, g in _by_condition(read_records(store_path(board)).to_pylist()).items() if cid in wall]
+    if rows:
+        upsert_rows(board, rows)
+    return len(rows)
