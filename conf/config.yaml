@@ -29,6 +29,7 @@ leaderboard:
                                   # leaderboards/ (only blendbench-publish writes those), and ignored by the repo's .gitignore
   write: true     # false: no leaderboard row and no episode records (the table is still printed)
   episodes: true   # also write every episode's record as Parquet in <path stem>-episodes/ (docs/results.md)
+  rows: true       # false: only the records, no row (a cluster's jobs, no lock across machines: docs/scaling.md)
 
 # Hydra's log and config of each run: out of the working directory, under ~/.local/state/blendbench
 # (or $XDG_STATE_HOME/blendbench, or $BLENDBENCH_RUNS_DIR): see blendbench/cli/run_dirs.py and docs/quickstart.md.

@@ -3,7 +3,9 @@
 Each job of a sweep writes its own Parquet file of records and upserts its own
 rows, so a sweep's numbers do not depend on the launcher: both tests hold the
 rows equal, number for number, to the same sweep on Hydra's basic launcher.
-docs/scaling.md is the guide.
+The submitit sweep is the cluster recipe of docs/scaling.md: its jobs write
+only their records (`leaderboard.rows=false`, no lock shared across machines)
+and `blendbench-publish --restore-rows` builds the board from them.
 """
 
 import csv
@@ -40,11 +42,14 @@ def check_sweep(folder, basic_rows):
 
 def test_a_sweep_on_submitit_gives_the_basic_launchers_rows(tmp_path, basic_rows):
     out = run_cli("-m", "hydra/launcher=submitit_local", "hydra.launcher.timeout_min=10", *SWEEP,
-                  f"leaderboard.path={tmp_path / 'board.csv'}", cwd=tmp_path)
+                  f"leaderboard.path={tmp_path / 'board.csv'}", "leaderboard.rows=false", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
+    assert not (tmp_path / "board.csv").exists()  # the jobs wrote their records only
+    restored = subprocess.run([str(BIN / "blendbench-publish"), "--out", str(tmp_path), "--restore-rows"], capture_output=True, text=True, timeout=120)
+    assert restored.returncode == 0 and "2 row(s) restored" in restored.stdout, restored.stderr
     check_sweep(tmp_path, basic_rows)
     logs = list((tmp_path / "multirun").rglob("*_log.out"))  # submitit keeps each job's printed table in its log
-    assert len(logs) == 2 and all("leaderboard: 1 row(s) written" in log.read_text() for log in logs)
+    assert len(logs) == 2 and all("episodes: 3 record(s) written" in log.read_text() for log in logs)
 
 
 def free_port() -> int:

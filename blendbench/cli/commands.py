@@ -83,6 +83,7 @@ def _evaluate(cfg: DictConfig) -> None:
     copilot = load_copilot(conditions[0].copilot, conditions[0].task)
     board = _in_launch_dir(cfg.leaderboard.path) if cfg.leaderboard.write else None
     store = store_path(board) if board and cfg.leaderboard.episodes else None
+    board = board if cfg.leaderboard.rows else None  # records only: the board is built from them (--restore-rows)
     check_run_outputs(board, store, _recording_path(cfg), Path(hydra.core.hydra_config.HydraConfig.get().runtime.output_dir))
     _clean_leftovers(cfg)
     arbitrators = [c.arbitrator for c in conditions]

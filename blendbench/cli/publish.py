@@ -93,12 +93,11 @@ def main(argv: list[str] | None = None) -> None:
 def restore_boards(out_dir: Path, rebuild: bool = False) -> None:
     """Give each board in `out_dir` with per-episode records the rows they hold and it lacks (`restore_rows`), or rewrite
     every row from them (`rebuild_rows`), saying how many."""
-    from blendbench.results.episode_store import rebuild_rows, restore_rows, store_path
+    from blendbench.results.episode_store import boards_in, rebuild_rows, restore_rows, store_path
 
-    for board in sorted(out_dir.glob("*.csv")):
-        if store_path(board).is_dir():
-            done = rebuild_rows(board) if rebuild else restore_rows(board)
-            print(f"{board}: {done} row(s) {'rebuilt' if rebuild else 'restored'} from {store_path(board)}")
+    for board in boards_in(out_dir):
+        done = rebuild_rows(board) if rebuild else restore_rows(board)
+        print(f"{board}: {done} row(s) {'rebuilt' if rebuild else 'restored'} from {store_path(board)}")
 
 
 def launcher_overrides(launcher: str, extra: str, jobs: int) -> list[str]:
@@ -122,9 +121,10 @@ def check_boards(out_dir: Path, episodes: int) -> int:
     """`--check`: every board in `out_dir` with records (the tasks', Reddy's, the novices'), one condition of each
     arbitrator flown again; 0 when all match."""
     from blendbench.reports.check import check_board, report
+    from blendbench.results.episode_store import boards_in
 
     results = []
-    for board in sorted(store.with_name(store.name.removesuffix("-episodes") + ".csv") for store in out_dir.glob("*-episodes")):
+    for board in boards_in(out_dir):
         print(f"checking {board} ...", flush=True)
         results += check_board(board, episodes)
     print(report(results))

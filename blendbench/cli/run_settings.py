@@ -33,6 +33,9 @@ def check_run(cfg: Mapping[str, Any]) -> None:
     flag("progress", cfg["progress"])
     flag("leaderboard.write", cfg["leaderboard"]["write"])
     flag("leaderboard.episodes", cfg["leaderboard"].get("episodes", True))
+    flag("leaderboard.rows", cfg["leaderboard"].get("rows", True))
+    if not cfg["leaderboard"].get("rows", True) and not cfg["leaderboard"].get("episodes", True):
+        raise BlendbenchError("leaderboard.rows=false with leaderboard.episodes=false would write nothing: use leaderboard.write=false for that")
     from blendbench.results.leaderboard import check_path
 
     check_path(cfg["leaderboard"]["path"])

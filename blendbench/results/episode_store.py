@@ -40,13 +40,16 @@ SCHEMA = pa.schema([(c.name, pa.type_for_alias(c.kind)) for c in RECORD])
 NULLABLE = tuple(c.name for c in RECORD if c.nullable)  # empty where a condition has none; every other cell has a value
 
 
+EPISODES_SUFFIX = "-episodes"
+
+
 def store_path(leaderboard: str | Path) -> Path:
     """The per-episode folder of a leaderboard: `leaderboards/lunarlander.csv` -> `leaderboards/lunarlander-episodes/`.
 
     A symlinked leaderboard's folder is beside its target, where its rows go.
     """
     leaderboard = target_of(leaderboard)
-    return leaderboard.with_name(f"{leaderboard.stem}-episodes")
+    return leaderboard.with_name(f"{leaderboard.stem}{EPISODES_SUFFIX}")
 
 
 def run_file(store: Path, results: Sequence[ConditionResult]) -> Path:
@@ -160,6 +163,11 @@ def _by_condition(records: Sequence[dict[str, Any]]) -> dict[str, list[dict[str,
     for record in records:
         groups.setdefault(record["condition_id"], []).append(record)
     return groups
+
+
+def boards_in(folder: str | Path) -> list[Path]:
+    """The boards whose records lie in `folder` (`<stem>-episodes/`), by name, whether or not their CSV exists yet."""
+    return sorted(store.with_name(store.name.removesuffix(EPISODES_SUFFIX) + ".csv") for store in Path(folder).glob(f"*{EPISODES_SUFFIX}") if store.is_dir())
 
 
 def restore_rows(board: str | Path) -> int:
