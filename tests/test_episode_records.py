@@ -75,7 +75,7 @@ def test_the_same_conditions_rerun_replace_their_file_and_a_condition_rerun_else
 def test_every_setting_is_a_typed_column_of_the_records_and_the_row(tmp_path):
     out = run_cli("+arbitrator=abeta", "beta=0.3", "pilot.lag_prob=0.85", "env.throttle=0.9", "episodes=2", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    [path] = (tmp_path / "leaderboards" / "lunarlander-episodes").glob("*.parquet")
+    [path] = (tmp_path / "results" / "lunarlander-episodes").glob("*.parquet")
     table = pq.read_table(path)
     types = {name: str(table.schema.field(name).type) for name in table.schema.names if "." in name}
     assert types == {"arbitrator.beta": "double", "copilot.checkpoint": "null", "copilot.seed": "int64", "env.flat": "bool",
@@ -83,7 +83,7 @@ def test_every_setting_is_a_typed_column_of_the_records_and_the_row(tmp_path):
                      "pilot.lag_prob": "double"}
     first = table.slice(0, 1).to_pylist()[0]
     assert (first["pilot.lag_prob"], first["env.throttle"], first["env.max_steps"], first["pilot.base"]) == (0.85, 0.9, 1000, "optimal")
-    [row] = rows(tmp_path / "leaderboards" / "lunarlander.csv")
+    [row] = rows(tmp_path / "results" / "lunarlander.csv")
     assert (row["pilot.lag_prob"], row["env.throttle"], row["arbitrator.beta"], row["copilot.seed"]) == ("0.85", "0.9", "0.3", "0")
 
 

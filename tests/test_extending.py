@@ -87,7 +87,7 @@ def test_one_class_by_its_entry_point_or_its_target_is_one_condition_in_the_tabl
         assert outs[-1].returncode == 0, outs[-1].stderr
     [row] = board(tmp_path)  # the second run replaced the first one's row: one condition_id
     assert row["arbitrator"] == "margin" and "_target_" not in row["condition"]
-    records = pq.read_table(tmp_path / "leaderboards" / "lunarlander-episodes").to_pydict()
+    records = pq.read_table(tmp_path / "results" / "lunarlander-episodes").to_pydict()
     assert set(records["condition_id"]) == {row["condition_id"]} and set(records["arbitrator"]) == {"margin"}
     assert outs[0].stdout.splitlines()[4] == outs[1].stdout.splitlines()[4]  # the table's row: its label and its numbers
     paths = [{p for p in RrdReader(str(tmp_path / f"run{i}.rrd")).store().schema().entity_paths() if "margin" in p} for i in (0, 1)]
@@ -102,4 +102,4 @@ def test_one_class_by_its_entry_point_or_its_target_is_one_condition_in_the_tabl
 def test_a_parameter_an_arbitrator_does_not_take_is_one_line_naming_it_and_what_it_takes(tmp_path, outside_package, way, says):
     out = run_cli(*way, "episodes=1", cwd=tmp_path, env_extra={"PYTHONPATH": str(outside_package)})
     assert out.returncode == 2 and out.stderr == f"blendbench: error: {says}\n", out.stderr
-    assert not (tmp_path / "leaderboards").exists()
+    assert not (tmp_path / "results").exists()

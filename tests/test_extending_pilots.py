@@ -23,7 +23,7 @@ def outside_package(tmp_path):
 
 
 def board(tmp_path, task):
-    with open(tmp_path / "leaderboards" / f"{task}.csv", newline="") as f:
+    with open(tmp_path / "results" / f"{task}.csv", newline="") as f:
         return list(csv.DictReader(f))
 
 

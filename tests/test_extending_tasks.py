@@ -31,7 +31,7 @@ def outside_package(tmp_path):
 
 
 def board(tmp_path):
-    with open(tmp_path / "leaderboards" / f"{TASK}.csv", newline="") as f:
+    with open(tmp_path / "results" / f"{TASK}.csv", newline="") as f:
         return list(csv.DictReader(f))
 
 
@@ -44,7 +44,7 @@ def test_an_outside_task_runs_from_the_command_line(tmp_path, outside_package):
     [row] = board(tmp_path)
     assert (row["env"], row["pilot"], row["copilot"], row["arbitrator"], row["beta"]) == (TASK, "noisy", "reacher", "abeta", "0.5")
     assert row["episodes"] == "3" and 0.0 < float(row["copilot_share"]) < 1.0
-    assert (tmp_path / "leaderboards" / f"{TASK}-episodes").is_dir()
+    assert (tmp_path / "results" / f"{TASK}-episodes").is_dir()
     out = run_cli(*conf, "+arbitrator=ida", "episodes=1", cwd=tmp_path, env_extra=env)  # a target has no finite set of goals
     assert out.returncode == 2 and "needs a finite set of candidate goals" in out.stderr and len(out.stderr.strip().splitlines()) == 1
     out = run_cli(*conf, "episodes=1", cwd=tmp_path, env_extra=env)  # no comparison of its own: one line
