@@ -10,7 +10,7 @@ def row(condition, baseline, metric, verdict):
 def test_each_pair_is_called_matching_opposite_or_not_confirmed():
     rows = [row("abeta beta=0.5", "bl", "reward", "better"), row("abeta beta=0.3", "ai", "reward", "better"),
             row("hoai", "bl", "crash", "no difference")]
-    points = {(c, b, m): v for c, b, m, _, v in ordering_points(rows)}
+    points = {(c, b, m): v for c, b, m, _, v, _ in ordering_points(rows)}
     assert points[("A0.5", "BL", "reward")] == "better: matches"  # the paper: -25.6 against -183.7
     assert points[("A0.3", "AI", "reward")] == "better: opposite"  # the paper: -105.3 against -60.1
     assert points[("HoAI", "BL", "crash")] == "no difference: not confirmed (n.s.)"

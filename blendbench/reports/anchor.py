@@ -23,6 +23,10 @@ ANCHOR = (
     ("the pilot alone (laggy 0.85)", "19–24%", "74–80%"),
     ("with the diffusion copilot (γ 0.4)", "70–78%", "6–15%"),
 )
+# What differs between the repository's numbers and blendbench's: the anchor table's `like for like` column
+NOT_LIKE_FOR_LIKE = ("no: continuous actions in its own lander, its own SAC expert under the lag, success = resting on the pad"
+                     " (blendbench's nearest: on pad)")
+DIFFUSION_COPILOT = "; its copilot a diffusion model trained on a goal-seeing expert's demonstrations (blendbench's: goal-blind)"
 
 
 def _rate(records: Records, metric: str) -> str:
@@ -37,9 +41,10 @@ def anchor_section(conditions: Mapping[str, Records], labels: Sequence[str]) -> 
         return []
     seeds = sorted({r["seed"] for l in present for r in conditions[l]})
     episodes = sum(1 for r in conditions[present[0]] if r["scored"])
-    body = [[f"diffusion repo: {name}", success, "—", crash, "—"] for name, success, crash in ANCHOR]
+    body = [[f"diffusion repo: {name}", success, "—", crash, "—", NOT_LIKE_FOR_LIKE + (DIFFUSION_COPILOT if i else "")]
+            for i, (name, success, crash) in enumerate(ANCHOR)]
     body += [[f"blendbench: {l}", _rate(conditions[l], "success_rate"), _rate(conditions[l], "pad_rate"),
-              _rate(conditions[l], "crash_rate"), _rate(conditions[l], "timeout_rate")] for l in present]
+              _rate(conditions[l], "crash_rate"), _rate(conditions[l], "timeout_rate"), "blendbench's own"] for l in present]
     return [
         "",
         "## A published anchor: the laggy pilot at 0.85 (not like-for-like)",
@@ -49,8 +54,9 @@ def anchor_section(conditions: Mapping[str, Records], labels: Sequence[str]) -> 
         f"blendbench's laggy pilot with `pilot.lag_prob=0.85` ({episodes} episodes × seeds {', '.join(map(str, seeds))}, Wilson 95% intervals).",
         "**Not like-for-like:** the repository flies continuous actions in its own lander with its own expert, and its",
         "success means resting on the pad (blendbench's nearest metric is its on-pad rate; its success is resting anywhere).",
+        "The `like for like` column says, row by row, what differs.",
         "",
-        *table(["condition", "success", "on pad", "crash", "timeout"], body),
+        *table(["condition", "success", "on pad", "crash", "timeout", "like for like"], body),
     ]
 
 

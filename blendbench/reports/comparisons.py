@@ -16,7 +16,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from blendbench.files import atomic_write
-from blendbench.stats.paired import METRICS, judge, pair_up, paired_rate, paired_reward
+from blendbench.stats.paired import METRICS, Judged, judge, pair_up, paired_rate, paired_reward
 from blendbench.reports.selection import Records
 
 COLUMNS = ("pilot", "condition", "baseline", "metric", "difference", "ci_low", "ci_high", "ci_level", "p_value", "p_holm", "verdict",
@@ -43,12 +43,17 @@ def paired_rows(pilot: str, conditions: Mapping[str, Records], labels: Sequence[
         for condition, baseline in _tests(conditions, labels, baselines):
             x, y = pair_up(conditions[condition], conditions[baseline], metric)
             family.append((condition, baseline, paired_rate(x, y) if is_rate else paired_reward(x, y, 0, resamples)))
-        for (condition, baseline, _), j in zip(family, judge([t for _, _, t in family], higher_is_better)):
-            rows.append({"pilot": pilot, "condition": condition, "baseline": baseline, "metric": name,
-                         "difference": j.test.difference, "ci_low": j.ci_low, "ci_high": j.ci_high, "ci_level": 1 - j.alpha,
-                         "p_value": j.test.p_value, "p_holm": j.p_holm, "verdict": j.verdict, "test": j.test.test,
-                         "pairs": j.test.pairs, "p_wilcoxon": "", "p_mcnemar": "", j.test.other_p[0]: j.test.other_p[1]})
+        rows += [paired_row(pilot, condition, baseline, name, j)
+                 for (condition, baseline, _), j in zip(family, judge([t for _, _, t in family], higher_is_better))]
     return rows
+
+
+def paired_row(pilot: str, condition: str, baseline: str, metric: str, j: Judged) -> dict:
+    """One row of a paired CSV: a test as `paired.judge` judged it."""
+    return {"pilot": pilot, "condition": condition, "baseline": baseline, "metric": metric,
+            "difference": j.test.difference, "ci_low": j.ci_low, "ci_high": j.ci_high, "ci_level": 1 - j.alpha,
+            "p_value": j.test.p_value, "p_holm": j.p_holm, "verdict": j.verdict, "test": j.test.test,
+            "pairs": j.test.pairs, "p_wilcoxon": "", "p_mcnemar": "", j.test.other_p[0]: j.test.other_p[1]}
 
 
 def write_paired(path: Path, rows: Sequence[dict]) -> Path:

@@ -195,7 +195,7 @@ def copilot_section(records: Sequence[Mapping], seeds: Sequence[int], labels_of:
         "",
         *table(["condition", "IQM success", "IQM on pad"], _aggregate_rows(scores, resamples)),
         "",
-        "### Probability of improvement: P(a copilot run of the first beats one of the second), averaged over pilots",
+        "### Probability of improvement: P(a copilot run of the first scores above one of the second), averaged over pilots",
         "",
         *table(["comparison", "reward", "on pad"], _improvement_rows(scores, resamples)),
         "",

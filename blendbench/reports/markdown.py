@@ -2,7 +2,8 @@
 
 Every table of the generated README goes through `table`, every paired comparison through `paired_cell`; every "mean ± sd across
 seeds" cell through `spread` (or `mean_sd` where only the two numbers are shown).
-Rewards are written to 0.1, rates to 0.01 (`digits`).
+Rewards are written to 0.1, rates to 0.01 (`digits`). A sentence that states a paired verdict links its row with `claim_link`
+(the convention in docs/results.md's opening; `tests/test_claims.py` checks every such link).
 """
 
 from __future__ import annotations
@@ -49,3 +50,10 @@ def paired_cell(row: Mapping) -> str:
     d = digits(row["metric"])
     return (f"{row['difference']:+.{d}f} [{row['ci_low']:+.{d}f}, {row['ci_high']:+.{d}f}], "
             f"p<sub>Holm</sub> {row['p_holm']:.2g}: {_MARKS[row['verdict']]}")
+
+
+def claim_link(board: str, row: Mapping) -> str:
+    """`[+0.25, better](board#laggy/abeta+beta=0.5/ai/on_pad)`: a paired row's difference and verdict, linked to the row
+    (its pilot, condition, baseline and metric, each with its spaces written `+`)."""
+    key = "/".join(str(row[k]).replace(" ", "+") for k in ("pilot", "condition", "baseline", "metric"))
+    return f"[{row['difference']:+.{digits(row['metric'])}f}, {row['verdict']}]({board}#{key})"

@@ -12,7 +12,12 @@ rendered here from the per-episode records when they are there.
 - The ordering, point by point: for each (condition, baseline) pair of the paper's
   conditions, the paper's direction (the sign of its Table I difference) against
   blendbench's paired verdict.
+  The paper's central claim (A0.5 and A0.7 above AI) comes first, each point linked to its row.
 - adaptive against A0.5 in reward, paired, Holm over the three pilots.
+
+Both sets of verdicts are written beside the board, as the other paired CSVs:
+`lunarlander-novice-paired.csv` (pilot `novice`, or `novice env.throttle=1` at full power)
+and `lunarlander-adaptive-paired.csv` (adaptive against `abeta beta=0.5`, a row a pilot).
 """
 
 from __future__ import annotations
@@ -22,14 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
-from blendbench.reports.comparisons import paired_rows
+from blendbench.reports.comparisons import paired_row, paired_rows, write_paired
 from blendbench.reports.lander import LanderBoard
-from blendbench.reports.markdown import mean_sd, table
+from blendbench.reports.markdown import claim_link, mean_sd, table
 from blendbench.results.episode_store import read_store, store_path
 from blendbench.stats.paired import judge, pair_up, paired_reward, verdict
 from blendbench.reports.selection import Records, conditions_of, paper_labels
 
 NOVICE_BOARD, ADAPTIVE_BOARD = "lunarlander-novice.csv", "lunarlander-adaptive.csv"
+NOVICE_PAIRED, ADAPTIVE_PAIRED = "lunarlander-novice-paired.csv", "lunarlander-adaptive-paired.csv"
+CENTRAL = {("abeta beta=0.5", "ai"), ("abeta beta=0.7", "ai")}  # the paper's central claim: A0.5 and A0.7 beat AI
 NOVICE_SEEDS = (0, 1, 2, 3, 4, 5)  # six "participants"
 THROTTLES = (0.75, 1.0)
 QBLEND_ALPHA = 0.5  # the CLI's default α (conf/config.yaml); the novice's own best α is not searched
@@ -92,8 +99,9 @@ def _verdicts(rows: Sequence[dict]) -> list[str]:
     return table(header, body)
 
 
-def ordering_points(rows: Sequence[dict]) -> list[tuple[str, str, str, str, str]]:
-    """(condition, baseline, metric, the paper's direction, blendbench's verdict) for the paper's pairs, and whether they match."""
+def ordering_points(rows: Sequence[dict]) -> list[tuple[str, str, str, str, str, dict]]:
+    """(condition, baseline, metric, the paper's direction, blendbench's verdict and whether they match, the row) for the
+    paper's pairs: the central claim's (`CENTRAL`) first."""
     at = {(r["condition"], r["baseline"], r["metric"]): r for r in rows}
     points = []
     for metric, k, higher in (("reward", 0, True), ("on_pad", 3, True), ("crash", 1, False)):
@@ -104,23 +112,46 @@ def ordering_points(rows: Sequence[dict]) -> list[tuple[str, str, str, str, str]
                     continue
                 paper = verdict(PAPER[condition][k] - PAPER[baseline][k], 0.0, higher)
                 match = "matches" if row["verdict"] == paper else ("not confirmed (n.s.)" if row["verdict"] == "no difference" else "opposite")
-                points.append((NAMES[condition], NAMES[baseline], metric, paper, f"{row['verdict']}: {match}"))
-    return points
+                points.append((NAMES[condition], NAMES[baseline], metric, paper, f"{row['verdict']}: {match}", row))
+    return sorted(points, key=lambda p: (p[5]["condition"], p[5]["baseline"]) not in CENTRAL)
 
 
 def adaptive_rows(adaptive_records: Records, novice: Mapping[str, Records]) -> list[dict]:
-    """adaptive minus A0.5 in reward for laggy, noisy and novice, paired, Holm over the three."""
+    """adaptive minus A0.5 in reward for laggy, noisy and novice, paired, Holm over the three: paired CSV rows."""
     groups = {p: conditions_of(adaptive_records, p) for p in ("laggy", "noisy")} | {"novice": novice}
     tests = []
     for pilot, conditions in groups.items():
         if "adaptive" in conditions and "abeta beta=0.5" in conditions:
             x, y = pair_up(conditions["adaptive"], conditions["abeta beta=0.5"], "reward")
             tests.append((pilot, paired_reward(x, y)))
-    return [{"pilot": p, "judged": j} for (p, _), j in zip(tests, judge([t for _, t in tests], True))]
+    return [paired_row(p, "adaptive", "abeta beta=0.5", "reward", j) for (p, _), j in zip(tests, judge([t for _, t in tests], True))]
+
+
+def _point(point: tuple) -> str:
+    """A point's line: blendbench's verdict linked to its row, then the paper's direction (a sentence of its own)."""
+    condition, baseline, metric, paper, verdict_match, row = point
+    match = verdict_match.split(": ", 1)[1]
+    return f"- {condition} vs {baseline}, {metric}: blendbench {claim_link(NOVICE_PAIRED, row)}; the paper's direction: \"{paper}\" ({match})"
+
+
+def _adaptive(out_dir: Path, novice_075: Mapping[str, Records]) -> list[str]:
+    """The adaptive-against-A0.5 part; writes `ADAPTIVE_PAIRED`; [] without the adaptive board."""
+    adaptive_store = store_path(out_dir / ADAPTIVE_BOARD)
+    if not adaptive_store.is_dir():
+        return []
+    rows = adaptive_rows(read_store(adaptive_store), novice_075)
+    write_paired(out_dir / ADAPTIVE_PAIRED, rows)
+    body = [[r["pilot"], f"{r['difference']:+.1f} [{r['ci_low']:+.1f}, {r['ci_high']:+.1f}]", str(r["pairs"]), f"{r['p_holm']:.2g}", r["verdict"]]
+            for r in rows]
+    return ["", "## adaptive β against A0.5, one setting for every pilot", "",
+            "Reward, adaptive minus A0.5, paired on the same episode seeds (laggy, noisy: seeds 0-2 × 100 episodes;",
+            "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), sign-flip test of the mean, Holm over the three pilots;",
+            f"the interval at Holm's level. The rows: [`{ADAPTIVE_PAIRED}`]({ADAPTIVE_PAIRED}).", ""] + table(
+        ["pilot", "difference [CI at Holm's level]", "pairs", "p<sub>Holm</sub>", "verdict"], body)
 
 
 def novice_section(out_dir: Path) -> list[str]:
-    """The README's lines (none when the novice board is not there)."""
+    """The README's lines (none when the novice board is not there); writes `NOVICE_PAIRED` and `ADAPTIVE_PAIRED`."""
     store = store_path(out_dir / NOVICE_BOARD)
     if not store.is_dir():
         return []
@@ -131,32 +162,26 @@ def novice_section(out_dir: Path) -> list[str]:
             "The paper's numbers are its Table I (BL is its BL1). Verdicts: paired on the same episode seeds, Holm within each",
             "throttle × metric family (reward: sign-flip permutation test of the mean; rates: the test Newcombe's interval inverts); \"better\" / \"worse\"",
             "at 0.05 where the interval at Holm's level is on that side of 0 too (`blendbench/stats/paired.py`).",
-            "Made by `python experiments/novice_table1.py`."]
-    novice_075 = {}
+            f"Every row is in [`{NOVICE_PAIRED}`]({NOVICE_PAIRED}). Made by `python experiments/novice_table1.py`."]
+    novice_075, every_row = {}, []
     for throttle in THROTTLES:
         conditions = conditions_of(records, "novice", extra=throttle_extra(throttle))
         if not conditions:
             continue
         novice_075 = novice_075 or conditions
-        rows = paired_rows("novice", conditions, labels())
+        rows = paired_rows(" ".join(["novice", *throttle_extra(throttle)]), conditions, labels())
+        every_row += rows
         text += ["", f"### env.throttle {throttle:g}" + (" (Reddy's; blendbench's default)" if throttle == 0.75 else " (the paper's stated −0.3 a frame: full power)"), ""]
         points = ordering_points(rows)
-        tally = {word: sum(v.endswith(word) for *_, v in points) for word in ("matches", "opposite", "(n.s.)")}
+        tally = {word: sum(v.endswith(word) for _, _, _, _, v, _ in points) for word in ("matches", "opposite", "(n.s.)")}
+        central = sum(1 for *_, row in points if (row["condition"], row["baseline"]) in CENTRAL)
         text += _table(conditions) + [""] + _verdicts(rows) + [
             "", f"Where the ordering matches the paper's, point by point: {tally['matches']} of {len(points)} pairs match, "
-            f"{tally['opposite']} go the opposite way, {tally['(n.s.)']} are not confirmed (no difference after Holm).", ""]
-        text += [f"- {c} vs {b}, {m}: paper {p}; blendbench {v}" for c, b, m, p, v in points]
-    adaptive_store = store_path(out_dir / ADAPTIVE_BOARD)
-    if adaptive_store.is_dir():
-        rows = adaptive_rows(read_store(adaptive_store), novice_075)
-        text += ["", "## adaptive β against A0.5, one setting for every pilot", "",
-                 "Reward, adaptive minus A0.5, paired on the same episode seeds (laggy, noisy: seeds 0-2 × 100 episodes;",
-                 "novice: the Table I runs at throttle 0.75, last 30 of each seed's 100), sign-flip test of the mean, Holm over the three pilots;",
-                 "the interval at Holm's level.", ""]
-        body = [[r["pilot"], f"{j.test.difference:+.1f} [{j.ci_low:+.1f}, {j.ci_high:+.1f}]", str(j.test.pairs), f"{j.p_holm:.2g}", j.verdict]
-                for r in rows for j in [r["judged"]]]
-        text += table(["pilot", "difference [CI at Holm's level]", "pairs", "p<sub>Holm</sub>", "verdict"], body)
-    return text
+            f"{tally['opposite']} go the opposite way, {tally['(n.s.)']} are not confirmed (\"no difference\" after Holm). "
+            f"The first {central} are the paper's central claim, A0.5 and A0.7 above AI.", ""]
+        text += [_point(p) for p in points]
+    write_paired(out_dir / NOVICE_PAIRED, every_row)
+    return text + _adaptive(out_dir, novice_075)
 
 
 def section(lander: LanderBoard) -> list[str]:
