@@ -131,7 +131,7 @@ def _point(point: tuple) -> str:
     """A point's line: blendbench's verdict linked to its row, then the paper's direction (a sentence of its own)."""
     condition, baseline, metric, paper, verdict_match, row = point
     match = verdict_match.split(": ", 1)[1]
-    return f"- {condition} vs {baseline}, {metric}: blendbench {claim_link(NOVICE_PAIRED, row)}; the paper's direction: \"{paper}\" ({match})"
+    return f"- {condition} vs {baseline}, {metric}: blendbench {claim_link(NOVICE_PAIRED, row)}; the paper's direction \"{paper}\": {match}"
 
 
 def _adaptive(out_dir: Path, novice_075: Mapping[str, Records]) -> list[str]:
