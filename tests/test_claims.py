@@ -152,3 +152,13 @@ def test_a_claim_fails_without_the_row_that_says_so(sentence, fails):
     found = [(w, [row_of(page, l.group(2), l.group(3)) for l in links]) for w, links in claims(sentence)]
     failed = any(not rows or not all(holds(meaning(w), r) for r in rows) for w, rows in found)
     assert failed == fails
+
+
+def test_the_reports_link_a_row_in_the_form_this_test_reads():
+    """`markdown.claim_link`, which the README's generated claims use, writes what `LINK` and `row_of` read back."""
+    from blendbench.reports.markdown import claim_link
+
+    page = REPO / "docs" / "results.md"
+    row = next(iter(rows_of((REPO / "leaderboards" / "lunarlander-paired.csv").resolve()).values()))
+    text, path, fragment = LINK.fullmatch(claim_link("../leaderboards/lunarlander-paired.csv", row | {"difference": float(row["difference"])})).groups()
+    assert row_of(page, path, fragment) is row and text.endswith(row["verdict"])
