@@ -6,7 +6,8 @@ the six "participants", 100 episodes each, the last 30 scored) and
 rendered here from the per-episode records when they are there.
 
 - The table: per condition the mean (sd) across the six seeds of each seed's
-  mean over its scored episodes, as the paper's Table I averages its six people.
+  mean over its scored episodes, as the paper's Table I averages its six people,
+  and what differs from the paper's row (`like for like`).
 - The verdicts: each condition against BL and AI, paired on the same episode
   seeds, Holm-corrected within each throttle × metric family (`comparisons.paired_rows`).
 - The ordering, point by point: for each (condition, baseline) pair of the paper's
@@ -49,6 +50,10 @@ PAPER = {
     "abeta beta=0.5": (-25.58, 0.65, 0.32, 0.27),
     "abeta beta=0.7": (-13.03, 0.63, 0.29, 0.22),
 }
+# The table's `like for like` column: what differs between the paper's number and blendbench's, by condition
+UNLIKE = {"bl": "no: the paper's six people against the novice model fitted to them",
+          "ai": "no: the paper's copilot in its env against blendbench's shipped copilot"}
+UNLIKE_TEAM = "no: people with the paper's copilot against the novice with blendbench's"
 SHOWN = (("reward", "reward", 1), ("crash_rate", "crash", 2), ("success_rate", "success", 2), ("pad_rate", "on pad", 2))
 NAMES = {"bl": "BL", "ai": "AI", "hoai": "HoAI", "abeta beta=0.3": "A0.3", "abeta beta=0.5": "A0.5", "abeta beta=0.7": "A0.7",
          f"qblend alpha={QBLEND_ALPHA:g}": f"qblend α{QBLEND_ALPHA:g}", "ida": "ida", "adaptive": "adaptive"}
@@ -72,7 +77,8 @@ def across_seeds(records: Records, metric: str) -> tuple[float, float]:
 
 
 def _table(conditions: Mapping[str, Records]) -> list[str]:
-    header = ["condition"] + [f"{title} (paper)" if i % 2 == 0 else f"{title} (blendbench)" for _, title, _ in SHOWN for i in range(2)]
+    header = ["condition"] + [f"{title} (paper)" if i % 2 == 0 else f"{title} (blendbench)" for _, title, _ in SHOWN for i in range(2)] + [
+        "like for like"]
     body = []
     for name in labels():
         if name not in conditions:
@@ -82,7 +88,7 @@ def _table(conditions: Mapping[str, Records]) -> list[str]:
         for k, (metric, _, digits) in enumerate(SHOWN):
             mean, sd = across_seeds(conditions[name], metric)
             cells += ["–" if paper is None else f"{paper[k]:.{digits}f}", f"{mean:.{digits}f} ({sd:.{digits}f})"]
-        body.append(cells)
+        body.append(cells + ["blendbench's own" if paper is None else UNLIKE.get(name, UNLIKE_TEAM)])
     return table(header, body)
 
 
