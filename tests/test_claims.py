@@ -1,5 +1,7 @@
 """The docs say only what the paired tables say: every claim links the row it rests on, and its word is that row's verdict.
 
+The pages of results (`PAGES`) are read whole; on every page (`LINKING`) each claim link must name its row.
+
 The convention (docs/results.md's opening): a claim links its row of a paired table as
 `[<difference>, <verdict>](<board>#<pilot>/<condition>/<baseline>/<metric>)`, `<board>` a `*-paired*.csv` of
 `leaderboards/` (relative to the page), each part as the CSV spells it with its spaces written `+`; the difference is
@@ -26,6 +28,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 PAGES = [REPO / "docs" / "results.md", REPO / "docs" / "reddy.md", REPO / "leaderboards" / "README.md"]  # the pages of results
 GENERATED = REPO / "leaderboards" / "README.md"
+LINKING = sorted((REPO / "docs").glob("*.md")) + [REPO / "README.md", GENERATED]  # every page whose claim links are checked
 # The H1 paragraph of docs/results.md and its table are another change's (the H1 over copilot training runs): read
 # once that change states them with the links of this convention. The paragraph opens with:
 LEFT_TO_H1 = "**With blendbench's simulated pilots and the seed-0 copilot"
@@ -106,7 +109,7 @@ def holds(want: str, row: dict) -> bool:
     return row["verdict"] != "no difference" and (float(row["difference"]) > 0) == (want == "+")
 
 
-@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+@pytest.mark.parametrize("page", LINKING, ids=lambda p: p.name)
 def test_every_claim_link_names_a_row_and_says_its_verdict_and_difference(page):
     links = LINK.findall(page.read_text())
     assert page.name != "results.md" or links, f"{page.name} links no row"
