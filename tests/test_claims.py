@@ -109,7 +109,7 @@ def holds(want: str, row: dict) -> bool:
     return row["verdict"] != "no difference" and (float(row["difference"]) > 0) == (want == "+")
 
 
-@pytest.mark.parametrize("page", LINKING, ids=lambda p: p.name)
+@pytest.mark.parametrize("page", LINKING, ids=lambda p: str(p.relative_to(REPO)))
 def test_every_claim_link_names_a_row_and_says_its_verdict_and_difference(page):
     links = LINK.findall(page.read_text())
     assert page.name != "results.md" or links, f"{page.name} links no row"
@@ -123,7 +123,7 @@ def test_every_claim_link_names_a_row_and_says_its_verdict_and_difference(page):
                 f"{page.name}: [{text}] links {fragment}, whose difference is {row['difference']}")
 
 
-@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: str(p.relative_to(REPO)))
 def test_every_claim_word_is_followed_by_the_rows_it_rests_on(page):
     wrong = []
     for sentence in sentences(page):
