@@ -26,8 +26,8 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
-PAGES = [REPO / "docs" / "results.md", REPO / "docs" / "reddy.md", REPO / "leaderboards" / "README.md"]  # the pages of results
 GENERATED = REPO / "leaderboards" / "README.md"
+PAGES = [REPO / "docs" / "results.md", REPO / "docs" / "reddy.md", GENERATED]  # the pages of results
 LINKING = sorted((REPO / "docs").glob("*.md")) + [REPO / "README.md", GENERATED]  # every page whose claim links are checked
 # The H1 paragraph of docs/results.md and its table are another change's (the H1 over copilot training runs): read
 # once that change states them with the links of this convention. The paragraph opens with:
