@@ -1,6 +1,7 @@
 """What the docs' outside-package tests share: a doc's code block, and a package laid out as pip leaves one."""
 
 import re
+import tomllib
 from pathlib import Path
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
@@ -17,7 +18,7 @@ def write_package(site: Path, doc: str, module: str, containing: str, group: str
     """docs/`doc`'s `module`.py (its block holding `containing`) in `site`, with a .dist-info giving the doc's entry point of `group`."""
     site.mkdir(parents=True, exist_ok=True)
     (site / f"{module}.py").write_text(code_block(doc, "python", containing))
-    name, target = re.search(r'^(\w+) = "([^"]+)"', code_block(doc, "toml", group), flags=re.M).groups()
+    [(name, target)] = tomllib.loads(code_block(doc, "toml", group))["project"]["entry-points"][group].items()
     dist = site / f"{module}-0.1.dist-info"
     dist.mkdir()
     (dist / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {module.replace('_', '-')}\nVersion: 0.1\n")

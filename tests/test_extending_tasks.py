@@ -40,7 +40,7 @@ def test_an_outside_task_runs_from_the_command_line(tmp_path, outside_package):
     conf = ["--config-dir", str(tmp_path / "my_conf"), f"env={TASK}"]
     out = run_cli(*conf, "+arbitrator=abeta", "beta=0.5", "pilot=noisy", "episodes=3", cwd=tmp_path, env_extra=env)
     assert out.returncode == 0, out.stderr
-    assert f"env={TASK}" in out.stdout and "abeta beta=0.5" in out.stdout and "reward (95% CI)" in out.stdout
+    assert f"env={TASK}" in out.stdout and "abeta beta=0.5" in out.stdout and "reward mean ± sd [95% CI]" in out.stdout
     [row] = board(tmp_path)
     assert (row["env"], row["pilot"], row["copilot"], row["arbitrator"], row["beta"]) == (TASK, "noisy", "reacher", "abeta", "0.5")
     assert row["episodes"] == "3" and 0.0 < float(row["copilot_share"]) < 1.0
