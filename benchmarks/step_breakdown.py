@@ -25,7 +25,7 @@ from blendbench.arbitrators import make_arbitrator  # noqa: E402
 from blendbench.arbitrators.base import check_q_values  # noqa: E402
 from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.envs.core import SharedControlCore  # noqa: E402
-from blendbench.envs.lander_step import POSITION_ITERATIONS, TIME_STEP, VELOCITY_ITERATIONS, _reward_and_outcome, _state, fire_engines  # noqa: E402
+from blendbench.envs.lander_step import POSITION_ITERATIONS, TIME_STEP, VELOCITY_ITERATIONS, _state, fire_engines  # noqa: E402
 from blendbench.envs.shared_control import SharedLunarLander  # noqa: E402
 from blendbench.evaluation.episode import EpisodeRecorder  # noqa: E402
 from blendbench.pilots import make_pilot  # noqa: E402
@@ -69,8 +69,11 @@ def fly(copilot, seeds, lanes: int) -> tuple[dict[str, float], int]:
         executed = np.asarray(executed).tolist()
         landers = [core.landers[i] for i in active]
         t3 = perf_counter()
+        fuels = []
         for env, action in zip(landers, executed):
-            fire_engines(env, action)
+            m_power, direction, s_power = env.engines(action)
+            fire_engines(env, m_power, direction, s_power)
+            fuels.append(env.fuel(action, m_power, s_power))
         t4 = perf_counter()
         for env in landers:
             env.world.Step(TIME_STEP, VELOCITY_ITERATIONS, POSITION_ITERATIONS)
@@ -81,7 +84,7 @@ def fly(copilot, seeds, lanes: int) -> tuple[dict[str, float], int]:
         core.states[active] = obs
         core.last_pilot_actions[active] = h
         t7 = perf_counter()
-        results = [_reward_and_outcome(env, a, row) for env, a, row in zip(landers, executed, obs.tolist())]
+        results = [env.end_of_step(row, fuel) for env, row, fuel in zip(landers, obs.tolist(), fuels)]
         t8 = perf_counter()
         ended = []
         for j, lane in enumerate(active):
