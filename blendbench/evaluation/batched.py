@@ -20,7 +20,8 @@ from collections.abc import Callable, Sequence
 
 from blendbench.envs.core import SharedControlCore
 from blendbench.envs.shared_control import SharedLunarLander
-from blendbench.evaluation.episode import NO_Q, Episode, EpisodeRecorder, proposals
+from blendbench.evaluation.episode import Episode, proposals
+from blendbench.evaluation.recording import LaneRecorder
 from blendbench.pilots import Pilot
 from blendbench.seeding import PILOT_STREAM, child_seed
 
@@ -40,13 +41,14 @@ def run_episodes_batched(
     pilots = [make_pilot() for _ in range(n)]
     rule = type(pilots[0])
     pending = list(enumerate(seeds))[::-1]
-    index, recorders = [-1] * n, [None] * n
+    index = [-1] * n
+    recorder = LaneRecorder(n, core.task.obs_size, core.task.continuous)
 
     def start(lane: int) -> None:
         index[lane], seed = pending.pop()
         obs, _ = core.reset(lane, seed)
         pilots[lane].start_episode(child_seed(seed, PILOT_STREAM))
-        recorders[lane] = EpisodeRecorder(seed, obs)
+        recorder.start(lane, seed, obs)
 
     for lane in range(n):
         start(lane)
@@ -60,17 +62,11 @@ def run_episodes_batched(
         a_h = rule.act_batch(pilots if everyone else [pilots[i] for i in active], states)
         a_r, q = proposals(copilot, core.copilot_observations(a_h, stepped))
         out = core.step(a_h, a_r, q, stepped)
-        if q is None:
-            q = [NO_Q] * len(active)
-        ended = []
-        # numpy rows, not lists: kept until the episode ends, lists would be containers for Python's GC to walk
-        rows = zip(active, a_h.tolist(), a_r.tolist(), out.executed, out.sources, out.rewards, q, out.observations, out.terminated, out.truncated, out.infos)
-        for lane, h, r, x, source, reward, q_row, obs, terminated, truncated, info in rows:
-            recorders[lane].record(h, r, x, source, reward, q_row, obs)
-            if terminated or truncated:
-                ended.append(lane)
-                episodes[index[lane]] = recorders[lane].finish(envs[lane], info)
-        for lane in ended:
+        recorder.record(active, a_h, a_r, out.executed, out.sources, out.rewards, q, out.observations)
+        ended = [(j, lane) for j, lane in enumerate(active) if out.terminated[j] or out.truncated[j]]
+        for j, lane in ended:
+            episodes[index[lane]] = recorder.finish(lane, envs[lane], out.infos[j])
+        for _, lane in ended:
             if pending:
                 start(lane)
             else:

@@ -14,6 +14,7 @@ from blendbench.seeding import PILOT_STREAM, child_seed
 
 FPS = SharedLunarLander.metadata["render_fps"]
 NO_Q = np.zeros(0, dtype=np.float32)  # a step's Q-values from a copilot that has none
+SOURCE_INDEX = {s: i for i, s in enumerate(SOURCES)}  # a step's source as recorded: its index in arbitrators.SOURCES
 
 
 class QCopilot(Protocol):
@@ -72,37 +73,41 @@ class Episode:
 class EpisodeRecorder:
     """Collects one episode's steps and turns them into an `Episode`."""
 
-    _SOURCE_INDEX = {s: i for i, s in enumerate(SOURCES)}
-
     def __init__(self, seed: int, first_state: np.ndarray):
         self.seed = seed
         self.states, self.qs = [first_state], []
         self.steps: list[tuple[int, int, int, int, float]] = []  # (a_h, a_r, a_x, source index, reward) per step
 
     def record(self, pilot_action, copilot_action, executed_action, source, reward, q_values, state) -> None:
-        self.steps.append((pilot_action, copilot_action, executed_action, self._SOURCE_INDEX[source], reward))
+        self.steps.append((pilot_action, copilot_action, executed_action, SOURCE_INDEX[source], reward))
         self.qs.append(q_values)
         self.states.append(state)
 
     def finish(self, env: SharedLunarLander, final_info: dict) -> Episode:
         a_h, a_r, a_x, src, rew = zip(*self.steps)  # an episode has at least one step
-        kind = np.float32 if env.task.continuous else np.int8
-        return Episode(
-            seed=self.seed,
-            states=np.array(self.states, dtype=np.float32),
-            pilot_actions=np.array(a_h, dtype=kind),
-            copilot_actions=np.array(a_r, dtype=kind),
-            executed_actions=np.array(a_x, dtype=kind),
-            sources=np.array(src, dtype=np.int8),
-            rewards=np.array(rew, dtype=np.float64),
-            q_values=np.array(self.qs, dtype=np.float32).reshape(len(self.qs), -1),
-            outcome=final_info["outcome"],
-            on_pad=bool(final_info["on_pad"]),
-            terrain=env.lander.terrain(),
-            pad_bounds=env.lander.pad_bounds(),
-            params=env.arbitrator.params(),
-            task=env.task.name,
-        )
+        q = np.array(self.qs, dtype=np.float32).reshape(len(self.qs), -1)
+        return episode_of(env, final_info, self.seed, self.states, a_h, a_r, a_x, src, rew, q)
+
+
+def episode_of(env: SharedLunarLander, final_info: dict, seed: int, states, a_h, a_r, a_x, src, rew, q) -> Episode:
+    """The `Episode` of one lane's recorded steps (sequences or arrays, one entry a step; `states` one more), ended with `final_info`."""
+    kind = np.float32 if env.task.continuous else np.int8
+    return Episode(
+        seed=seed,
+        states=np.array(states, dtype=np.float32),
+        pilot_actions=np.array(a_h, dtype=kind),
+        copilot_actions=np.array(a_r, dtype=kind),
+        executed_actions=np.array(a_x, dtype=kind),
+        sources=np.array(src, dtype=np.int8),
+        rewards=np.array(rew, dtype=np.float64),
+        q_values=np.array(q, dtype=np.float32),
+        outcome=final_info["outcome"],
+        on_pad=bool(final_info["on_pad"]),
+        terrain=env.lander.terrain(),
+        pad_bounds=env.lander.pad_bounds(),
+        params=env.arbitrator.params(),
+        task=env.task.name,
+    )
 
 
 def start_episode(env: SharedLunarLander, pilot: Pilot, seed: int) -> EpisodeRecorder:
