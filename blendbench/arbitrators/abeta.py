@@ -24,7 +24,7 @@ class ProbabilisticBlending(Arbitrator):
 
     @classmethod
     def decide_batch(cls, arbitrators, pilot_actions, copilot_actions, q_values=None):
-        coins = [a.rng.random() < a.beta for a in arbitrators]  # each episode's own coin stream
+        coins = [a.uniform() < a.beta for a in arbitrators]  # each episode's own coin stream
         return select(coins, copilot_actions, pilot_actions), [COPILOT if c else PILOT for c in coins]
 
     def params(self):

@@ -31,7 +31,7 @@ class LaggyPilot(Pilot):
     @classmethod
     def act_batch(cls, pilots, observations):
         """A lag coin a lane; the base pilots of the lanes that do not lag are asked together."""
-        asked = [i for i, p in enumerate(pilots) if p._last is None or p.rng.random() >= p.lag_prob]
+        asked = [i for i, p in enumerate(pilots) if p._last is None or p.uniform() >= p.lag_prob]
         if asked:
             bases = [pilots[i].base for i in asked]
             for i, action in zip(asked, type(bases[0]).act_batch(bases, observations[asked]).tolist()):
