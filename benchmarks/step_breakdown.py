@@ -27,7 +27,7 @@ from blendbench.copilots.ddqn.copilot import Copilot  # noqa: E402
 from blendbench.envs.core import SharedControlCore  # noqa: E402
 from blendbench.envs.lander_step import POSITION_ITERATIONS, TIME_STEP, VELOCITY_ITERATIONS, _state, fire_engines  # noqa: E402
 from blendbench.envs.shared_control import SharedLunarLander  # noqa: E402
-from blendbench.evaluation.episode import EpisodeRecorder  # noqa: E402
+from blendbench.evaluation.recording import LaneRecorder  # noqa: E402
 from blendbench.pilots import make_pilot  # noqa: E402
 from blendbench.seeding import PILOT_STREAM, child_seed, episode_seeds  # noqa: E402
 
@@ -42,14 +42,15 @@ def fly(copilot, seeds, lanes: int) -> tuple[dict[str, float], int]:
     envs = [SharedLunarLander(make_arbitrator(ARBITRATOR)) for _ in range(n)]
     core = SharedControlCore.join([e.core for e in envs])
     pilots = [make_pilot(PILOT) for _ in range(n)]
-    pending, recorders, steps = list(seeds)[::-1], [None] * n, 0
+    pending, steps = list(seeds)[::-1], 0
+    recorder = LaneRecorder(n, core.task.obs_size, core.task.continuous)
 
     def start(lane):
         t = perf_counter()
         seed = pending.pop()
         obs, _ = core.reset(lane, seed)
         pilots[lane].start_episode(child_seed(seed, PILOT_STREAM))
-        recorders[lane] = EpisodeRecorder(seed, obs)
+        recorder.start(lane, seed, obs)
         spent["resets"] += perf_counter() - t
 
     for lane in range(n):
@@ -86,16 +87,14 @@ def fly(copilot, seeds, lanes: int) -> tuple[dict[str, float], int]:
         t7 = perf_counter()
         results = [env.end_of_step(row, fuel) for env, row, fuel in zip(landers, obs.tolist(), fuels)]
         t8 = perf_counter()
-        ended = []
-        for j, lane in enumerate(active):
-            reward, terminated, truncated, info = results[j]
-            recorders[lane].record(int(a_h[j]), int(a_r[j]), executed[j], sources[j], reward, q[j], obs[j])
-            if terminated or truncated:
-                ended.append(lane)
-                recorders[lane].finish(envs[lane], info)
+        rewards, terminated, truncated, infos = zip(*results)
+        recorder.record(active, a_h, a_r, executed, sources, rewards, q, obs)
+        ended = [(j, lane) for j, lane in enumerate(active) if terminated[j] or truncated[j]]
+        for j, lane in ended:
+            recorder.finish(lane, envs[lane], infos[j])
         steps += len(active)
         t9 = perf_counter()
-        for lane in ended:
+        for _, lane in ended:
             if pending:
                 start(lane)
             else:
