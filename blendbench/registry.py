@@ -41,20 +41,25 @@ class Registered:
         if "name" not in cls.__dict__:
             cls.name = f"{cls.__module__}.{cls.__qualname__}"
 
-    _uniforms_of = None  # the generator `uniform` draws its blocks from (it starts over when `self.rng` is replaced)
+    _uniforms_of = None  # the generator `uniform`'s block came from (it starts over when `self.rng` is replaced)
+    _uniforms: list[float] = []
+    _next = 0  # the block's next value
 
     def __init__(self) -> None:
         self.rng = np.random.default_rng()
 
     def uniform(self) -> float:
-        """The value `self.rng.random()` would give next, drawn in blocks of UNIFORM_BLOCK (one numpy call, not one a value).
+        """The value `self.rng.random()` would give next, drawn in blocks of UNIFORM_BLOCK (one numpy call, not one a value:
+        numpy's `random(n)` draws the same doubles as n calls).
 
-        The same values as per-call draws, but the generator runs up to a block ahead of them: a rule that draws
-        with `uniform` draws nothing else from `self.rng` after it (the next `start_episode` reseeds both).
+        The generator runs up to a block ahead of the values taken: a rule that draws with `uniform` draws nothing
+        else from `self.rng` after it (the next `start_episode` reseeds both).
         """
-        if self._uniforms_of is not self.rng:
-            self._uniforms_of, self._uniforms = self.rng, _uniform_blocks(self.rng)
-        return next(self._uniforms)
+        i = self._next
+        if i == len(self._uniforms) or self._uniforms_of is not self.rng:
+            self._uniforms_of, self._uniforms, i = self.rng, self.rng.random(UNIFORM_BLOCK).tolist(), 0
+        self._next = i + 1
+        return self._uniforms[i]
 
     def setting(self, key: str, value):
         """`value` checked and normalised by its declared setting (`settings`), for a constructor called directly."""
@@ -72,12 +77,6 @@ class Registered:
         """Seed `self.rng` with `seed`, then call the `reset(seed)` hook."""
         self.rng = np.random.default_rng(seed)
         self.reset(seed)
-
-
-def _uniform_blocks(rng: np.random.Generator):
-    """`rng.random()`'s values one at a time (numpy's `random(n)` draws the same doubles as n calls)."""
-    while True:
-        yield from rng.random(UNIFORM_BLOCK).tolist()
 
 
 class Registry(Generic[T]):
