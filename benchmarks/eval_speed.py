@@ -21,7 +21,7 @@ The continuous lander (`env=lunarlander_continuous`), random [main, lateral] com
       time) on pre-drawn random commands,
   (i) for reference, gymnasium's own `LunarLander.step` on those commands and blendbench's terrain.
 Reports env steps/s (resets included), medians over the repetitions, and the ratios
-to (a) (to (f) for the continuous ones); the goal is (c) >= 1.0 (a) (the issue is resolved at 0.85),
+to (a) (to (f) for the continuous ones); the goal is (c) >= 1.3 (a) (issue 25; #12's was 1.0, resolved at 0.85),
 and the same for the continuous lander, (g) >= 1.0 (f). Writes benchmarks/results/eval_speed.json
 and prints the ratios on its last line.
 """
@@ -236,7 +236,7 @@ def main() -> None:
         "median_steps_per_s": medians,
         "ratios": ratios,
         "median_of_rep_ratios": per_rep,
-        "goal": "c_over_a >= 1.0 (resolved at 0.85)",
+        "goal": "c_over_a >= 1.3 (issue 25; #12: 1.0, resolved at 0.85)",
         "goal_continuous": "g_over_f >= 1.0",
         "machine": {"python": platform.python_version(), "processor": platform.processor() or platform.machine(), "cores": os.cpu_count()},
         "created": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
