@@ -42,7 +42,7 @@ class Registered:
             cls.name = f"{cls.__module__}.{cls.__qualname__}"
 
     _uniforms_of = None  # the generator `uniform`'s block came from (it starts over when `self.rng` is replaced)
-    _uniforms: list[float] = []
+    _uniforms: list[float] | tuple = ()  # the block; empty until the first draw
     _next = 0  # the block's next value
 
     def __init__(self) -> None:
