@@ -21,6 +21,7 @@ from blendbench.errors import BlendbenchError
 from blendbench.settings import Setting
 
 T = TypeVar("T")
+UNIFORM_BLOCK = 256  # values `Registered.uniform` draws at once
 
 
 class Registered:
@@ -40,8 +41,25 @@ class Registered:
         if "name" not in cls.__dict__:
             cls.name = f"{cls.__module__}.{cls.__qualname__}"
 
+    _uniforms_of = None  # the generator `uniform`'s block came from (it starts over when `self.rng` is replaced)
+    _uniforms: list[float] | tuple = ()  # the block; empty until the first draw
+    _next = 0  # the block's next value
+
     def __init__(self) -> None:
         self.rng = np.random.default_rng()
+
+    def uniform(self) -> float:
+        """The value `self.rng.random()` would give next, drawn in blocks of UNIFORM_BLOCK (one numpy call, not one a value:
+        numpy's `random(n)` draws the same doubles as n calls).
+
+        The generator runs up to a block ahead of the values taken: a rule that draws with `uniform` draws nothing
+        else from `self.rng` after it (the next `start_episode` reseeds both).
+        """
+        i = self._next
+        if i == len(self._uniforms) or self._uniforms_of is not self.rng:
+            self._uniforms_of, self._uniforms, i = self.rng, self.rng.random(UNIFORM_BLOCK).tolist(), 0
+        self._next = i + 1
+        return self._uniforms[i]
 
     def setting(self, key: str, value):
         """`value` checked and normalised by its declared setting (`settings`), for a constructor called directly."""
