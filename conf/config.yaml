@@ -39,3 +39,6 @@ hydra:
     dir: ${blendbench_runs:}/runs/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
   sweep:
     dir: ${blendbench_runs:}/multirun/${now:%Y-%m-%d}/${now:%H-%M-%S-%f}
+  callbacks:
+    sweep_table:   # after a -m sweep: one table of every job's conditions (blendbench/cli/sweep_table.py)
+      _target_: blendbench.cli.sweep_table.SweepTable

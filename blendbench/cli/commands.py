@@ -22,6 +22,7 @@ from omegaconf import DictConfig
 from blendbench.errors import one_line_errors
 from blendbench.cli.run_dirs import leave_no_folder_when_refused, register_resolver
 from blendbench.cli.run_settings import check_evaluate, check_run, check_train
+from blendbench.cli.sweep_table import keep_sweeping, leave_job_file
 
 CONFIG_PATH = "pkg://blendbench.conf"
 INTERRUPTED = "the run stopped before its end: the leaderboard was not touched"
@@ -66,6 +67,7 @@ def _recording_path(cfg: DictConfig) -> Path | None:
 @hydra.main(config_path=CONFIG_PATH, config_name="config", version_base="1.3")
 @one_line_errors("blendbench", INTERRUPTED)
 @leave_no_folder_when_refused
+@keep_sweeping
 def _evaluate(cfg: DictConfig) -> None:
     from tqdm import tqdm
 
@@ -109,6 +111,7 @@ def _evaluate(cfg: DictConfig) -> None:
         path = upsert(board, results)
         report.append(f"leaderboard: {len(results)} row(s) written to {path}")
     print_whole("\n".join(report))  # in one piece: a joblib sweep's jobs share this stdout
+    leave_job_file(results, board, store)  # in a sweep's job: for the sweep's combined table (sweep_table.py)
 
 
 def _clean_leftovers(cfg: DictConfig) -> None:

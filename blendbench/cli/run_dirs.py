@@ -74,9 +74,13 @@ def _remove_job_folder() -> None:
     from hydra.core.hydra_config import HydraConfig
 
     hydra = HydraConfig.get()
-    folder = Path(hydra.runtime.output_dir)
+    remove_run_folder(Path(hydra.runtime.output_dir), {hydra.output_subdir, f"{hydra.job.name}.log"})
+
+
+def remove_run_folder(folder: Path, hydras: set[str]) -> None:
+    """Remove `folder` if it holds only the names `hydras` (Hydra's files), and the folders above it that this command made."""
     made_below = [above for above in _existed if above in folder.parents]  # none in a joblib worker: it did not preflight
-    if not made_below or any(p.name not in (hydra.output_subdir, f"{hydra.job.name}.log") for p in folder.iterdir()):
+    if not made_below or not folder.is_dir() or any(p.name not in hydras for p in folder.iterdir()):
         return
     shutil.rmtree(folder)
     boundary, above = max(made_below, key=lambda p: len(p.parts)), folder.parent

@@ -29,7 +29,7 @@ _COLUMNS = {  # metric: (header, cell); the task's headline rate (`_headline`) g
     "copilot_share": ("copilot", "{s.mean:7.2f}"),
     "agreement": ("agree", "{s.mean:5.2f}"),
 }
-_HEADLINE = {"pad_rate": "on pad [95% CI]", "success_rate": "reached [95% CI]"}  # the pad tasks' headline, the reacher's
+_HEADLINE = {"pad_rate": "on pad [95% CI]", "success_rate": "reached [95% CI]"}  # the headline rate's header (`_headline`)
 LEGEND = (
     "reward: mean ± sd [95% bootstrap CI of the mean]; rates: share of episodes, [95% Wilson CI]; timeout: hit the step "
     "limit{hover}; Δa/min: changes of the executed action per minute; copilot: share of steps executing the copilot's "
@@ -44,18 +44,31 @@ def format_table(results: list[ConditionResult]) -> str:
     other setting the conditions share that is not at its default (`identity.py`),
     and the copilot checkpoint's hash.
     """
-    first = results[0]
-    metrics = get_task(first.env).metrics
-    headline = "pad_rate" if "pad_rate" in metrics else "success_rate"
-    header = ["condition"] + [_HEADLINE[m] if m == headline else _COLUMNS[m][0] for m in metrics]
     names = labels([(r.identity.condition, r.identity.copilot_sha) for r in results])
-    lines = [[name] + [_cell(r, m, m == headline) for m in metrics] for name, r in zip(names, results)]
+    return render(results[0].env, _title(results[0]), names, [cells(r) for r in results])
+
+
+def cells(result: ConditionResult) -> list[str]:
+    """`result`'s cells, one per metric of its task, in the table's order (what a sweep's job leaves for its combined table)."""
+    metrics = get_task(result.env).metrics
+    return [_cell(result, m, m == _headline(metrics)) for m in metrics]
+
+
+def render(env: str, title: str, names: list[str], rows: list[list[str]]) -> str:
+    """The table of task `env`: `title`, the header, one line per name and its `cells`, and the legend."""
+    metrics = get_task(env).metrics
+    header = ["condition"] + [_HEADLINE[m] if m == _headline(metrics) else _COLUMNS[m][0] for m in metrics]
+    lines = [[name, *row] for name, row in zip(names, rows)]
     widths = [max(len(row[i]) for row in [header] + lines) for i in range(len(header))]
-    render = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
-    title = _title(first)
-    rule = "-" * max(len(render(header)), len(title))
+    line = lambda row: "  ".join(cell.rjust(w) if i else cell.ljust(w) for i, (cell, w) in enumerate(zip(row, widths)))
+    rule = "-" * max(len(line(header)), len(title))
     legend = LEGEND.format(hover="; hover: timed out over the pad" if "hover_rate" in metrics else "")
-    return "\n".join([title, rule, render(header), rule] + [render(row) for row in lines] + [rule, legend])
+    return "\n".join([title, rule, line(header), rule] + [line(row) for row in lines] + [rule, legend])
+
+
+def _headline(metrics: tuple[str, ...]) -> str:
+    """The task's headline rate, which gets its interval: the pad tasks' `pad_rate`, the reacher's `success_rate`."""
+    return "pad_rate" if "pad_rate" in metrics else "success_rate"
 
 
 def _title(first: ConditionResult) -> str:
