@@ -36,6 +36,12 @@ the machine's two cores where SB3's DQN, which collects and learns in turn, uses
 torch on two threads SB3 was slower: 20.0 s against 14.7 s on seed 0, benchmarks/README.md).
 So the fast race also runs `blendbench_one_core`, the preset with pipeline=false, and reports
 its ratio beside the headline one; every row gives its CPU seconds (`cpu_s`) beside its wall clock.
+Where the fast preset's batches were flown (collect_in=auto: in the worker only where two cores
+are free at the start, collection.py) is each blendbench row's `collected`, and the report's
+`ratio_blendbench_to_one_core_median_wall_s` is the pipelined preset's wall clock over the one-core run's.
+
+`--busy` keeps one core busy (a child process spinning) through the whole race, as a neighbour's
+job would: results in the same file's `_busy` twin (train_speed_fast_busy.json).
 
 Each run is a child process of this one, one at a time, blendbench then SB3 for
 each seed (interleaved, so machine drift hits both alike), torch on one thread per
@@ -82,7 +88,7 @@ def run_blendbench(seed: int, max_steps: int, loss: str, preset: str, one_core: 
     start, cpu = time.perf_counter(), _cpu_s()
     result = train_copilot(settings)
     wall_s = time.perf_counter() - start
-    return _row(wall_s, result.env_steps, result.returns, result.reached_criterion, _cpu_s() - cpu)
+    return {**_row(wall_s, result.env_steps, result.returns, result.reached_criterion, _cpu_s() - cpu), "collected": result.collected}
 
 
 def run_sb3(seed: int, max_steps: int, loss: str, preset: str, previous: bool = False) -> dict:
@@ -200,6 +206,7 @@ def main() -> None:
                         help="blendbench's loss: l2 (MSE, the paper's) or smooth_l1 (Huber, SB3's); other results file")
     parser.add_argument("--preset", choices=("paper", "fast"), default="paper",
                         help="blendbench's preset (conf/preset/); fast: SB3 gets its values too; other results file")
+    parser.add_argument("--busy", action="store_true", help="keep one core busy through the race (a spinning child); other results file")
     parser.add_argument("--run", choices=(*FRAMEWORKS, SB3_PREVIOUS, ONE_CORE), help=argparse.SUPPRESS)  # a child: one run, its row on stdout
     parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -213,11 +220,17 @@ def main() -> None:
 
     frameworks = (*FRAMEWORKS, SB3_PREVIOUS, ONE_CORE) if args.preset == "fast" else FRAMEWORKS
     rows = {framework: [] for framework in frameworks}
-    for seed in args.seeds:
-        for framework in frameworks:
-            rows[framework].append(child(framework, seed, args.max_steps, args.loss, args.preset))
-            print(f"{framework} seed {seed}: {rows[framework][-1]}", flush=True)
-            write_report(rows, args)  # after every run, so that a cut-short race keeps what it measured
+    neighbour = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if args.busy else None
+    try:
+        for seed in args.seeds:
+            for framework in frameworks:
+                rows[framework].append(child(framework, seed, args.max_steps, args.loss, args.preset))
+                print(f"{framework} seed {seed}: {rows[framework][-1]}", flush=True)
+                write_report(rows, args)  # after every run, so that a cut-short race keeps what it measured
+    finally:
+        if neighbour:
+            neighbour.kill()
+            neighbour.wait()
 
 
 def write_report(rows: dict, args) -> None:
@@ -225,6 +238,7 @@ def write_report(rows: dict, args) -> None:
     sb3 = [name for name in results if name.startswith("sb3")]
     fastest_sb3 = min(sb3, key=lambda name: results[name]["median_wall_s"]) if sb3 else None
     ratio, one_core = (_ratio(results, name, fastest_sb3) for name in ("blendbench", ONE_CORE))
+    vs_one_core = _ratio(results, "blendbench", ONE_CORE if ONE_CORE in results else None)
     report = {
         "what": "wall clock to the paper's criterion (last-100 mean >= 180) or the step cap, flat variant, paper view, 32-64-32-16",
         "seeds": args.seeds,
@@ -234,6 +248,8 @@ def write_report(rows: dict, args) -> None:
         "complete": all(len(r) == len(args.seeds) for r in rows.values()),
         "ratio_blendbench_to_sb3_median_wall_s": None if ratio is None else round(ratio, 3),
         "ratio_one_core_to_sb3_median_wall_s": None if one_core is None else round(one_core, 3),  # --preset fast: pipeline=false
+        "ratio_blendbench_to_one_core_median_wall_s": None if vs_one_core is None else round(vs_one_core, 3),
+        "busy_core": args.busy,  # --busy: one core kept busy by a spinning process through the race
         "sb3_compared": fastest_sb3,  # the SB3 configuration with the lower median wall clock (fast: sb3 or sb3_prev)
         "sb3_prev_values": PREVIOUS_FAST if args.preset == "fast" else None,
         "goal": "ratio <= 0.67",
@@ -244,6 +260,7 @@ def write_report(rows: dict, args) -> None:
     }
     path = RESULTS.with_name("train_speed_fast.json") if args.preset == "fast" else RESULTS
     path = path if args.loss == "l2" else RESULTS.with_name(f"train_speed_{args.loss}.json")
+    path = path.with_name(f"{path.stem}_busy.json") if args.busy else path
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(report, indent=2) + "\n")
     if ratio is not None:

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import torch
 
-from blendbench.copilots.ddqn.collection import InlineCollection, PipelinedCollection
+from blendbench.copilots.ddqn.collection import WORKER_CORES, InlineCollection, LaggedCollection, PipelinedCollection, free_cores
 from blendbench.copilots.ddqn.train import _make_collector, train_copilot
 from blendbench.copilots.ddqn.policy import LanePolicy
 from blendbench.copilots.ddqn.settings import TrainSettings
@@ -81,6 +81,48 @@ def test_a_failure_in_the_worker_is_one_line_in_the_trainer():
     assert "\n" not in str(err.value)
 
 
+def _flown(kind):
+    """Three batches of `kind`, the learner changing the weights between a request and its receipt."""
+    network, settings = _network(0), tiny_settings(n_steps=3)
+    collection, batches = _collection(kind, network, settings), []
+    collection.request(0.9)
+    for epsilon in (0.5, 0.2, None):
+        with torch.no_grad():
+            for parameter in network.parameters():
+                parameter.mul_(1.1)
+        batches.append(collection.receive())
+        if epsilon is not None:
+            collection.request(epsilon)
+    collection.close()
+    return batches
+
+
+def test_the_pipelined_batches_flown_in_this_process_are_the_workers_to_the_bit():
+    for here, there in zip(_flown(LaggedCollection), _flown(PipelinedCollection)):
+        assert here.epsilon == there.epsilon and (here.frames == there.frames).all() and np.array_equal(here.returns, there.returns)
+        assert all(torch.equal(here.flown_by[key], there.flown_by[key]) for key in here.flown_by)
+
+
+def test_a_pipelined_training_gives_the_same_weights_wherever_its_batches_are_flown():
+    settings = tiny_settings(pipeline=True, max_env_steps=800, learning_starts=32)
+    worker, here = (train_copilot(settings.replace(collect_in=where)) for where in ("worker", "trainer"))
+    assert worker.returns == here.returns and all(torch.equal(worker.state_dict[k], here.state_dict[k]) for k in worker.state_dict)
+    assert "in a worker process (collect_in=worker)" in worker.collected and "in this process (collect_in=trainer)" in here.collected
+
+
+def test_with_every_core_busy_auto_collects_in_this_process():
+    spinners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in os.sched_getaffinity(0)]
+    try:
+        time.sleep(0.5)
+        assert free_cores() < WORKER_CORES
+        collected = train_copilot(tiny_settings(pipeline=True, max_env_steps=200, collect_in="auto")).collected
+    finally:
+        for spinner in spinners:
+            spinner.kill()
+            spinner.wait()
+    assert collected.startswith("pipelined, in this process (collect_in=auto: ") and "fewer than two cores free" in collected
+
+
 def test_the_fast_preset_pipelines_and_the_paper_preset_does_not():
     assert TrainSettings.defaults("fast").pipeline and not TrainSettings.defaults("paper").pipeline
     assert TrainSettings.from_mapping({k: v for k, v in TrainSettings.defaults().as_dict().items() if k != "pipeline"}).pipeline is False
@@ -91,7 +133,7 @@ import signal
 signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal, even where this test's runner ignores Ctrl-C
 from blendbench.copilots.ddqn.train import train_copilot
 from blendbench.copilots.ddqn.settings import TrainSettings
-settings = TrainSettings.defaults("fast").replace(target_mean=None, max_env_steps=10**8, progress=False)
+settings = TrainSettings.defaults("fast").replace(target_mean=None, max_env_steps=10**8, progress=False, collect_in="worker")
 print(train_copilot(settings, out="c.pt").stopped, flush=True)
 """
 

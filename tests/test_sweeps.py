@@ -60,7 +60,9 @@ def test_eight_concurrent_joblib_jobs_write_eight_rows(tmp_path):
     for i in starts:
         assert [set(lines[j]) == {"-"} for j in (i + 1, i + 3, i + 5)] == [True] * 3, lines[i:i + 7]
         assert lines[i + 2].startswith("condition") and lines[i + 4].startswith("abeta beta=")
-        assert lines[i + 6].startswith("episodes:") and lines[i + 7].startswith("leaderboard:")
+        assert lines[i + 6].startswith("reward: mean") and lines[i + 7].startswith("episodes:") and lines[i + 8].startswith("leaderboard:")
+    combined = [line for line in lines if line.startswith("#")]  # then the sweep's one table: every job's line
+    assert [line.split("  ")[0] for line in combined] == [f"#{job} arbitrator=abeta arbitrator.beta={b / 10:.1g}" for job, b in enumerate(range(1, 9))]
 
 
 def test_submitit_local_launcher_runs_a_sweep(tmp_path):

@@ -263,7 +263,7 @@ def test_an_out_that_is_not_a_pt_path_is_refused(tmp_path):
 def _train_until_stopped(folder: Path) -> subprocess.Popen:
     """`blendbench-train preset=fast` with no end, in its own process group (as a terminal's Ctrl-C or a scheduler reaches it),
     with Ctrl-C not ignored (as in a terminal, even where this test's runner ignores it)."""
-    command = [str(BIN / "blendbench-train"), "preset=fast", "out=t.pt", "target_mean=null", "max_env_steps=100000000",
+    command = [str(BIN / "blendbench-train"), "preset=fast", "collect_in=worker", "out=t.pt", "target_mean=null", "max_env_steps=100000000",
                "progress=false", f"hydra.run.dir={folder / 'outputs'}"]
     return subprocess.Popen(command, cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))

@@ -13,4 +13,5 @@ frames_per_batch: 512    # 8 steps of each lander
 updates_per_batch: 32    # 1 update per 16 env steps ...
 batch_size: 256          # ... of 256 transitions: 16 sampled transitions per env step (the paper preset: 32)
 lr: 0.003                # Adam
-pipeline: true           # collecting beside learning, on two cores (blendbench/copilots/ddqn/collection.py)
+pipeline: true           # collecting beside learning, on two cores where two are free (collect_in=auto), else in turn on one,
+                         # with the same numbers (blendbench/copilots/ddqn/collection.py)

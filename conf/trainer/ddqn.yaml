@@ -16,6 +16,8 @@ eval_seed: 1000000                       # [ours] keep=eval: evaluation episode 
 compile: false                           # torch.compile the update (faster updates, but ~5-10 s to compile; less from a warm cache)
 pipeline: false                          # collect the next batch in a second (forked) process while this one trains: two cores,
                                          # the acting weights one batch behind (blendbench/copilots/ddqn/collection.py)
+collect_in: auto                         # pipeline=true: where its batches are flown: worker (a second process), trainer (this
+                                         # one, one core), auto (the worker only where two cores are free at the start); no number moves
 
 # What it flies and with whom.
 task: lunarlander  # the task (blendbench/tasks.py): lunarlander or lunarreacher (the target in the sky); DDQN's are the discrete ones

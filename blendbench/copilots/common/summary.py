@@ -11,13 +11,15 @@ from pathlib import Path
 from blendbench.tasks import LANDER, get_task
 
 
-def training_summary(result, out: Path, suffixes: tuple[str, ...], values: Mapping) -> str:
-    """Three lines: how the run ended (`result`: a DDQN or SAC result), its files (`out` with `suffixes`), the evaluate command."""
+def training_summary(result, out: Path, suffixes: tuple[str, ...], values: Mapping, collected: str = "") -> str:
+    """Three lines: how the run ended (`result`: a DDQN or SAC result; how its batches were `collected`, where it says),
+    its files (`out` with `suffixes`), the evaluate command."""
     files = ", ".join(str(out.with_suffix(suffix)) for suffix in suffixes)
     return "\n".join(
         [
             f"training: {_ending(result, values.get('target_mean'))} after {result.episodes:,} episodes and "
-            f"{result.env_steps:,} env steps ({result.wall_s:.1f} s); weights kept: {result.weights}",
+            f"{result.env_steps:,} env steps ({result.wall_s:.1f} s); weights kept: {result.weights}"
+            + (f"; batches collected {collected}" if collected else ""),
             f"files: {files}",
             f"evaluate them: {evaluate_command(out, values)}",
         ]

@@ -13,6 +13,13 @@ everything else is as inline, and a seed still fixes every number, since each
 batch is flown with the weights and ε sent with its request, whatever the
 timing. With no updates (`updates_per_batch=0`) both give the same batches.
 
+Where the pipelined batches are flown (`collect_in`): `worker` as above;
+`trainer`, the same batches (each flown with its request's weights and ε,
+when it is received) in this process, on one core, as fast as inline; `auto`
+(the default) takes the worker only where two cores are free at the start
+(`free_cores`), since a worker sharing a busy machine's last core is slower
+than one core alone. No number depends on it.
+
 Either way a batch arrives as a `Batch`: its end flags and returns for the log,
 and its frames for replay (`replay.py`), made where it was collected.
 """
@@ -25,6 +32,7 @@ import multiprocessing
 import os
 import signal
 import sys
+import time
 
 import numpy as np
 import torch
@@ -53,10 +61,50 @@ class Batch:
     flown_by: StateDict  # the weights that flew it (inline: the network's own tensors, which the next updates change)
 
 
-def make_collection(collector: Collector, policy: LanePolicy, network: nn.Module, gamma: float, n_steps: int, pipeline: bool):
-    """The inline or pipelined collection of `collector`'s batches, flown by `policy` with `network`'s weights."""
-    kind = PipelinedCollection if pipeline else InlineCollection
-    return kind(collector, policy, network, gamma, n_steps)
+WORKER_CORES = 1.5  # collect_in=auto: the free cores (`free_cores`) above which the worker is taken: its own and the trainer's
+LOAD_WINDOW_S = 0.2  # how long `free_cores` watches the machine
+
+
+def make_collection(collector: Collector, policy: LanePolicy, network: nn.Module, gamma: float, n_steps: int, pipeline: bool, collect_in: str):
+    """The inline or pipelined collection of `collector`'s batches, flown by `policy` with `network`'s weights, and why that one."""
+    if not pipeline:
+        return InlineCollection(collector, policy, network, gamma, n_steps), "inline (pipeline=false)"
+    if collect_in == "auto" and "fork" not in multiprocessing.get_all_start_methods():
+        collect_in, why = "trainer", "collect_in=auto: this platform cannot fork a worker"
+    elif collect_in == "auto":
+        free = free_cores()
+        collect_in, why = ("worker", "two cores free") if free >= WORKER_CORES else ("trainer", "fewer than two cores free")
+        why = f"collect_in=auto: {free:.1f} of {len(os.sched_getaffinity(0))} core(s) free at the start, {why}"
+    else:
+        why = f"collect_in={collect_in}"
+    kind, where = (PipelinedCollection, "in a worker process") if collect_in == "worker" else (LaggedCollection, "in this process")
+    return kind(collector, policy, network, gamma, n_steps), f"pipelined, {where} ({why})"
+
+
+def free_cores(window_s: float = LOAD_WINDOW_S) -> float:
+    """The idle share of this process's cores (`sched_getaffinity`) over `window_s`, summed, from /proc/stat; where it
+    cannot be read, their number."""
+    cores = os.sched_getaffinity(0)
+    try:
+        before = _cpu_times(cores)
+        time.sleep(window_s)
+        after = _cpu_times(cores)
+    except (OSError, ValueError):
+        return float(len(cores))
+    idle = lambda b, a: (a[0] - b[0]) / max(a[1] - b[1], 1)
+    return sum(idle(before[c], after[c]) for c in before if c in after)
+
+
+def _cpu_times(cores: set[int]) -> dict[int, tuple[int, int]]:
+    """Core -> (idle and iowait ticks, all ticks) of each of `cores`, from /proc/stat's `cpuN` lines."""
+    times = {}
+    with open("/proc/stat") as stat:
+        for line in stat:
+            name, *ticks = line.split()
+            if name.startswith("cpu") and name[3:].isdigit() and int(name[3:]) in cores:
+                values = [int(t) for t in ticks[:8]]  # user nice system idle iowait irq softirq steal (guest is in user)
+                times[int(name[3:])] = (values[3] + values[4], sum(values))
+    return times
 
 
 class InlineCollection:
@@ -72,6 +120,30 @@ class InlineCollection:
     def receive(self) -> Batch:
         done, returns, frames = _parts(next(self.batches), self.gamma, self.n_steps)
         return Batch(done, returns, frames, self.policy.epsilon, self.network.state_dict())
+
+    def close(self) -> None:
+        self.collector.shutdown()
+
+
+class LaggedCollection:
+    """The pipelined batches in this process (`collect_in=trainer`): `request` keeps ε and a copy of the weights, `receive`
+    flies the batch with them then, so each batch is the one the worker would have flown."""
+
+    def __init__(self, collector: Collector, policy: LanePolicy, network: nn.Module, gamma: float, n_steps: int):
+        self.collector, self.policy, self.network, self.gamma, self.n_steps = collector, policy, network, gamma, n_steps
+        self.batches, self.sent = iter(collector), []  # sent: the (ε, weights) of each request not yet received, oldest first
+
+    def request(self, epsilon: float) -> None:
+        self.sent.append((epsilon, {key: value.detach().clone() for key, value in self.network.state_dict().items()}))
+
+    def receive(self) -> Batch:
+        epsilon, weights = self.sent.pop(0)
+        acting, self.policy.acting, self.policy.epsilon = self.policy.acting, numpy_layers(weights), epsilon
+        try:
+            done, returns, frames = _parts(next(self.batches), self.gamma, self.n_steps)
+        finally:
+            self.policy.acting = acting  # the views of the learner's weights, which evaluations read
+        return Batch(done, returns, frames, epsilon, weights)
 
     def close(self) -> None:
         self.collector.shutdown()

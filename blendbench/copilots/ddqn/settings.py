@@ -23,6 +23,7 @@ NOT_SETTINGS = ("defaults", "algorithm", "copilot", "out", "ship", "name", "obse
 LOSSES = ("l2", "smooth_l1")  # torchrl's names: MSE (the paper), Huber (Reddy et al.)
 KEEP = ("best", "last", "eval")  # the weights kept: the best 100-episode mean's, the last, or the best greedy evaluation's
 REPLAYS = ("uniform", "prioritized")  # replay.py
+COLLECT_IN = ("auto", "worker", "trainer")  # pipeline=true: where its batches are flown (collection.py)
 DISCRETE_TASKS = tuple(name for name, task in TASKS.items() if not task.continuous)  # DDQN picks one of the 6 actions
 
 # name -> (type, check, what is allowed)
@@ -61,9 +62,10 @@ RULES = {
     "priority_beta": (float, lambda v: 0 <= v <= 1, "a number in [0, 1]"),
     "compile": (bool, lambda v: True, "true or false"),
     "pipeline": (bool, lambda v: True, "true or false"),
+    "collect_in": (str, lambda v: v in COLLECT_IN, f"one of {', '.join(COLLECT_IN)}"),
     "progress": (bool, lambda v: True, "true or false"),
 }
-ADDED_LATER = {"pipeline": False}  # settings newer than some shipped checkpoints: their value where a metadata's settings lack them
+ADDED_LATER = {"pipeline": False, "collect_in": "auto"}  # settings newer than some shipped checkpoints: their value where a metadata's settings lack them
 NULLABLE = ("target_mean", "alpha", "eps_decay_steps", "grad_clip")  # null: no criterion, no blending, per-episode ε, no clipping
 
 
@@ -105,6 +107,7 @@ class TrainSettings:
     priority_beta: float
     compile: bool
     pipeline: bool  # collect the next batch in a second process while this one trains (collection.py)
+    collect_in: str  # pipeline=true: where its batches are flown, worker, trainer or auto (collection.py); no number depends on it
     progress: bool
 
     def __post_init__(self):

@@ -81,6 +81,7 @@ class TrainResult:
     weights_mean100: float
     weights_episode: int
     signal: int | None = None  # stopped "interrupted": the signal that stopped it (SIGINT, SIGTERM), if one was caught
+    collected: str = ""  # how its batches were collected, and why (collection.py's make_collection)
 
 
 def epsilon(settings: TrainSettings, episodes: int, env_steps: int = 0) -> float:
@@ -144,7 +145,7 @@ def train_copilot(
     stopped = None
     bar = tqdm(initial=log.env_steps, total=settings.max_env_steps, unit="step", unit_scale=True, mininterval=1.0, disable=not settings.progress)
     with Interrupts() as interrupts:
-        collection = make_collection(collector, policy, network, settings.gamma, settings.n_steps, settings.pipeline)
+        collection, collected = make_collection(collector, policy, network, settings.gamma, settings.n_steps, settings.pipeline, settings.collect_in)
         try:
             collection.request(_exploration(settings, log))
             while stopped is None:
@@ -177,6 +178,7 @@ def train_copilot(
 
         result = _result(log, stopped, _kept(settings, stopped, best, evaluations), network.state_dict(), settings.keep)
         result.signal = interrupts.signal if stopped == "interrupted" else None
+        result.collected = collected
         if out is not None:
             out, earlier = Path(out), state.get("commands", []) if state else []
             _write_files(out, result, log, settings, view, name, pilot, command or this_command(), resume, earlier, evaluations)
@@ -365,5 +367,5 @@ def train_from_config(cfg: DictConfig | Mapping) -> TrainResult:
         save_training_state=True,
     )
     exit_if_interrupted(result.stopped, result.signal, out, resumable=True)
-    print(training_summary(result, out, (".pt", ".json", ".csv", STATE_SUFFIX), values))
+    print(training_summary(result, out, (".pt", ".json", ".csv", STATE_SUFFIX), values, result.collected))
     return result
