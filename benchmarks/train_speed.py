@@ -40,8 +40,11 @@ Where the fast preset's batches were flown (collect_in=auto: in the worker only 
 are free at the start, collection.py) is each blendbench row's `collected`, and the report's
 `ratio_blendbench_to_one_core_median_wall_s` is the pipelined preset's wall clock over the one-core run's.
 
+`--no-sb3` (with `--preset fast`, where stable-baselines3 is not installed) races the preset against
+its one-core run only (train_speed_fast_vs_one_core.json).
+
 `--busy` keeps one core busy (a child process spinning) through the whole race, as a neighbour's
-job would: results in the same file's `_busy` twin (train_speed_fast_busy.json).
+job would: results in the same file's `_busy` twin (train_speed_fast_vs_one_core_busy.json).
 
 Each run is a child process of this one, one at a time, blendbench then SB3 for
 each seed (interleaved, so machine drift hits both alike), torch on one thread per
@@ -206,6 +209,7 @@ def main() -> None:
                         help="blendbench's loss: l2 (MSE, the paper's) or smooth_l1 (Huber, SB3's); other results file")
     parser.add_argument("--preset", choices=("paper", "fast"), default="paper",
                         help="blendbench's preset (conf/preset/); fast: SB3 gets its values too; other results file")
+    parser.add_argument("--no-sb3", action="store_true", help="--preset fast: race blendbench and its one-core run only (no SB3)")
     parser.add_argument("--busy", action="store_true", help="keep one core busy through the race (a spinning child); other results file")
     parser.add_argument("--run", choices=(*FRAMEWORKS, SB3_PREVIOUS, ONE_CORE), help=argparse.SUPPRESS)  # a child: one run, its row on stdout
     parser.add_argument("--seed", type=int, help=argparse.SUPPRESS)
@@ -219,6 +223,7 @@ def main() -> None:
         return
 
     frameworks = (*FRAMEWORKS, SB3_PREVIOUS, ONE_CORE) if args.preset == "fast" else FRAMEWORKS
+    frameworks = tuple(f for f in frameworks if not (args.no_sb3 and f.startswith("sb3")))
     rows = {framework: [] for framework in frameworks}
     neighbour = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if args.busy else None
     try:
@@ -260,6 +265,7 @@ def write_report(rows: dict, args) -> None:
     }
     path = RESULTS.with_name("train_speed_fast.json") if args.preset == "fast" else RESULTS
     path = path if args.loss == "l2" else RESULTS.with_name(f"train_speed_{args.loss}.json")
+    path = path.with_name(f"{path.stem}_vs_one_core.json") if args.no_sb3 else path
     path = path.with_name(f"{path.stem}_busy.json") if args.busy else path
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(report, indent=2) + "\n")
@@ -267,6 +273,9 @@ def write_report(rows: dict, args) -> None:
         walls = ", ".join(f"{name} {results[name]['median_wall_s']} s" for name in results)
         on_one_core = "" if one_core is None else f"; on one core (pipeline=false): ratio {one_core:.2f}"
         print(f"medians: {walls}{on_one_core}; against {fastest_sb3}: ratio {ratio:.2f}", flush=True)
+    elif vs_one_core is not None:
+        print(f"medians: blendbench {results['blendbench']['median_wall_s']} s, {ONE_CORE} {results[ONE_CORE]['median_wall_s']} s; "
+              f"ratio {vs_one_core:.2f}", flush=True)
 
 
 def _ratio(results: dict, name: str, sb3: str | None) -> float | None:
@@ -275,14 +284,16 @@ def _ratio(results: dict, name: str, sb3: str | None) -> float | None:
 
 
 def _versions() -> dict:
-    import stable_baselines3
-    import torch
-    import torchrl
+    """The installed versions of the packages raced (None: not installed, as SB3 under --no-sb3 may be)."""
+    from importlib.metadata import PackageNotFoundError, version
 
-    import blendbench
+    def installed(name: str) -> str | None:
+        try:
+            return version(name)
+        except PackageNotFoundError:
+            return None
 
-    modules = {"blendbench": blendbench, "stable-baselines3": stable_baselines3, "torch": torch, "torchrl": torchrl}
-    return {name: module.__version__ for name, module in modules.items()}
+    return {name: installed(name) for name in ("blendbench", "stable-baselines3", "torch", "torchrl")}
 
 
 if __name__ == "__main__":

@@ -2,9 +2,8 @@
 
 import re
 
-from omegaconf import OmegaConf
-
 from cli_helpers import run_cli
+from omegaconf import OmegaConf
 
 from blendbench.cli.sweep_table import SweepTable
 
@@ -33,8 +32,8 @@ def test_a_basic_sweep_prints_one_table_of_every_job_with_the_jobs_own_cells(tmp
     assert len(set(rows.values())) == 4  # four conditions, four lines of their own numbers
     for beta in ("0.3", "0.7"):  # the same cells as the jobs' own tables, in job order
         assert job_cells(out.stdout, f"abeta beta={beta}") == [rows[n] for n in rows if f"beta={beta}" in n]
-    assert after == ["leaderboard: results/lunarlander.csv; episode records: results/lunarlander-episodes; "
-                     "paired comparisons: blendbench-compare results"]
+    assert after == [("leaderboard: results/lunarlander.csv; episode records: results/lunarlander-episodes; "
+                      "paired comparisons: blendbench-compare results")]
     assert "shared: arbitrator=abeta copilot=paper env=lunarlander episodes=2 pilot=laggy" in out.stdout
 
 

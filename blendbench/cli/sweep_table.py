@@ -44,7 +44,8 @@ def leave_job_file(results: list, board: Path | None, store: Path | None) -> Non
 
 
 def keep_sweeping(job):
-    """Decorate a Hydra job: in a sweep, a refused or failed job says why (stderr and its job file) and the sweep goes on."""
+    """Decorate a Hydra job: in a sweep, a refused or failed job leaves why in its job file (a failure also its traceback
+    on stderr), and the sweep goes on."""
 
     @functools.wraps(job)
     def wrapped(cfg):

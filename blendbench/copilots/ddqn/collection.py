@@ -74,7 +74,7 @@ def make_collection(collector: Collector, policy: LanePolicy, network: nn.Module
     elif collect_in == "auto":
         free = free_cores()
         collect_in, why = ("worker", "two cores free") if free >= WORKER_CORES else ("trainer", "fewer than two cores free")
-        why = f"collect_in=auto: {free:.1f} of {len(os.sched_getaffinity(0))} core(s) free at the start, {why}"
+        why = f"collect_in=auto: {free:.1f} of {len(_own_cores())} core(s) free at the start, {why}"
     else:
         why = f"collect_in={collect_in}"
     kind, where = (PipelinedCollection, "in a worker process") if collect_in == "worker" else (LaggedCollection, "in this process")
@@ -82,9 +82,9 @@ def make_collection(collector: Collector, policy: LanePolicy, network: nn.Module
 
 
 def free_cores(window_s: float = LOAD_WINDOW_S) -> float:
-    """The idle share of this process's cores (`sched_getaffinity`) over `window_s`, summed, from /proc/stat; where it
-    cannot be read, their number."""
-    cores = os.sched_getaffinity(0)
+    """The idle share of this process's cores (`_own_cores`) over `window_s`, summed, from /proc/stat; where it cannot be
+    read (not Linux), their number."""
+    cores = _own_cores()
     try:
         before = _cpu_times(cores)
         time.sleep(window_s)
@@ -93,6 +93,11 @@ def free_cores(window_s: float = LOAD_WINDOW_S) -> float:
         return float(len(cores))
     idle = lambda b, a: (a[0] - b[0]) / max(a[1] - b[1], 1)
     return sum(idle(before[c], after[c]) for c in before if c in after)
+
+
+def _own_cores() -> set[int]:
+    """The cores this process may run on (Linux's `sched_getaffinity`; elsewhere, every core)."""
+    return os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else set(range(os.cpu_count() or 1))
 
 
 def _cpu_times(cores: set[int]) -> dict[int, tuple[int, int]]:
