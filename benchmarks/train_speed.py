@@ -193,6 +193,7 @@ def child(framework: str, seed: int, max_steps: int, loss: str, preset: str) -> 
 def summary(rows: list[dict]) -> dict:
     return {
         "median_wall_s": statistics.median(r["wall_s"] for r in rows),
+        "median_cpu_s": statistics.median(r["cpu_s"] for r in rows),  # on a machine shared with others, steadier than the wall clock
         "median_env_steps": statistics.median(r["env_steps"] for r in rows),
         "median_steps_per_s": statistics.median(r["steps_per_s"] for r in rows),
         "median_episodes": statistics.median(r["episodes"] for r in rows),
