@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from blendbench.stats.over_copilots import cmh_matched_pairs, over_copilots, random_effects, stratified_sign_flip, verdict_over_copilots
+from blendbench.stats.over_copilots import cmh_matched_pairs, interval, judge_over_copilots, over_copilots, random_effects, stratified_sign_flip
 
 
 def test_copilots_that_agree_pool_to_their_common_difference_with_no_heterogeneity():
-    pooled, low, high, p, tau, i2 = random_effects(np.array([2.0, 2.0, 2.0, 2.0, 2.0]), np.full(5, 0.01))
-    assert pooled == pytest.approx(2.0) and tau == 0.0 and i2 == 0.0
+    pooled, low, high, p, _, tau, i2, p_q = random_effects(np.array([2.0, 2.0, 2.0, 2.0, 2.0]), np.full(5, 0.01))
+    assert pooled == pytest.approx(2.0) and tau == 0.0 and i2 == 0.0 and p_q == 1.0
     assert low < 2.0 < high and p < 0.001
 
 
@@ -22,10 +22,10 @@ def test_copilots_that_disagree_give_a_wide_interval_a_high_i2_and_no_verdict():
         y = rng.normal(0, 1, 100)
         pairs.append((y + shift + rng.normal(0, 1, 100), y))
     result = over_copilots(pairs, rate=False)
-    assert result.i2 > 0.95 and result.tau > 5
+    assert result.i2 > 0.95 and result.tau > 5 and result.heterogeneity < 1e-6
     assert result.ci_low < 0 < result.ci_high
     assert result.p_stratified < 0.01  # the episodes alone would call it better ...
-    assert verdict_over_copilots(result, result.p_stratified, higher_is_better=True) == "no difference"  # ... the copilots do not
+    assert judge_over_copilots([result], higher_is_better=True)[0].verdict == "no difference"  # ... the copilots do not
 
 
 def test_a_difference_every_copilot_shows_is_a_verdict():
@@ -33,8 +33,20 @@ def test_a_difference_every_copilot_shows_is_a_verdict():
     pairs = [(y + 5 + rng.normal(0, 2, 100), y) for y in (rng.normal(0, 10, 100) for _ in range(5))]
     result = over_copilots(pairs, rate=False)
     assert result.ci_low > 0 and result.p_random < 0.01 and result.p_stratified < 0.01
-    assert verdict_over_copilots(result, result.p_stratified, higher_is_better=True) == "better"
-    assert verdict_over_copilots(result, result.p_stratified, higher_is_better=False) == "worse"
+    assert judge_over_copilots([result], higher_is_better=True)[0].verdict == "better"
+    assert judge_over_copilots([result], higher_is_better=False)[0].verdict == "worse"
+
+
+def test_each_verdict_is_the_interval_at_holms_level_beside_it():
+    rng = np.random.default_rng(4)
+    results = [over_copilots([(y + shift + rng.normal(0, 2, 100), y) for y in (rng.normal(0, 10, 100) for _ in range(5))], rate=False)
+               for shift in (0.0, 0.6, 1.2, 5.0)]
+    judged = judge_over_copilots(results, higher_is_better=True)
+    assert interval(results[0]) == pytest.approx((results[0].ci_low, results[0].ci_high))  # the 95% one at level 0.05
+    assert [j.verdict for j in judged][-1] == "better" and judged[0].verdict == "no difference"
+    for j in judged:
+        assert (j.verdict != "no difference") == (j.ci_low > 0 or j.ci_high < 0) == (j.p_holm < 0.05)
+        assert j.ci_high - j.ci_low >= j.result.ci_high - j.result.ci_low - 1e-12  # Holm's level is never looser than 95%
 
 
 def cmh_by_definition(pairs):
