@@ -49,7 +49,8 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
     assert "## pilot = laggy" in readme and "![laggy: metrics against β](lunarlander-laggy.png)" in readme
     for label in ["| bl |", "| ai |", "| hoai |", "| abeta beta=0.1 |", "| abeta beta=0.9 |", "| qblend alpha=0 |", "| qblend alpha=1 |", "| ida |", "| adaptive |"]:
         assert label in readme, label
-    for section in ["## The paper's H1, tested paired", "## Across copilot training seeds", "## A published anchor: the laggy pilot at 0.85"]:
+    for section in ["## The paper's H1, tested paired", "## The paper's H1 over the copilot training runs", "## Across copilot training seeds",
+                    "## A published anchor: the laggy pilot at 0.85"]:
         assert section in readme, section
     for png in ["lunarlander-laggy.png", "lunarlander-copilots.png", "lunarlander-profiles.png"]:
         assert (out / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -60,6 +61,8 @@ def test_publish_runs_the_sweeps_and_renders_everything_from_the_episodes(tmp_pa
     paired = pd.read_csv(out / "lunarlander-paired.csv")
     assert set(paired["metric"]) == {"reward", "success", "on_pad", "crash"} and set(paired["baseline"]) == {"bl", "ai"}
     assert (paired["p_holm"] >= paired["p_value"]).all() and set(paired["verdict"]) <= {"better", "worse", "no difference"}
+    over = pd.read_csv(out / "lunarlander-paired-copilots.csv")
+    assert set(over["pilot"]) == {"laggy"} and set(over["copilots"]) == {2} and {"tau", "i2", "heterogeneity"} <= set(over.columns)
     board = (out / "lunarlander.csv").read_text()
     again = subprocess.run([PUBLISH, "--out", str(out), "--render-only"], capture_output=True, text=True, timeout=120)
     assert again.returncode == 0 and (out / "README.md").read_text() == readme and (out / "lunarlander.csv").read_text() == board

@@ -49,7 +49,8 @@ def parser() -> argparse.ArgumentParser:
     parser.add_argument("--episodes", type=int, default=100, help="episodes per condition and seed (default: 100)")
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated evaluation seeds (default: 0,1,2)")
     parser.add_argument("--pilots", help=f"comma-separated pilots (default: those of {','.join(PILOTS)} that fly the task)")
-    parser.add_argument("--copilot-seeds", default="0,1,2,3,4", help="the paper copilot's training seeds (default: 0,1,2,3,4)")
+    parser.add_argument("--copilot-seeds", default="0,1,2,3,4", help="the copilot's training seeds to sweep: 0 the full sweeps, the others the paper's conditions "
+                                                                  "(another task: those its copilot has shipped) (default: 0,1,2,3,4)")
     parser.add_argument("--copilot-eval-seeds", help="the evaluation seeds the copilot's other training seeds fly (default: --seeds)")
     parser.add_argument("--jobs", type=int, default=2, help="parallel joblib jobs of each sweep (default: 2)")
     parser.add_argument("--launcher", default="joblib", help="the Hydra launcher of the sweeps: joblib (default), submitit_slurm, submitit_local, ray, ... (docs/scaling.md)")

@@ -2,7 +2,9 @@
 
 A task's board is `<task>.csv` with its records in `<task>-episodes/`; its
 conditions are those flown with the copilot most of its records flew (the task's
-own), and its paired CSV `<task>-paired.csv` is written beside it.
+own, training seed 0), and its paired CSV `<task>-paired.csv` is written beside it;
+where that copilot's other training seeds flew too, `<task>-paired-copilots.csv`
+and its table (`h1_copilots`) as well.
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from blendbench.reports.comparisons import BASELINES, paired_rows, write_paired
+from blendbench.reports.h1_copilots import copilots_lines
 from blendbench.reports.paired_table import paired_table
 from blendbench.reports.pilot_tables import pilot_tables
 from blendbench.reports.scope import pilot_order, records_scope
@@ -54,5 +57,6 @@ def task_section(board: Path, baselines: tuple[str, ...] = BASELINES) -> list[st
         "and its 95% interval (Wilson's for rates, the percentile bootstrap of the pooled episodes for reward).",
     ]
     text += paired_table(rows, pilots, paired, with_pad="pad_rate" in task.metrics, baselines=baselines)
+    text += copilots_lines(records, pilots, copilot, out_dir, task.name, "## H1 over the copilot training runs")
     text += ["", "## By pilot"]
     return text + pilot_tables(conditions, out_dir, f"{task.name}, copilot={copilot}, {episodes} episodes × seeds {seeds}", task, "###")

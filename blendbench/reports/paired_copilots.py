@@ -33,13 +33,9 @@ def _per_copilot(records: Records, pilot: str, copilot: str) -> tuple[list[str],
     return labels, [run for run in runs if all(label in run for label in labels)]
 
 
-def copilots_of(records: Records, pilot: str, copilot: str = "paper") -> int:
-    """How many seeds of `copilot` flew every paper condition of `pilot` (a pilot needs 2 to have rows)."""
-    return len(_per_copilot(records, pilot, copilot)[1])
-
-
 def pilot_rows(records: Records, pilot: str, copilot: str = "paper", resamples: int = 10_000) -> list[dict]:
-    """The rows of one pilot: each paper condition against bl and ai, and ai against bl, Holm-corrected within each metric."""
+    """The rows of one pilot: each paper condition against bl and ai, and ai against bl, Holm-corrected within each metric
+    ([] unless at least two seeds of `copilot` flew every paper condition of the pilot)."""
     labels, runs = _per_copilot(records, pilot, copilot)
     if len(runs) < 2:
         return []

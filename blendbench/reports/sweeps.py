@@ -9,7 +9,11 @@ its episodes into `<out>/lunarlander-episodes/`:
    qblend at the pilot's best α from sweep 1) with the copilot's other training seeds;
 3. the same with the laggy pilot at `pilot.lag_prob=0.85`, beside a published anchor (`anchor.py`).
 
-Another task's: its own comparison (`conf/comparison/<task>.yaml`) × its pilots × the seeds.
+Another task's: its own comparison (`conf/comparison/<task>.yaml`) × its pilots × the seeds, with its
+copilot's training seed 0; then the paper's conditions but qblend (`PAPER_CONDITIONS`) with the other
+training seeds of `--copilot-seeds` that its copilot has shipped (`copilot.seed=k`).
+A sweep of training seed 0 (sweep 1, the anchor's, another task's own) runs only when 0 is among them,
+so that `--copilot-seeds 1,2,3,4` adds the other copilots to a published board without flying seed 0 again.
 Each sweep prints a line when it starts and when it ends (with its time). The launcher is
 `SweepPlan.launcher`, Hydra overrides (`hydra/launcher=submitit_slurm hydra.launcher.partition=cpu`,
 docs/scaling.md); Hydra's sweep folder (the launcher's logs) is made beside the board, so that a cluster's
@@ -32,6 +36,8 @@ from blendbench.results.episode_store import read_store, store_path
 from blendbench.tasks import LANDER, Task
 
 ANCHOR_PILOT = ("laggy", ["pilot.lag_prob=0.85"])
+PAPER_CONDITIONS = ("comparison.conditions=[{name:bl},{name:ai},{name:hoai},"
+                    "{name:abeta,beta:0.3},{name:abeta,beta:0.5},{name:abeta,beta:0.7}]")  # conf/comparison/paper.yaml's but qblend
 
 
 @dataclass(frozen=True)
@@ -41,7 +47,7 @@ class SweepPlan:
     episodes: int
     seeds: str  # comma-separated
     jobs: int
-    copilot_seeds: Sequence[int]  # the paper copilot's training seeds
+    copilot_seeds: Sequence[int]  # the copilot's training seeds (0: the sweeps of the shipped copilot)
     copilot_eval_seeds: str  # the seeds its other training seeds fly
     launcher: Sequence[str] = ()  # Hydra overrides choosing the launcher; () is joblib with `jobs` workers
 
@@ -73,7 +79,8 @@ def _run_sweep(board: Path, plan: SweepPlan, seeds: str, overrides: Sequence[str
 
 def run_sweeps(board: Path, pilots: Sequence[str], plan: SweepPlan) -> None:
     """The discrete lander's three sweeps (the module's docstring)."""
-    _run_sweep(board, plan, plan.seeds, ["comparison=published", f"pilot={','.join(pilots)}"])
+    if 0 in plan.copilot_seeds:
+        _run_sweep(board, plan, plan.seeds, ["comparison=published", f"pilot={','.join(pilots)}"])
     records = read_store(store_path(board))
     others = ",".join(str(k) for k in plan.copilot_seeds if k != 0)
     for pilot in pilots:
@@ -81,8 +88,23 @@ def run_sweeps(board: Path, pilots: Sequence[str], plan: SweepPlan) -> None:
         paper = ["comparison=paper", f"pilot={pilot}", f"alpha={alpha:g}"]
         if others:
             _run_sweep(board, plan, plan.copilot_eval_seeds, [*paper, f"copilot.seed={others}"])
-        if pilot == ANCHOR_PILOT[0]:
+        if pilot == ANCHOR_PILOT[0] and 0 in plan.copilot_seeds:
             _run_sweep(board, plan, plan.seeds, [*paper, *ANCHOR_PILOT[1]])
+
+
+def shipped_seeds(task: Task, seeds: Sequence[int]) -> list[int]:
+    """The training seeds among `seeds`, 0 left out, of which `task`'s own copilot (`conf/copilot/<task>.yaml`, or the
+    file it names) has a shipped checkpoint."""
+    from importlib.resources import files
+
+    from omegaconf import OmegaConf
+
+    from blendbench.copilots.common.checkpoints import shipped_checkpoint
+
+    cfg = OmegaConf.load(files("blendbench.conf").joinpath("copilot", f"{task.name}.yaml"))
+    while "name" not in cfg:  # a file that only names another (`defaults: [reacher, _self_]`)
+        cfg = OmegaConf.load(files("blendbench.conf").joinpath("copilot", f"{cfg['defaults'][0]}.yaml"))
+    return [k for k in seeds if k != 0 and shipped_checkpoint(cfg["name"], k).is_file()]
 
 
 def task_pilots(task: Task) -> list[str]:
@@ -93,9 +115,13 @@ def task_pilots(task: Task) -> list[str]:
 
 
 def sweep_task(out_dir: Path, task: Task, pilots: Sequence[str] | None, plan: SweepPlan) -> None:
-    """`task`'s sweeps into `out_dir/<task>.csv`: the lander's three, another task's one; `pilots` None: `task_pilots`."""
+    """`task`'s sweeps into `out_dir/<task>.csv`: the lander's three, another task's two; `pilots` None: `task_pilots`."""
     board, pilots = out_dir / f"{task.name}.csv", list(pilots or task_pilots(task))
     if task == LANDER:
         run_sweeps(board, pilots, plan)
-    else:
-        _run_sweep(board, plan, plan.seeds, [f"env={task.name}", f"pilot={','.join(pilots)}"])
+        return
+    env = [f"env={task.name}", f"pilot={','.join(pilots)}"]
+    if 0 in plan.copilot_seeds:
+        _run_sweep(board, plan, plan.seeds, env)
+    if others := shipped_seeds(task, plan.copilot_seeds):
+        _run_sweep(board, plan, plan.copilot_eval_seeds, [*env, PAPER_CONDITIONS, f"copilot.seed={','.join(map(str, others))}"])
