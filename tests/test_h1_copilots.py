@@ -69,8 +69,10 @@ def test_the_published_csv_recomputes_from_the_records(records, task):
         result = over_copilots(pairs, rate)
         where = f"{path.name}: {row['pilot']} {row['condition']} vs {row['baseline']}, {row['metric']}"
         assert int(row["copilots"]) == result.copilots and int(row["pairs"]) == result.pairs, where
-        for key in ("difference", "p_random", "p_stratified", "tau", "i2", "heterogeneity"):
+        for key in ("difference", "p_random", "tau", "i2", "heterogeneity") + (("p_stratified",) if rate else ()):
             assert float(row[key]) == pytest.approx(getattr(result, key), rel=1e-5, abs=1e-9), f"{where}: {key}"
+        if not rate:  # the sign-flip's draws follow the pairs' order: Monte Carlo error (10,000 draws: sd at most 0.005)
+            assert float(row["p_stratified"]) == pytest.approx(result.p_stratified, abs=0.02), where
         assert float(row["ci_low"]) <= result.ci_low + 1e-9 and result.ci_high - 1e-9 <= float(row["ci_high"]), where  # Holm's level
         assert float(row["p_holm"]) >= float(row["p_random"]) - 1e-12, where
 
@@ -88,7 +90,7 @@ def test_render_only_writes_the_table_over_two_copilots(tmp_path):
     assert "## The paper's H1 over the copilot training runs" in readme and "| noop | 0.5 | " in readme
     written = list(csv.DictReader((out / "lunarlander-paired-copilots.csv").open()))
     assert {r["pilot"] for r in written} == {"noop"} and {r["copilots"] for r in written} == {"2"}
-    assert len(written) == 4 * 9  # 4 metrics × (hoai, A0.3, A0.5, A0.7, qblend against bl and ai, and ai against bl)
+    assert len(written) == 4 * 11  # 4 metrics × (hoai, A0.3, A0.5, A0.7, qblend against bl and ai, and ai against bl)
 
 
 def test_publish_sweeps_the_continuous_landers_copilot_seeds_and_renders_its_table(tmp_path):
