@@ -20,6 +20,7 @@ where it writes (into --out, default leaderboards/):
   <task>.csv              one row per condition and seed (the sweeps upsert into it)
   <task>-episodes/        every episode's record (Parquet); the tables are computed from these
   <task>-paired.csv       each condition against the pilot alone and the copilot alone, paired, Holm-corrected
+  <task>-paired-copilots.csv   the same over the copilot's training seeds (where several flew), with their heterogeneity
   README.md, *.png        the tables, the paired verdicts and the plots, for every task board with records
 
 how long it takes:
