@@ -98,15 +98,15 @@ def test_publish_sweeps_the_continuous_landers_copilot_seeds_and_renders_its_tab
 
     out = tmp_path / "boards"
     done = subprocess.run([PUBLISH, "--out", str(out), "--env", "lunarlander_continuous", "--episodes", "1", "--seeds", "0", "--pilots", "noop",
-                           "--copilot-seeds", "0,1", "--allow-dirty"], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+                           "--copilot-seeds", "0,2", "--allow-dirty"], capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.count("sweep done in ") == 2  # the comparison with seed 0, the paper's conditions with seed 1
+    assert done.stdout.count("sweep done in ") == 2  # the comparison with seed 0, the paper's conditions with seed 2 (shipped)
     episodes = pd.read_parquet(out / "lunarlander_continuous-episodes")
     by_seed = episodes.groupby(episodes["copilot_seed"].fillna(0).astype(int))["condition_id"].nunique().to_dict()
-    assert by_seed == {0: 10, 1: 6}  # the continuous comparison; bl, ai, hoai, Aβ 0.3 / 0.5 / 0.7
+    assert by_seed == {0: 10, 2: 6}  # the continuous comparison; bl, ai, hoai, Aβ 0.3 / 0.5 / 0.7
     readme = (out / "README.md").read_text()
     assert "## H1 over the copilot training runs" in readme and "| noop | 0.7 | " in readme
     assert set(pd.read_csv(out / "lunarlander_continuous-paired-copilots.csv")["copilots"]) == {2}
     again = subprocess.run([PUBLISH, "--out", str(out), "--env", "lunarlander_continuous", "--episodes", "1", "--seeds", "0", "--pilots", "noop",
-                            "--copilot-seeds", "1", "--allow-dirty"], capture_output=True, text=True, timeout=600, cwd=tmp_path)
+                            "--copilot-seeds", "2", "--allow-dirty"], capture_output=True, text=True, timeout=600, cwd=tmp_path)
     assert again.returncode == 0 and again.stdout.count("sweep done in ") == 1  # no seed 0: its sweep is not flown again
