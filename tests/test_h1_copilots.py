@@ -52,7 +52,14 @@ def _values(task_records, pilot, label, copilot, seed, metric):
     return chosen
 
 
-@pytest.mark.parametrize("task", BOARDS)
+PUBLISHED_TABLES = [task for task in BOARDS if (PUBLISHED / f"{task}-paired-copilots.csv").is_file()]  # a task's once its sweep ran
+
+
+def test_the_lander_has_its_published_table_over_copilots():
+    assert "lunarlander" in PUBLISHED_TABLES
+
+
+@pytest.mark.parametrize("task", PUBLISHED_TABLES)
 def test_the_published_csv_recomputes_from_the_records(records, task):
     path = PUBLISHED / f"{task}-paired-copilots.csv"
     published = list(csv.DictReader(path.open()))
