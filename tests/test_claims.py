@@ -29,9 +29,6 @@ REPO = Path(__file__).resolve().parents[1]
 GENERATED = REPO / "leaderboards" / "README.md"
 PAGES = [REPO / "docs" / "results.md", REPO / "docs" / "reddy.md", GENERATED]  # the pages of results
 LINKING = sorted((REPO / "docs").glob("*.md")) + [REPO / "README.md", GENERATED]  # every page whose claim links are checked
-# The H1 paragraph of docs/results.md and its table are another change's (the H1 over copilot training runs): read
-# once that change states them with the links of this convention. The paragraph opens with:
-LEFT_TO_H1 = "**With blendbench's simulated pilots and the seed-0 copilot"
 
 LINK = re.compile(r"\[([^\]]*)\]\(([^)#\s]*[\w-]*paired[\w-]*\.csv)#([^)\s]+)\)")
 VERDICTS = ("better", "worse", "no difference")
@@ -65,12 +62,9 @@ def row_of(page: Path, path: str, fragment: str) -> dict:
 
 
 def prose(page: Path) -> str:
-    """The page's text to read: no code blocks, no H1 paragraph and table (above), the generated README without its tables."""
-    kept, code, h1 = [], False, None
+    """The page's text to read: no code blocks, the generated README without its tables."""
+    kept, code = [], False
     for line in page.read_text().splitlines():
-        if line.startswith(LEFT_TO_H1) or h1:
-            h1 = None if (h1 == "table" and line == "") else "table" if line.startswith("|") else "paragraph"
-            continue
         code ^= line.startswith("```")
         if code or line.startswith("```"):
             continue
