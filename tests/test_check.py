@@ -17,6 +17,7 @@ LANDER = Path(__file__).parents[1] / "leaderboards" / "lunarlander.csv"
 def test_the_condition_text_is_the_command_line():
     assert overrides("arbitrator=abeta arbitrator.beta=0.5 copilot=paper env=lunarlander last_n=30 pilot=laggy") == [
         "+arbitrator=abeta", "arbitrator.beta=0.5", "copilot=paper", "env=lunarlander", "pilot=laggy"]
+    assert overrides("arbitrator=ai copilot=lander_continuous env=lunarlander_continuous pilot=noop")[1] == "copilot=lunarlander_continuous"  # the option that carries the name
 
 
 def test_published_conditions_flown_again_match_bit_for_bit():

@@ -20,7 +20,7 @@ from cli_helpers import run_cli
 
 from blendbench.errors import BlendbenchError
 from blendbench.results import leaderboard
-from blendbench.results.episode_store import SCHEMA, read_store, store_path
+from blendbench.results.episode_store import SCHEMA, read_records, read_store, store_path
 from blendbench.results.leaderboard import read_leaderboard, summary_row
 from blendbench.results.records import summaries_of
 from blendbench.files import STALE_TMP_S
@@ -81,7 +81,7 @@ def test_the_published_rows_come_back_byte_for_byte_from_their_records():
     for board in (REPO / "leaderboards" / "lunarlander.csv", REPO / "leaderboards" / "lunarlander-novice.csv"):
         rows = {row["condition_id"]: row for row in read_leaderboard(board)}
         by_condition = {}
-        for record in read_store(store_path(board)):
+        for record in read_records(store_path(board)).to_pylist():  # with the setting columns, as the rows have them
             by_condition.setdefault(record["condition_id"], []).append(record)
         for cid in sorted(set(by_condition) & set(rows))[::50]:
             g, row = by_condition[cid], rows[cid]

@@ -10,6 +10,8 @@ copilot's checkpoint by its hash. `last_n` is left out of the command: it only m
 
 from __future__ import annotations
 
+import functools
+import importlib.resources
 import subprocess
 import sys
 import tempfile
@@ -39,9 +41,27 @@ class Checked:
 
 
 def overrides(condition: str) -> list[str]:
-    """The command line that flies a condition, from its `condition` text (`arbitrator=x` is added with `+`)."""
+    """The command line that flies a condition, from its `condition` text (`arbitrator=x` is added with `+`, a copilot's
+    name becomes the `copilot=` option that carries it: `lander_continuous` is `copilot=lunarlander_continuous`)."""
     tokens = [t for t in condition.split(" ") if not t.startswith("last_n=")]
-    return [f"+{t}" if t.startswith("arbitrator=") else t for t in tokens]
+    options = copilot_options()
+    return [f"+{t}" if t.startswith("arbitrator=") else
+            f"copilot={options.get(t.split('=', 1)[1], t.split('=', 1)[1])}" if t.startswith("copilot=") else t for t in tokens]
+
+
+@functools.cache
+def copilot_options() -> dict[str, str]:
+    """Each copilot's name -> the `conf/copilot/` option that names it (an option named as its copilot first; an
+    interpolated name, Reddy's `reddy_${pilot.name}`, left out)."""
+    import yaml
+
+    folder = Path(importlib.resources.files("blendbench.conf")) / "copilot"
+    options = {}
+    for path in sorted(folder.glob("*.yaml"), key=lambda p: p.stem):
+        name = (yaml.safe_load(path.read_text()) or {}).get("name")
+        if isinstance(name, str) and "$" not in name and (name not in options or path.stem == name):
+            options[name] = path.stem
+    return options
 
 
 def sample(records: Sequence[Mapping[str, Any]], arbitrators: Sequence[str] | None = None) -> list[list[Mapping[str, Any]]]:
@@ -83,8 +103,11 @@ def check_board(board: Path, episodes: int, arbitrators: Sequence[str] | None = 
         condition, seed = group[0]["condition"], group[0]["seed"]
         published = [r for r in group if r["seed"] == seed][:episodes]
         with tempfile.TemporaryDirectory(prefix="blendbench-check-") as folder:
-            flown = refly(condition, seed, len(published), Path(folder))
-        results.append(Checked(board.name, condition, seed, len(published), compare(published, flown)))
+            try:
+                mismatches = compare(published, refly(condition, seed, len(published), Path(folder)))
+            except RuntimeError as err:  # the command refused it: a difference too, said, and the check goes on
+                mismatches = (str(err),)
+        results.append(Checked(board.name, condition, seed, len(published), mismatches))
     return results
 
 
