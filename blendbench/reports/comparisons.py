@@ -56,10 +56,10 @@ def paired_row(pilot: str, condition: str, baseline: str, metric: str, j: Judged
             "pairs": j.test.pairs, "p_wilcoxon": "", "p_mcnemar": "", j.test.other_p[0]: j.test.other_p[1]}
 
 
-def write_paired(path: Path, rows: Sequence[dict]) -> Path:
-    """Write the paired CSV atomically (numbers to 6 significant digits)."""
+def write_paired(path: Path, rows: Sequence[Mapping], columns: Sequence[str] = COLUMNS) -> Path:
+    """Write a paired CSV atomically (numbers to 6 significant digits)."""
     out = io.StringIO()
-    writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
+    writer = csv.DictWriter(out, fieldnames=columns, lineterminator="\n")
     writer.writeheader()
     for row in rows:
         writer.writerow({k: f"{v:.6g}" if isinstance(v, float) else v for k, v in row.items()})

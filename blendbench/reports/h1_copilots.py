@@ -14,7 +14,8 @@ from pathlib import Path
 from blendbench.reports.h1 import H1_BETAS
 from blendbench.reports.lander import LanderBoard
 from blendbench.reports.markdown import digits, paired_cell, table
-from blendbench.reports.paired_copilots import pilot_rows, write_rows
+from blendbench.reports.comparisons import write_paired
+from blendbench.reports.paired_copilots import COLUMNS, pilot_rows
 from blendbench.reports.selection import Records
 
 _TESTS = [(m, b) for m in ("reward", "on_pad") for b in ("bl", "ai")]
@@ -57,7 +58,7 @@ def copilots_lines(records: Records, pilots: Sequence[str], copilot: str, out_di
     if not rows:
         return []
     name = csv_name(task)
-    write_rows(out_dir / name, rows)
+    write_paired(out_dir / name, rows, COLUMNS)
     body = h1_body(rows)
     alone = [p for p in pilots if not of_pilot[p]]
     copilots = max(r["copilots"] for r in rows)

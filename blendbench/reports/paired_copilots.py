@@ -11,12 +11,7 @@ the lander, the task's own elsewhere.
 
 from __future__ import annotations
 
-import csv
-import io
-from collections.abc import Mapping, Sequence
-from pathlib import Path
 
-from blendbench.files import atomic_write
 from blendbench.reports.selection import Records, best_alpha, conditions_of, copilot_seeds, paper_labels, seed_extra
 from blendbench.stats.over_copilots import judge_over_copilots, over_copilots
 from blendbench.stats.paired import METRICS, pair_up
@@ -53,14 +48,3 @@ def pilot_rows(records: Records, pilot: str, copilot: str = "paper", resamples: 
                 "heterogeneity": result.heterogeneity, "copilots": result.copilots, "pairs": result.pairs, "test": TESTS[is_rate],
             })
     return rows
-
-
-def write_rows(path: Path, rows: Sequence[Mapping]) -> Path:
-    """The CSV, written atomically; floats to 6 significant digits."""
-    out = io.StringIO()
-    writer = csv.DictWriter(out, fieldnames=COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    for row in rows:
-        writer.writerow({k: f"{v:.6g}" if isinstance(v, float) else v for k, v in row.items()})
-    atomic_write(path, lambda f: f.write(out.getvalue()), mode="w")
-    return path
