@@ -50,6 +50,7 @@ def test_analyze_and_clone_work_on_the_study_folder(ran):
     out = command("blendbench-study", "analyze", "study", "--last-n", "2", cwd=cwd)
     assert out.returncode == 0, out.stderr
     assert "## Table I" in out.stdout and (cwd / "study" / "analysis" / "report.md").is_file()
+    assert "trials read" in out.stderr and "drawing the figures" in out.stderr and "trials read" not in out.stdout  # progress, apart
     out = command("blendbench-study", "clone", "study/S01/BL1-v0", "--out", "clone.pt", "--epochs", "2", cwd=cwd)
     assert out.returncode == 0, out.stderr
     assert (cwd / "clone.pt").is_file() and "held-out accuracy" in out.stdout

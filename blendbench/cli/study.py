@@ -123,7 +123,8 @@ def _analyze(argv: list[str]) -> None:
     args = parser.parse_args(argv)
     from blendbench.study.analysis import analyze_study, parse_channels  # scipy and pandas: after --help
 
-    report = analyze_study(args.study_dir, args.out, args.last_n, args.workload, parse_channels(args.physio_channels))
+    report = analyze_study(args.study_dir, args.out, args.last_n, args.workload, parse_channels(args.physio_channels),
+                           say=lambda line: print(line, file=sys.stderr, flush=True))  # progress apart from the report
     print(report)
 
 

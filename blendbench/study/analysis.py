@@ -19,7 +19,7 @@ group, and the report says where a test had fewer (`study/report.py`).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -136,14 +136,17 @@ def parse_channels(text: str) -> dict[str, str]:
 
 
 def analyze_study(study_dir: Path, out: Path | None, last_n: int = 30, workload: str = "raw",
-                  physio_channels: Mapping[str, str] | None = None) -> str:
-    """Write the tables (markdown, CSV), the tests and the figures to `out` (default STUDY_DIR/analysis); return the markdown."""
+                  physio_channels: Mapping[str, str] | None = None, say: Callable[[str], None] = lambda line: None) -> str:
+    """Write the tables (markdown, CSV), the tests and the figures to `out` (default STUDY_DIR/analysis); return the
+    markdown. `say` hears a line before each step that can take a while (the tables and tests, the figures), once
+    the folder has been read (a refusal stays one line)."""
     from blendbench.study.figures import plot_all
     from blendbench.study.report import markdown_report
 
     channels = dict(physio_channels or {c: c for c in PHYSIO})
     data = load_study(Path(study_dir), channels)
     out = Path(out) if out is not None else Path(study_dir) / "analysis"
+    say(f"{study_dir}: trials read; the tables and tests ...")
     out.mkdir(parents=True, exist_ok=True)
     values = per_participant(data, last_n, workload)
     conditions = data.conditions
@@ -161,6 +164,7 @@ def analyze_study(study_dir: Path, out: Path | None, last_n: int = 30, workload:
         _flat(table).to_csv(out / f"{name}.csv")
     for name, table in tests.items():
         table.to_csv(out / f"{name}.csv", index=False)
+    say(f"tables and tests written to {out}; drawing the figures ...")
     figures = plot_all(values, tables, conditions, out)
     report = markdown_report(data, values, tables, tests, figures, last_n, workload)
     (out / "report.md").write_text(report)
