@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from blendbench.stats.paired import holm, holm_alphas, verdict
+from blendbench.stats.paired import holm, holm_alphas, random_signs, verdict
 
 _FLOOR = 1e-12  # a within-run variance of 0 (every pair tied) would weigh a run infinitely
 
@@ -78,10 +78,10 @@ def cmh_matched_pairs(pairs: Sequence[tuple[np.ndarray, np.ndarray]]) -> float:
 
 
 def stratified_sign_flip(differences: Sequence[np.ndarray], seed: int = 0, resamples: int = 10_000) -> float:
-    """Two-sided p of the mean over copilots of their mean paired difference, each pair's sign flipped at random in its copilot."""
-    rng = np.random.default_rng(seed)
+    """Two-sided p of the mean over copilots of their mean paired difference, each pair's sign flipped at random in its
+    copilot (copilot k's signs drawn from seed + k: independent across copilots, shared with `paired.sign_flip_p`'s)."""
     observed = np.mean([d.mean() for d in differences])
-    flipped = np.mean([(rng.choice((-1.0, 1.0), size=(resamples, len(d))) * d).mean(axis=1) for d in differences], axis=0)
+    flipped = np.mean([random_signs(len(d), resamples, seed + k) @ d / len(d) for k, d in enumerate(differences)], axis=0)
     return float((1 + np.sum(np.abs(flipped) >= abs(observed) - 1e-12)) / (resamples + 1))
 
 

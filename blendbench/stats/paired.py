@@ -82,9 +82,9 @@ def pair_up(condition: Sequence[Mapping[str, Any]], baseline: Sequence[Mapping[s
     return np.array(x), np.array(y)
 
 
-@functools.lru_cache(maxsize=4)
-def _signs(n: int, resamples: int, seed: int) -> np.ndarray:
-    """`resamples` rows of n random signs (±1.0) from a fresh `default_rng(seed)` (read-only, made once per n)."""
+@functools.lru_cache(maxsize=8)
+def random_signs(n: int, resamples: int, seed: int) -> np.ndarray:
+    """`resamples` rows of n random signs (±1.0) from a fresh `default_rng(seed)` (read-only, made once per n and seed)."""
     signs = np.where(np.random.default_rng(seed).random((resamples, n)) < 0.5, -1.0, 1.0)
     signs.flags.writeable = False
     return signs
@@ -96,7 +96,7 @@ def sign_flip_p(d: np.ndarray, seed: int = 0, resamples: int = 10_000) -> float:
     if not np.any(d):
         return 1.0
     observed = abs(d.mean())
-    flipped = np.abs(_signs(len(d), resamples, seed) @ d) / len(d)
+    flipped = np.abs(random_signs(len(d), resamples, seed) @ d) / len(d)
     hits = int(np.sum(flipped >= observed * (1 - 1e-12)))
     return (1 + hits) / (1 + resamples)
 
