@@ -3,7 +3,7 @@
     python benchmarks/render_scale.py [--sizes 10000,100000,1000000] [--reps 3]
 
 Builds synthetic stores from the published lander board's records: a store of N episodes is the published one
-with its seeds repeated (seed s of copy k becomes seed s + 3k, so every condition keeps its pairs and every
+(in one file) with its seeds repeated (seed s of copy k becomes seed s + 3k, so every condition keeps its pairs and every
 table its shape), cut or grown to about N episodes. Times `blendbench-publish --out DIR --render-only` on each,
 pinned to one core (`taskset -c 0`), `--reps` times, sizes interleaved; fits time = a + b * episodes by least
 squares; writes benchmarks/results/render_scale.json and prints the curve and the projection for 10^8 episodes.
@@ -31,23 +31,29 @@ SEEDS = 3  # the published board's seeds a condition: 0, 1, 2
 
 
 def published() -> pa.Table:
-    return pa.concat_tables(pq.read_table(f) for f in sorted(PUBLISHED.glob("*.parquet")))
+    """The published lander records, the store's own columns (files written since carry setting columns too)."""
+    from blendbench.results.episode_store import SCHEMA
+
+    return pa.concat_tables(pq.read_table(f, columns=SCHEMA.names) for f in sorted(PUBLISHED.glob("*.parquet")))
 
 
 def synthetic(table: pa.Table, episodes: int, folder: Path) -> int:
-    """A store of about `episodes` records in `folder/lunarlander-episodes`; the count written."""
+    """A store of about `episodes` records in `folder/lunarlander-episodes`; the count written.
+
+    One file: the store keeps a condition's records from the newest file that holds it, so copies in files of their
+    own would be read once.
+    """
     store = folder / "lunarlander-episodes"
     store.mkdir(parents=True)
     if episodes <= table.num_rows:  # fewer: the first seed only, then the first conditions
         part = table.filter(pc.equal(table["seed"], 0)) if episodes < table.num_rows else table
         part = part.slice(0, episodes)
-        pq.write_table(part, store / "run-0.parquet")
-        return part.num_rows
-    copies = int(np.ceil(episodes / table.num_rows))
-    for k in range(copies):
-        seeds = pc.add(table["seed"], SEEDS * k)
-        pq.write_table(table.set_column(table.schema.get_field_index("seed"), "seed", seeds), store / f"run-{k}.parquet")
-    return copies * table.num_rows
+    else:
+        seed = table.schema.get_field_index("seed")
+        copies = int(np.ceil(episodes / table.num_rows))
+        part = pa.concat_tables(table.set_column(seed, "seed", pc.add(table["seed"], SEEDS * k)) for k in range(copies))
+    pq.write_table(part, store / "run-0.parquet")
+    return part.num_rows
 
 
 def render_time(folder: Path) -> float:
