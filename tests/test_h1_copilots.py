@@ -80,7 +80,8 @@ def test_the_published_csv_recomputes_from_the_records(records, task):
             assert float(row[key]) == pytest.approx(getattr(result, key), rel=1e-5, abs=1e-9), f"{where}: {key}"
         if not rate:  # the sign-flip's draws follow the pairs' order: Monte Carlo error (10,000 draws: sd at most 0.005)
             assert float(row["p_stratified"]) == pytest.approx(result.p_stratified, abs=0.02), where
-        assert float(row["ci_low"]) <= result.ci_low + 1e-9 and result.ci_high - 1e-9 <= float(row["ci_high"]), where  # Holm's level
+        written = 1e-5 * max(abs(result.ci_low), abs(result.ci_high))  # the CSV's 6 significant digits
+        assert float(row["ci_low"]) <= result.ci_low + written and result.ci_high - written <= float(row["ci_high"]), where  # Holm's level
         assert float(row["p_holm"]) >= float(row["p_random"]) - 1e-12, where
 
 
