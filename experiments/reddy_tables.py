@@ -50,6 +50,15 @@ def config(path: str) -> dict:
     return OmegaConf.to_container(OmegaConf.load(files("blendbench.conf").joinpath(path)), resolve=True)
 
 
+def reddy_copilot(pilot: str, seed: int) -> dict:
+    """`copilot=reddy_<pilot>` as Hydra composes it (conf/copilot/reddy.yaml under that name), at training seed `seed`."""
+    from hydra import compose, initialize_config_module
+
+    with initialize_config_module("blendbench.conf", version_base="1.3"):
+        composed = compose("config", overrides=[f"copilot=reddy_{pilot}", f"pilot={pilot}"])
+    return {**OmegaConf.to_container(composed.copilot, resolve=True), "seed": seed}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=100)
@@ -65,7 +74,7 @@ def main() -> None:
                         on_episode=lambda _: bar.update())
 
     for copilot_seed in args.copilot_seeds:
-        copilots = {name: Copilot.from_config({**config(f"copilot/reddy_{name}.yaml"), "seed": copilot_seed}) for name in PILOTS}
+        copilots = {name: Copilot.from_config(reddy_copilot(name, copilot_seed)) for name in PILOTS}
         sweep = {(p, a): evaluate(p, copilots[p], a) for p in PILOTS for a in ALPHAS}
         publish(LEADERBOARDS / "lunarlander-qblend.csv", list(sweep.values()))
         cross = {(c, p): evaluate(p, copilots[c], copilots[c].metadata["alpha"]) for c in PILOTS for p in PILOTS}
